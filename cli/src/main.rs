@@ -1,0 +1,5 @@
+//! The `curvelab` command.
+
+fn main() {
+    println!("curvelab {}", env!("CARGO_PKG_VERSION"));
+}

@@ -1,0 +1,53 @@
+//! The one error type of `curvelab-core`, with messages a student can read as they are.
+
+use crate::CurveKind;
+
+/// A result whose error is [`Error`].
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// Everything that can go wrong in the core. Every message is a full sentence
+/// that says what was wrong and, where it helps, what was expected.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// The curve id is not one of the ten known ones.
+    #[error("\"{0}\" is not a curve type; expected one of hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n")]
+    UnknownCurve(String),
+    /// Fewer points than the curve type needs.
+    #[error("{kind} needs at least {needed} points, but {got} were given")]
+    TooFewPoints {
+        /// The curve type.
+        kind: CurveKind,
+        /// The minimum number of placed points.
+        needed: usize,
+        /// How many were given.
+        got: usize,
+    },
+    /// More points than the curve type takes.
+    #[error("{kind} takes at most {allowed} points, but {got} were given")]
+    TooManyPoints {
+        /// The curve type.
+        kind: CurveKind,
+        /// The maximum number of placed points.
+        allowed: usize,
+        /// How many were given.
+        got: usize,
+    },
+    /// A coordinate is NaN or infinite.
+    #[error("point {index} has a coordinate that is not a finite number")]
+    NonFinite {
+        /// Index of the offending point in the placed list.
+        index: usize,
+    },
+    /// A sampling step outside the allowed range.
+    #[error("the step Δt = {0} is outside the allowed range 0.0001 … 1")]
+    BadStep(f64),
+    /// A request that would produce more samples than one call may.
+    #[error("that would make {requested} curve samples; at most {limit} are allowed in one go")]
+    TooManySamples {
+        /// How many samples the request would make.
+        requested: usize,
+        /// The limit.
+        limit: usize,
+    },
+}

@@ -1,0 +1,233 @@
+//! The ten curve types of the paper and the rules for reading placed points.
+
+use std::fmt;
+use std::str::FromStr;
+
+use crate::Error;
+
+/// Interpolation (Hermite) or approximation (Bézier, Coons).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CurveFamily {
+    /// Hermite (Ferguson) cubic arcs through points with tangent vectors.
+    Hermite,
+    /// One Bézier curve of degree n through the first and last point.
+    Bezier,
+    /// Coons cubics (uniform cubic B-spline), one arc per four consecutive points.
+    Coons,
+}
+
+/// One of the ten curve types, named as the paper names them.
+///
+/// "Degree" counts arcs for Hermite (each arc is a cubic) and the polynomial
+/// degree for Bézier.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+pub enum CurveKind {
+    /// One Hermite arc: P0 V0 P1 V1.
+    #[serde(rename = "hermite-1")]
+    Hermite1,
+    /// Two Hermite arcs: three points, three vectors.
+    #[serde(rename = "hermite-2")]
+    Hermite2,
+    /// Three Hermite arcs: four points, four vectors.
+    #[serde(rename = "hermite-3")]
+    Hermite3,
+    /// n Hermite arcs: n + 1 points with their vectors.
+    #[serde(rename = "hermite-n")]
+    HermiteN,
+    /// A line segment: two points.
+    #[serde(rename = "bezier-1")]
+    Bezier1,
+    /// A quadratic Bézier: three points.
+    #[serde(rename = "bezier-2")]
+    Bezier2,
+    /// A cubic Bézier: four points.
+    #[serde(rename = "bezier-3")]
+    Bezier3,
+    /// A Bézier of degree n: n + 1 points.
+    #[serde(rename = "bezier-n")]
+    BezierN,
+    /// One Coons arc: four points.
+    #[serde(rename = "coons-4")]
+    Coons4,
+    /// n − 3 Coons arcs: n ≥ 4 points.
+    #[serde(rename = "coons-n")]
+    CoonsN,
+}
+
+impl CurveKind {
+    /// All ten kinds, in the order of the paper's chooser.
+    pub const ALL: [Self; 10] = [
+        Self::Hermite1,
+        Self::Hermite2,
+        Self::Hermite3,
+        Self::HermiteN,
+        Self::Bezier1,
+        Self::Bezier2,
+        Self::Bezier3,
+        Self::BezierN,
+        Self::Coons4,
+        Self::CoonsN,
+    ];
+
+    /// The id used in files and on the command line, e.g. `hermite-n`.
+    pub const fn id(self) -> &'static str {
+        match self {
+            Self::Hermite1 => "hermite-1",
+            Self::Hermite2 => "hermite-2",
+            Self::Hermite3 => "hermite-3",
+            Self::HermiteN => "hermite-n",
+            Self::Bezier1 => "bezier-1",
+            Self::Bezier2 => "bezier-2",
+            Self::Bezier3 => "bezier-3",
+            Self::BezierN => "bezier-n",
+            Self::Coons4 => "coons-4",
+            Self::CoonsN => "coons-n",
+        }
+    }
+
+    /// The English label, as in the paper ("Hermite, first degree").
+    pub const fn label(self) -> &'static str {
+        match self {
+            Self::Hermite1 => "Hermite, first degree",
+            Self::Hermite2 => "Hermite, second degree",
+            Self::Hermite3 => "Hermite, third degree",
+            Self::HermiteN => "Hermite, n-th degree",
+            Self::Bezier1 => "Bézier, first degree",
+            Self::Bezier2 => "Bézier, second degree",
+            Self::Bezier3 => "Bézier, third degree",
+            Self::BezierN => "Bézier, n-th degree",
+            Self::Coons4 => "Coons cubic, 4 points",
+            Self::CoonsN => "Coons cubic, n points",
+        }
+    }
+
+    /// Hermite, Bézier or Coons.
+    pub const fn family(self) -> CurveFamily {
+        match self {
+            Self::Hermite1 | Self::Hermite2 | Self::Hermite3 | Self::HermiteN => {
+                CurveFamily::Hermite
+            }
+            Self::Bezier1 | Self::Bezier2 | Self::Bezier3 | Self::BezierN => CurveFamily::Bezier,
+            Self::Coons4 | Self::CoonsN => CurveFamily::Coons,
+        }
+    }
+
+    /// Whether the user places a vector tip after each point (Hermite).
+    pub const fn has_vectors(self) -> bool {
+        matches!(self.family(), CurveFamily::Hermite)
+    }
+
+    /// The fixed number of control points (P) of the fixed-degree kinds, or
+    /// `None` for the n-variants.
+    pub const fn fixed_points(self) -> Option<usize> {
+        match self {
+            Self::Hermite1 | Self::Bezier1 => Some(2),
+            Self::Hermite2 | Self::Bezier2 => Some(3),
+            Self::Hermite3 | Self::Bezier3 => Some(4),
+            Self::Coons4 => Some(4),
+            Self::HermiteN | Self::BezierN | Self::CoonsN => None,
+        }
+    }
+
+    /// The smallest number of control points (P): 2 for Hermite and Bézier, 4 for Coons.
+    pub const fn min_points(self) -> usize {
+        match self.fixed_points() {
+            Some(n) => n,
+            None => match self.family() {
+                CurveFamily::Coons => 4,
+                CurveFamily::Hermite | CurveFamily::Bezier => 2,
+            },
+        }
+    }
+
+    /// How many entries of the placed list one control point uses: 2 for
+    /// Hermite (P then V), 1 otherwise.
+    pub const fn entries_per_point(self) -> usize {
+        if self.has_vectors() {
+            2
+        } else {
+            1
+        }
+    }
+
+    /// How many arcs `points` control points make (0 if too few).
+    pub const fn arcs_for(self, points: usize) -> usize {
+        if points < self.min_points() {
+            return 0;
+        }
+        match self.family() {
+            CurveFamily::Hermite => points - 1,
+            CurveFamily::Bezier => 1,
+            CurveFamily::Coons => points - 3,
+        }
+    }
+
+    /// Parses an id; `hermite`, `bezier` and `coons` (any case) are taken as
+    /// the n-variants.
+    ///
+    /// # Errors
+    /// [`Error::UnknownCurve`] for anything else.
+    pub fn parse(id: &str) -> Result<Self, Error> {
+        let id = id.trim().to_ascii_lowercase();
+        let kind = match id.as_str() {
+            "hermite" => Self::HermiteN,
+            "bezier" | "bézier" => Self::BezierN,
+            "coons" => Self::CoonsN,
+            other => Self::ALL
+                .into_iter()
+                .find(|k| k.id() == other)
+                .ok_or_else(|| Error::UnknownCurve(id.clone()))?,
+        };
+        Ok(kind)
+    }
+}
+
+impl fmt::Display for CurveKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.label())
+    }
+}
+
+impl FromStr for CurveKind {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self, Error> {
+        Self::parse(s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_id_parses_back_to_its_kind() {
+        for kind in CurveKind::ALL {
+            assert_eq!(CurveKind::parse(kind.id()), Ok(kind), "id {}", kind.id());
+        }
+    }
+
+    #[test]
+    fn family_names_mean_the_n_variants() {
+        assert_eq!(CurveKind::parse("Bezier"), Ok(CurveKind::BezierN), "bezier");
+        assert_eq!(
+            CurveKind::parse("hermite"),
+            Ok(CurveKind::HermiteN),
+            "hermite"
+        );
+        assert_eq!(CurveKind::parse("coons"), Ok(CurveKind::CoonsN), "coons");
+        assert!(CurveKind::parse("spline").is_err(), "spline is no curve id");
+    }
+
+    #[test]
+    fn arcs_follow_the_design_table() {
+        assert_eq!(
+            CurveKind::HermiteN.arcs_for(6),
+            5,
+            "Figure 8: six points, five arcs"
+        );
+        assert_eq!(CurveKind::BezierN.arcs_for(10), 1, "a Bézier is one arc");
+        assert_eq!(CurveKind::CoonsN.arcs_for(20), 17, "Coons: n - 3 arcs");
+        assert_eq!(CurveKind::CoonsN.arcs_for(3), 0, "too few for Coons");
+    }
+}

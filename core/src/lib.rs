@@ -1,0 +1,16 @@
+//! CurveLab's core: Hermite, Bézier and Coons curves, their sampling, the
+//! project model and its CSV file format, and PNG rendering.
+//!
+//! Everything here works on values, strings and bytes: no file paths, no UI,
+//! no Tauri, so the same code runs in the desktop app, the `curvelab` command
+//! and (later) WebAssembly.
+
+#![warn(missing_docs)]
+
+mod error;
+mod kind;
+mod point;
+
+pub use error::{Error, Result};
+pub use kind::{CurveFamily, CurveKind};
+pub use point::{Point, Vec2};
