@@ -10,7 +10,9 @@
 mod error;
 mod kind;
 mod point;
+mod sample;
 
 pub use error::{Error, Result};
 pub use kind::{CurveFamily, CurveKind};
 pub use point::{Point, Vec2};
+pub use sample::Sample;
