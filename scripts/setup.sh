@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Installs whatever CurveLab needs that this machine lacks; quick when nothing is missing.
+#   scripts/setup.sh          what the app needs (system libraries, npm packages)
+#   scripts/setup.sh --test   the same, plus what the test suite needs (Xvfb, WebKitWebDriver, tauri-driver)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+want_test=false
+[ "${1:-}" = "--test" ] && want_test=true
+
+say() { printf 'setup: %s\n' "$*"; }
+
+app_packages=(libwebkit2gtk-4.1-dev build-essential curl wget file libxdo-dev libssl-dev
+  libayatana-appindicator3-dev librsvg2-dev)
+test_packages=(xvfb xauth webkit2gtk-driver xdotool)
+
+packages=("${app_packages[@]}")
+$want_test && packages+=("${test_packages[@]}")
+
+if command -v dpkg-query >/dev/null 2>&1; then
+  missing=()
+  for p in "${packages[@]}"; do
+    status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
+    [ "$status" = "installed" ] || missing+=("$p")
+  done
+  if [ ${#missing[@]} -gt 0 ]; then
+    cmd="apt-get update && apt-get install -y ${missing[*]}"
+    if [ "$(id -u)" -eq 0 ]; then
+      say "installing system packages: ${missing[*]}"
+      apt-get update -qq
+      DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}"
+    elif command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then
+      say "installing system packages with sudo: ${missing[*]}"
+      sudo apt-get update -qq
+      sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}"
+    else
+      say "these system packages are missing: ${missing[*]}"
+      say "install them, then run this again:"
+      printf '\n    sudo sh -c "%s"\n\n' "$cmd"
+      exit 1
+    fi
+  fi
+else
+  say "not a Debian/Ubuntu system: install the Tauri prerequisites for your OS (see README.md, 'Building on Windows and macOS')"
+fi
+
+if ! command -v cargo >/dev/null 2>&1; then
+  [ -x "$HOME/.cargo/bin/cargo" ] && export PATH="$HOME/.cargo/bin:$PATH"
+fi
+if ! command -v cargo >/dev/null 2>&1; then
+  say "Rust is missing: install it with rustup (https://rustup.rs), then run this again"
+  exit 1
+fi
+
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  say "Node.js 20 or newer (with npm) is missing: install it, then run this again"
+  exit 1
+fi
+
+# npm packages: reinstall only when the lockfile changed since the last install.
+if [ ! -f node_modules/.package-lock.json ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
+  say "installing npm packages (npm ci)"
+  npm ci --no-audit --no-fund --loglevel=error
+fi
+
+if $want_test; then
+  if ! command -v tauri-driver >/dev/null 2>&1 && [ ! -x "$HOME/.cargo/bin/tauri-driver" ]; then
+    say "installing tauri-driver (cargo install tauri-driver --locked)"
+    cargo install tauri-driver --locked --quiet
+  fi
+fi

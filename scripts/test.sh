@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# `npm test`: set up what is missing, then run every check CurveLab has.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh --test
+export PATH="$HOME/.cargo/bin:$PATH"
+
+step() { printf '\n==> %s\n' "$*"; }
+
+step "cargo fmt --check"
+cargo fmt --all -- --check
+step "cargo clippy"
+# clippy of the app crate needs the UI bundle that tauri embeds.
+[ -f ui/dist/index.html ] || npm run build:ui --silent
+cargo clippy --workspace --all-targets --locked -- -D warnings
+step "cargo test"
+cargo test --workspace --locked
+step "TypeScript typecheck"
+npm run typecheck --silent
+step "Biome"
+npx biome ci ui tests
+step "Vitest (UI unit tests)"
+npm run test:unit --silent
+step "fuzz pass (when a nightly toolchain is present)"
+if [ -f scripts/fuzz.sh ]; then bash scripts/fuzz.sh; fi
+step "end-to-end tests of the real app"
+bash scripts/e2e.sh

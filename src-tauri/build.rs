@@ -1,0 +1,25 @@
+//! Generates the app's permissions: each command needs an explicit grant in a capability.
+
+fn main() {
+    tauri_build::try_build(
+        tauri_build::Attributes::new()
+            .app_manifest(tauri_build::AppManifest::new().commands(curvelab_commands())),
+    )
+    .expect("failed to run the Tauri build script");
+}
+
+/// Every command the shell registers; keep in step with `generate_handler!` in `lib.rs`.
+const fn curvelab_commands() -> &'static [&'static str] {
+    &[
+        "app_version",
+        "curve_kinds",
+        "sample_curve",
+        "step_ts",
+        "eval_curve",
+        "open_project",
+        "open_path",
+        "export_project",
+        "save_image",
+        "set_dirty",
+    ]
+}

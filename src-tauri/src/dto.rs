@@ -1,0 +1,87 @@
+//! The shapes the web view sends, and their translation into core values.
+
+use curvelab_core::{ArcSampling, CurveKind, Point, Step};
+use serde::{Deserialize, Serialize};
+
+use crate::error::CmdResult;
+
+/// A point as the UI sends it: `[x, y]`.
+pub(crate) type Xy = [f64; 2];
+
+/// One arc's sampling: a Δt, or the exact t values to replay.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+pub(crate) enum ArcSamplingDto {
+    /// Every Δt from 0, ending at 1.
+    Step {
+        /// Δt.
+        step: f64,
+    },
+    /// Exactly these t values.
+    Ts {
+        /// The t values, in order.
+        ts: Vec<f64>,
+    },
+}
+
+/// A curve as the UI holds it: type, placed points, per-arc sampling.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub(crate) struct CurveDto {
+    /// The curve id, e.g. `hermite-n`.
+    pub(crate) curve: String,
+    /// The ordered placed points (Hermite: P0, V0 tip, P1, V1 tip, …).
+    pub(crate) points: Vec<Xy>,
+    /// One sampling per arc; the last repeats; empty means the default Δt.
+    #[serde(default)]
+    pub(crate) arcs: Vec<ArcSamplingDto>,
+}
+
+impl CurveDto {
+    /// The curve type.
+    pub(crate) fn kind(&self) -> CmdResult<CurveKind> {
+        Ok(CurveKind::parse(&self.curve)?)
+    }
+
+    /// The placed points as core points.
+    pub(crate) fn placed(&self) -> Vec<Point> {
+        to_points(&self.points)
+    }
+
+    /// The per-arc sampling as core values.
+    pub(crate) fn sampling(&self) -> CmdResult<Vec<ArcSampling>> {
+        self.arcs
+            .iter()
+            .map(|a| match a {
+                ArcSamplingDto::Step { step } => Ok(ArcSampling::Step(Step::new(*step)?)),
+                ArcSamplingDto::Ts { ts } => Ok(ArcSampling::Ts(ts.clone())),
+            })
+            .collect()
+    }
+}
+
+/// `[x, y]` pairs as points.
+pub(crate) fn to_points(xy: &[Xy]) -> Vec<Point> {
+    xy.iter().map(|&[x, y]| Point::new(x, y)).collect()
+}
+
+/// A point as `[x, y]`.
+pub(crate) const fn xy(p: Point) -> Xy {
+    [p.x, p.y]
+}
+
+/// A project read from a file, as the UI receives it.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub(crate) struct OpenedProject {
+    /// Where it was read from.
+    pub(crate) path: String,
+    /// The file name, for messages ("12 points read from task3.csv").
+    pub(crate) name: String,
+    /// The curve type the file names, if it names one.
+    pub(crate) curve: Option<&'static str>,
+    /// The placed points in order.
+    pub(crate) points: Vec<Xy>,
+    /// Per arc, the t values of the file's C rows (empty when it had none).
+    pub(crate) replay: Vec<Vec<f64>>,
+}

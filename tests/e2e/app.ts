@@ -1,0 +1,75 @@
+// Opens the real CurveLab app through tauri-driver and gives tests a few helpers.
+import { mkdirSync } from "node:fs";
+import { join, resolve } from "node:path";
+import { fileURLToPath } from "node:url";
+import { afterEach, onTestFailed } from "vitest";
+import { remote } from "webdriverio";
+
+const repo = resolve(fileURLToPath(new URL("../..", import.meta.url)));
+export const APP_BINARY = join(repo, "target", "debug", "curvelab-app");
+export const SCREENSHOT_DIR = join(repo, "tests", "e2e", "screenshots");
+export const FIXTURES = join(repo, "tests", "fixtures");
+
+export type Browser = WebdriverIO.Browser;
+
+/** Starts the app and waits until its main screen is there. */
+export async function openApp(): Promise<Browser> {
+  const browser = await remote({
+    hostname: "127.0.0.1",
+    port: 4444,
+    logLevel: "error",
+    capabilities: {
+      "wdio:enforceWebDriverClassic": true,
+      "tauri:options": { application: APP_BINARY },
+    } as WebdriverIO.Capabilities,
+  });
+  await browser.$("#app").waitForExist({ timeout: 30_000 });
+  return browser;
+}
+
+/** Saves a screenshot of the window into SCREENSHOT_DIR when the current test fails. */
+export function screenshotOnFailure(getBrowser: () => Browser | undefined): void {
+  afterEach((ctx) => {
+    onTestFailed(async () => undefined);
+    const state = ctx.task.result?.state;
+    const browser = getBrowser();
+    if (state !== "fail" || !browser) return;
+    mkdirSync(SCREENSHOT_DIR, { recursive: true });
+    const file = join(SCREENSHOT_DIR, `${ctx.task.name.replace(/[^a-z0-9]+/gi, "-")}.png`);
+    return browser.saveScreenshot(file).then(() => {
+      console.error(`screenshot of the failed test: ${file}`);
+    });
+  });
+}
+
+/** The outcome of calling a command from inside the web view. */
+export type InvokeOutcome = { ok: true; value: unknown } | { ok: false; error: unknown };
+
+/** Calls a Tauri command from the page, as the UI does, and returns what came back. */
+export async function invokeInPage(
+  browser: Browser,
+  command: string,
+  args: Record<string, unknown> = {},
+): Promise<InvokeOutcome> {
+  // WebKitWebDriver reports some rejections as a script error rather than passing them on.
+  return browser
+    .executeAsync<InvokeOutcome, [string, Record<string, unknown>]>(
+      (cmd: string, a: Record<string, unknown>, done: (o: InvokeOutcome) => void) => {
+        const internals = (
+          window as unknown as {
+            __TAURI_INTERNALS__: { invoke: (c: string, a: unknown) => Promise<unknown> };
+          }
+        ).__TAURI_INTERNALS__;
+        internals.invoke(cmd, a).then(
+          (value) => done({ ok: true, value }),
+          (error) => done({ ok: false, error }),
+        );
+      },
+      command,
+      args,
+    )
+    .catch((error: unknown) => ({
+      ok: false as const,
+      error: error instanceof Error ? error.message : error,
+    }));
+}
