@@ -50,4 +50,57 @@ pub enum Error {
         /// The limit.
         limit: usize,
     },
+    /// A project file (CSV) that cannot be read: where, and what was expected.
+    #[error("{}", located(*line, *column, message))]
+    Csv {
+        /// The line of the file, from 1.
+        line: usize,
+        /// The field of that line, from 1, when the problem is in one field.
+        column: Option<usize>,
+        /// What is wrong and what was expected, without the location.
+        message: String,
+    },
+    /// A file that is not UTF-8 text (a legacy code page, a workbook, an image).
+    #[error("{}", match line { Some(line) => located(*line, None, message), None => message.clone() })]
+    Encoding {
+        /// The line of the first byte that could not be read, when known.
+        line: Option<usize>,
+        /// What the file seems to be and how to save it as UTF-8.
+        message: String,
+    },
+    /// A file over the size that an import reads.
+    #[error("the file has {size} bytes, but at most {limit} bytes (32 MiB) can be imported")]
+    FileTooLarge {
+        /// The size of the file in bytes.
+        size: usize,
+        /// The limit in bytes.
+        limit: usize,
+    },
+}
+
+impl Error {
+    /// The line of the file an error is about (from 1), if it is about one.
+    pub fn line(&self) -> Option<usize> {
+        match self {
+            Self::Csv { line, .. } => Some(*line),
+            Self::Encoding { line, .. } => *line,
+            _ => None,
+        }
+    }
+
+    /// The field (from 1) of that line, if the error is about one field.
+    pub fn column(&self) -> Option<usize> {
+        match self {
+            Self::Csv { column, .. } => *column,
+            _ => None,
+        }
+    }
+}
+
+/// `line 7, column 3: message`, or `line 7: message` without a column.
+fn located(line: usize, column: Option<usize>, message: &str) -> String {
+    match column {
+        Some(column) => format!("line {line}, column {column}: {message}"),
+        None => format!("line {line}: {message}"),
+    }
 }

@@ -7,12 +7,16 @@
 
 #![warn(missing_docs)]
 
+mod csv_io;
 mod error;
 mod kind;
 mod point;
+mod project;
 mod sample;
 
+pub use csv_io::{read_csv, write_csv, CsvPreset, MAX_ENTRIES, MAX_FILE_BYTES, MAX_LINES};
 pub use error::{Error, Result};
 pub use kind::{CurveFamily, CurveKind};
 pub use point::{Point, Vec2};
+pub use project::{Entry, EntryKind, Project};
 pub use sample::Sample;

@@ -1,0 +1,61 @@
+//! The CurveLab project file (CSV): reading what people and spreadsheets make of it, writing the canonical form.
+//!
+//! The format is specified in `docs/csv-format.md`. Everything here works on
+//! bytes and strings; the app does the file I/O.
+
+mod decode;
+mod fields;
+mod number;
+mod read;
+mod write;
+
+use crate::{Project, Result, Sample};
+
+/// The largest file [`read_csv`] takes, in bytes (32 MiB).
+pub const MAX_FILE_BYTES: usize = 32 * 1024 * 1024;
+/// The most lines [`read_csv`] reads (blank lines and comments count).
+pub const MAX_LINES: usize = 1_100_000;
+/// The most placed entries (`P` and `V` rows together) a file may hold.
+pub const MAX_ENTRIES: usize = 100_000;
+
+/// How [`write_csv`] lays out the file.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize,
+)]
+pub enum CsvPreset {
+    /// The canonical form: UTF-8 without BOM, `,` delimiter, decimal point, LF.
+    #[default]
+    Canonical,
+    /// For spreadsheets in comma-decimal locales (Slovak, Czech, German, …):
+    /// `;` delimiter, decimal comma, UTF-8 BOM, CRLF.
+    Spreadsheet,
+}
+
+/// Reads a project file.
+///
+/// Takes the canonical form and what spreadsheets and people make of it (see
+/// `docs/csv-format.md`). The `C` rows' t values are kept per arc in
+/// [`Project::recorded_ts`]; their x and y are checked to be numbers but not kept.
+/// The reader does not check that the number of points fits the curve type:
+/// that happens when the curve is built.
+///
+/// # Errors
+/// [`Error::FileTooLarge`](crate::Error::FileTooLarge) over [`MAX_FILE_BYTES`];
+/// [`Error::Encoding`](crate::Error::Encoding) for text that is not UTF-8 or
+/// UTF-16; [`Error::Csv`](crate::Error::Csv) naming the line (and column) of
+/// the first problem and what was expected there.
+pub fn read_csv(bytes: &[u8]) -> Result<Project> {
+    let text = decode::decode(bytes)?;
+    read::read(&text)
+}
+
+/// Writes a project file, with `samples` as its `C` rows (in the given order).
+///
+/// `P` and `V` rows are written in the order of [`Project::entries`] and
+/// numbered by that order. Numbers are written in the shortest form that
+/// reads back to the same `f64` (`120`, not `120.0`; `-0` as `0`), so
+/// writing what [`read_csv`] read gives the same file again. Non-finite
+/// coordinates are written as `NaN`/`inf`, which [`read_csv`] refuses.
+pub fn write_csv(project: &Project, samples: &[Sample], preset: CsvPreset) -> String {
+    write::write(project, samples, preset)
+}
