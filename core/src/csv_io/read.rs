@@ -264,23 +264,16 @@ fn parse_row(
 ) -> Result<Option<(Row, Marks)>> {
     let width = layout.width();
     let mut fields: Vec<Field<'_>> = Vec::with_capacity(width);
+    let mut extra = None;
     for field in Fields::new(line, delimiter, n) {
         let field = field?;
         if fields.len() < width {
             fields.push(field);
-        } else if !field.text.is_empty() {
-            let what = match layout {
-                Layout::Kinds => "a row has at most 6 fields (kind,index,x,y,arc,t)",
-                Layout::Xy => "a plain list of points has two columns, x and y",
-            };
-            return Err(csv_error(
-                n,
-                Some(field.column),
-                format!("unexpected value \"{}\": {what}", field.text),
-            ));
+        } else if extra.is_none() && !field.text.is_empty() {
+            extra = Some(field);
         }
     }
-    if fields.iter().all(|f| f.text.is_empty()) {
+    if extra.is_none() && fields.iter().all(|f| f.text.is_empty()) {
         return Ok(None);
     }
     let text = |i: usize| fields.get(i).map_or("", |f| f.text.as_ref());
@@ -363,6 +356,17 @@ fn parse_row(
             }
         }
     };
+    if let Some(field) = extra {
+        let what = match layout {
+            Layout::Kinds => "a row has at most 6 fields (kind,index,x,y,arc,t)",
+            Layout::Xy => "a plain list of points has two columns, x and y",
+        };
+        return Err(csv_error(
+            n,
+            Some(field.column),
+            format!("unexpected value \"{}\": {what}", field.text),
+        ));
+    }
     Ok(Some((row, marks)))
 }
 

@@ -60,15 +60,21 @@ pub(super) fn write(project: &Project, samples: &[Sample], preset: CsvPreset) ->
 }
 
 /// A metadata entry as it can be written and read back unchanged: the key
-/// without `:` and line breaks, the value on one line without trailing
-/// delimiters; `None` for an empty key or the reserved `curve`.
+/// without `:` and control characters (line breaks), the value on one line
+/// without trailing delimiters; `None` for an empty key or the reserved `curve`.
 fn metadata_line(key: &str, value: &str) -> Option<(String, String)> {
-    let key = key.replace([':', '\r', '\n'], " ");
+    let key: String = key
+        .chars()
+        .map(|c| if c == ':' || c.is_control() { ' ' } else { c })
+        .collect();
     let key = key.trim();
     if key.is_empty() || key.eq_ignore_ascii_case("curve") {
         return None;
     }
-    let value = value.replace(['\r', '\n'], " ");
+    let value: String = value
+        .chars()
+        .map(|c| if c.is_control() { ' ' } else { c })
+        .collect();
     let value = strip_padding(value.trim()).trim();
     Some((key.to_owned(), value.to_owned()))
 }
