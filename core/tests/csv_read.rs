@@ -61,7 +61,9 @@ fn sep_line_names_the_delimiter() {
 
 #[test]
 fn any_letter_case_and_spaces() {
-    let project = read("  KIND , Index , X , Y , ARC , t \n p , 0 , 1 , 2 , , \n c ,0, 1, 2, 0, 0\n C,1,1,2,0,1\n");
+    let project = read(
+        "  KIND , Index , X , Y , ARC , t \n p , 0 , 1 , 2 , , \n c ,0, 1, 2, 0, 0\n C,1,1,2,0,1\n",
+    );
     assert_eq!(xy(&project), [(1.0, 2.0)], "{project:?}");
     assert_eq!(project.recorded_ts, [vec![0.0, 1.0]], "{project:?}");
 }
@@ -69,7 +71,11 @@ fn any_letter_case_and_spaces() {
 #[test]
 fn short_header_and_short_rows() {
     let project = read("kind,index,x,y\nP,0,1,2\nP,,3,4\n");
-    assert_eq!(xy(&project), [(1.0, 2.0), (3.0, 4.0)], "empty index means the next one");
+    assert_eq!(
+        xy(&project),
+        [(1.0, 2.0), (3.0, 4.0)],
+        "empty index means the next one"
+    );
 }
 
 #[test]
@@ -84,13 +90,23 @@ fn line_endings_of_every_system() {
 #[test]
 fn vectors_after_all_points_are_paired_up() {
     let project = read("P,0,1,1\nP,1,2,2\nV,0,10,10\nV,1,20,20\n");
-    let kinds: Vec<(EntryKind, usize)> = project.entries.iter().map(|e| (e.kind, e.index)).collect();
+    let kinds: Vec<(EntryKind, usize)> =
+        project.entries.iter().map(|e| (e.kind, e.index)).collect();
     assert_eq!(
         kinds,
-        [(EntryKind::P, 0), (EntryKind::V, 0), (EntryKind::P, 1), (EntryKind::V, 1)],
+        [
+            (EntryKind::P, 0),
+            (EntryKind::V, 0),
+            (EntryKind::P, 1),
+            (EntryKind::V, 1)
+        ],
         "{project:?}"
     );
-    assert_eq!(xy(&project), [(1.0, 1.0), (10.0, 10.0), (2.0, 2.0), (20.0, 20.0)], "placed");
+    assert_eq!(
+        xy(&project),
+        [(1.0, 1.0), (10.0, 10.0), (2.0, 2.0), (20.0, 20.0)],
+        "placed"
+    );
 }
 
 #[test]
@@ -104,9 +120,17 @@ fn rows_that_do_not_fit_the_curve_type_are_still_read() {
     let project = read("# curve: bezier-2\nP,0,1,1\nV,0,2,2\nP,1,3,3\nV,1,4,4\nP,2,5,5\nV,2,6,6\n");
     assert_eq!(project.curve, Some(CurveKind::Bezier2), "{project:?}");
     let err = refuse("# curve: bezier-2\nP,0,1,1\nV,0,2,2\nP,1,3,3\nP,2,5,5\nP,3,6,6\n");
-    assert_eq!(err.line(), Some(4), "but P/V pairs must be consistent: {err}");
+    assert_eq!(
+        err.line(),
+        Some(4),
+        "but P/V pairs must be consistent: {err}"
+    );
     let no_curve = read("kind,index,x,y,arc,t\nP,0,1,1,,\nP,1,2,2,,\nC,0,1,1,0,0\nC,1,2,2,0,1\n");
-    assert_eq!((no_curve.curve, no_curve.recorded_ts.len()), (None, 1), "C rows without # curve:");
+    assert_eq!(
+        (no_curve.curve, no_curve.recorded_ts.len()),
+        (None, 1),
+        "C rows without # curve:"
+    );
 }
 
 #[test]
@@ -153,27 +177,51 @@ fn utf16_big_endian_is_decoded() {
 #[test]
 fn numbers_in_every_written_form() {
     let project = read("x;y\n+1;-2,5\n1e2;,5\n007;-0\n");
-    assert_eq!(xy(&project), [(1.0, -2.5), (100.0, 0.5), (7.0, 0.0)], "{project:?}");
+    assert_eq!(
+        xy(&project),
+        [(1.0, -2.5), (100.0, 0.5), (7.0, 0.0)],
+        "{project:?}"
+    );
 }
 
 #[test]
 fn unreadable_first_rows_are_explained() {
     let err = refuse("1;2;3\n");
-    assert_eq!(err.to_string(), "line 1, column 3: unexpected value \"3\": a plain list of points has two columns, x and y", "xy");
+    assert_eq!(
+        err.to_string(),
+        "line 1, column 3: unexpected value \"3\": a plain list of points has two columns, x and y",
+        "xy"
+    );
     let err = refuse("P,zero,1,2\n");
     assert_eq!(err.to_string(), "line 1, column 2: \"zero\" is not an index; expected a whole number 0, 1, 2, … (at most 9 digits)", "index");
     let err = refuse("x,y\nP,0,1,2\n");
-    assert_eq!(err.to_string(), "line 2, column 1: \"P\" is not a number", "a kind row in an x,y list");
+    assert_eq!(
+        err.to_string(),
+        "line 2, column 1: \"P\" is not a number",
+        "a kind row in an x,y list"
+    );
 }
 
 #[test]
 fn c_rows_need_arc_and_t() {
     let err = refuse("C,0,1,2\n");
-    assert_eq!(err.to_string(), "line 1, column 5: arc is missing; a C row needs its arc number (0, 1, 2, …)", "arc");
+    assert_eq!(
+        err.to_string(),
+        "line 1, column 5: arc is missing; a C row needs its arc number (0, 1, 2, …)",
+        "arc"
+    );
     let err = refuse("C,0,1,2,0\n");
-    assert_eq!(err.to_string(), "line 1, column 6: t is missing; expected a number", "t");
+    assert_eq!(
+        err.to_string(),
+        "line 1, column 6: t is missing; expected a number",
+        "t"
+    );
     let err = refuse("C,0,1,2,0,0.5\n");
-    assert_eq!(err.to_string(), "line 1, column 6: arc 0 starts at t = 0.5; each arc's samples start at t = 0", "start");
+    assert_eq!(
+        err.to_string(),
+        "line 1, column 6: arc 0 starts at t = 0.5; each arc's samples start at t = 0",
+        "start"
+    );
 }
 
 #[test]
@@ -203,7 +251,10 @@ fn file_size_is_bounded() {
     let err = read_csv(&big).unwrap_err();
     assert_eq!(
         err.to_string(),
-        format!("the file has {} bytes, but at most 33554432 bytes (32 MiB) can be imported", MAX_FILE_BYTES + 1),
+        format!(
+            "the file has {} bytes, but at most 33554432 bytes (32 MiB) can be imported",
+            MAX_FILE_BYTES + 1
+        ),
         "size"
     );
 }
@@ -222,9 +273,24 @@ fn spreadsheet_preset_quotes_comments_with_semicolons() {
     };
     let text = write_csv(&project, &[], CsvPreset::Spreadsheet);
     assert_eq!(
-        text,
-        "\u{FEFF}# curvelab 1\r\n\"# note: a;\"\"b\"\"\"\r\nkind;index;x;y;arc;t\r\n",
+        text, "\u{FEFF}# curvelab 1\r\n\"# note: a;\"\"b\"\"\"\r\nkind;index;x;y;arc;t\r\n",
         "spreadsheet text"
     );
+    assert_eq!(read(&text), project, "{text:?}");
+}
+
+#[test]
+fn metadata_with_control_characters_writes_back_the_same() {
+    // Found by fuzzing: a form feed inside a key.
+    let project = read("# a\u{c}b: x\u{b}y\n# cur\u{1}ve: kept\nx,y\n1,2\n");
+    assert_eq!(
+        project.metadata,
+        [
+            ("a b".to_owned(), "x y".to_owned()),
+            ("cur ve".to_owned(), "kept".to_owned())
+        ],
+        "{project:?}"
+    );
+    let text = write_csv(&project, &[], CsvPreset::Canonical);
     assert_eq!(read(&text), project, "{text:?}");
 }

@@ -250,6 +250,31 @@ fn comment_text(trimmed: &str) -> Option<String> {
     Some(strip_padding(&text).to_owned())
 }
 
+/// A metadata entry as it is kept, and as it can be written and read back
+/// unchanged: the key without `:` and control characters (line breaks), the
+/// value on one line without trailing delimiters; `None` for an empty key.
+pub(super) fn clean_metadata(key: &str, value: &str) -> Option<(String, String)> {
+    let clean = |text: &str, colon: bool| -> String {
+        text.chars()
+            .map(|c| {
+                if c.is_control() || (colon && c == ':') {
+                    ' '
+                } else {
+                    c
+                }
+            })
+            .collect()
+    };
+    let key = clean(key, true);
+    let key = key.trim();
+    if key.is_empty() {
+        return None;
+    }
+    let value = clean(value, false);
+    let value = strip_padding(value.trim()).trim();
+    Some((key.to_owned(), value.to_owned()))
+}
+
 /// Drops the trailing delimiters and spaces a spreadsheet pads a row with.
 pub(super) fn strip_padding(text: &str) -> &str {
     text.trim_end_matches(|c: char| matches!(c, ',' | ';' | '|') || c.is_whitespace())
@@ -409,12 +434,11 @@ impl Builder {
         let Some((key, value)) = body.split_once(':') else {
             return Ok(());
         };
-        let (key, value) = (key.trim(), value.trim());
-        if key.is_empty() {
+        let Some((key, value)) = clean_metadata(key, value) else {
             return Ok(());
-        }
+        };
         if !key.eq_ignore_ascii_case("curve") {
-            self.metadata.push((key.to_owned(), value.to_owned()));
+            self.metadata.push((key, value));
             return Ok(());
         }
         if let Some((_, first)) = self.curve {
@@ -427,7 +451,7 @@ impl Builder {
             ));
         }
         let ids: Vec<&str> = CurveKind::ALL.iter().map(|k| k.id()).collect();
-        let kind = CurveKind::parse(value).map_err(|_| {
+        let kind = CurveKind::parse(&value).map_err(|_| {
             let what = if value.is_empty() {
                 "the curve type is missing after \"# curve:\"".to_owned()
             } else {

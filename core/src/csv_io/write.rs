@@ -3,7 +3,7 @@
 use std::fmt::Write as _;
 
 use super::number::format_number;
-use super::read::strip_padding;
+use super::read::clean_metadata;
 use super::CsvPreset;
 use crate::{EntryKind, Project, Sample};
 
@@ -32,7 +32,10 @@ pub(super) fn write(project: &Project, samples: &[Sample], preset: CsvPreset) ->
         comment(&mut out, format!("# curve: {}", kind.id()));
     }
     for (key, value) in &project.metadata {
-        if let Some((key, value)) = metadata_line(key, value) {
+        if key.trim().eq_ignore_ascii_case("curve") {
+            continue;
+        }
+        if let Some((key, value)) = clean_metadata(key, value) {
             comment(&mut out, format!("# {key}: {value}"));
         }
     }
@@ -57,24 +60,4 @@ pub(super) fn write(project: &Project, samples: &[Sample], preset: CsvPreset) ->
         let _ = write!(out, "C{d}{i}{d}{x}{d}{y}{d}{arc}{d}{t}{newline}");
     }
     out
-}
-
-/// A metadata entry as it can be written and read back unchanged: the key
-/// without `:` and control characters (line breaks), the value on one line
-/// without trailing delimiters; `None` for an empty key or the reserved `curve`.
-fn metadata_line(key: &str, value: &str) -> Option<(String, String)> {
-    let key: String = key
-        .chars()
-        .map(|c| if c == ':' || c.is_control() { ' ' } else { c })
-        .collect();
-    let key = key.trim();
-    if key.is_empty() || key.eq_ignore_ascii_case("curve") {
-        return None;
-    }
-    let value: String = value
-        .chars()
-        .map(|c| if c.is_control() { ' ' } else { c })
-        .collect();
-    let value = strip_padding(value.trim()).trim();
-    Some((key.to_owned(), value.to_owned()))
 }
