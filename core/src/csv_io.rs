@@ -7,6 +7,7 @@ mod decode;
 mod fields;
 mod number;
 mod read;
+mod rules;
 mod write;
 
 use crate::{Project, Result, Sample};

@@ -139,6 +139,19 @@ pub(super) fn format_number(value: f64, comma: bool) -> String {
     }
 }
 
+/// A count with its thousands grouped by spaces, as in messages: `1 100 000`.
+pub(super) fn grouped(n: usize) -> String {
+    let digits = n.to_string();
+    let mut out = String::new();
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i) % 3 == 0 {
+            out.push(' ');
+        }
+        out.push(c);
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -204,6 +217,18 @@ mod tests {
         let tiny = 3.552713678800501e-15;
         let back: f64 = format_number(tiny, false).parse().unwrap();
         assert_eq!(back, tiny, "{}", format_number(tiny, false));
+    }
+
+    #[test]
+    fn counts_are_grouped() {
+        for (n, text) in [
+            (0, "0"),
+            (999, "999"),
+            (1000, "1 000"),
+            (1_100_000, "1 100 000"),
+        ] {
+            assert_eq!(grouped(n), text, "{n}");
+        }
     }
 
     #[test]

@@ -1,9 +1,10 @@
-//! Reading a project file: metadata lines, the delimiter and header, and the row rules.
+//! Reading a project file: lines, comments, the delimiter and header, and each row on its own.
 
 use super::fields::{lines, Field, Fields};
-use super::number::{parse_index, parse_number, Mark};
-use super::{MAX_ENTRIES, MAX_LINES};
-use crate::{CurveKind, Entry, Error, Point, Project, Result};
+use super::number::{grouped, parse_index, parse_number, Mark};
+use super::rules::Builder;
+use super::MAX_LINES;
+use crate::{Error, Point, Project, Result};
 
 /// The delimiters tried when no `sep=` line names one, in this order.
 const DELIMITERS: [char; 3] = [',', ';', '\t'];
@@ -13,7 +14,7 @@ const HEADER: [&str; 6] = ["kind", "index", "x", "y", "arc", "t"];
 const KINDS: &str = "expected P (point), V (vector) or C (curve sample)";
 
 /// An [`Error::Csv`].
-fn csv_error(line: usize, column: Option<usize>, message: impl Into<String>) -> Error {
+pub(super) fn csv_error(line: usize, column: Option<usize>, message: impl Into<String>) -> Error {
     Error::Csv {
         line,
         column,
@@ -53,15 +54,24 @@ struct Shape {
 
 /// One data row, checked on its own (not yet against the rows before it).
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum Row {
+pub(super) enum Row {
+    /// A control point, with its index if the row gave one.
     P(Option<usize>, Point),
+    /// A vector tip, with its index if the row gave one.
     V(Option<usize>, Point),
-    C { arc: usize, t: f64 },
+    /// A curve sample: its arc and t (x and y are checked, not kept).
+    C {
+        /// The arc, from 0.
+        arc: usize,
+        /// The parameter.
+        t: f64,
+    },
+    /// A point of a plain x,y list.
     Xy(Point),
 }
 
 /// The decimal marks a row's numbers used, with their columns.
-type Marks = Vec<(Mark, usize)>;
+pub(super) type Marks = Vec<(Mark, usize)>;
 
 /// Reads a decoded project file.
 pub(super) fn read(text: &str) -> Result<Project> {
@@ -107,7 +117,10 @@ fn too_many_lines(line: usize) -> Error {
     csv_error(
         line,
         None,
-        "the file has more than 1 100 000 lines; CurveLab imports at most 1 100 000",
+        format!(
+            "the file has more than {max} lines; CurveLab imports at most {max}",
+            max = grouped(MAX_LINES)
+        ),
     )
 }
 
@@ -250,31 +263,6 @@ fn comment_text(trimmed: &str) -> Option<String> {
     Some(strip_padding(&text).to_owned())
 }
 
-/// A metadata entry as it is kept, and as it can be written and read back
-/// unchanged: the key without `:` and control characters (line breaks), the
-/// value on one line without trailing delimiters; `None` for an empty key.
-pub(super) fn clean_metadata(key: &str, value: &str) -> Option<(String, String)> {
-    let clean = |text: &str, colon: bool| -> String {
-        text.chars()
-            .map(|c| {
-                if c.is_control() || (colon && c == ':') {
-                    ' '
-                } else {
-                    c
-                }
-            })
-            .collect()
-    };
-    let key = clean(key, true);
-    let key = key.trim();
-    if key.is_empty() {
-        return None;
-    }
-    let value = clean(value, false);
-    let value = strip_padding(value.trim()).trim();
-    Some((key.to_owned(), value.to_owned()))
-}
-
 /// Drops the trailing delimiters and spaces a spreadsheet pads a row with.
 pub(super) fn strip_padding(text: &str) -> &str {
     text.trim_end_matches(|c: char| matches!(c, ',' | ';' | '|') || c.is_whitespace())
@@ -395,285 +383,54 @@ fn parse_row(
     Ok(Some((row, marks)))
 }
 
-/// Collects rows and metadata, checking each row against the ones before it.
-#[derive(Debug, Default)]
-struct Builder {
-    curve: Option<(CurveKind, usize)>,
-    metadata: Vec<(String, String)>,
-    points: Vec<Point>,
-    point_lines: Vec<usize>,
-    vectors: Vec<Point>,
-    ts: Vec<Vec<f64>>,
-    last_c_line: usize,
-    mark: Option<(Mark, usize)>,
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
 
-impl Builder {
-    /// Takes a comment line: `# curvelab 1`, `# curve: ID`, other `# key: value`
-    /// lines (kept), or a plain comment (dropped).
-    fn comment(&mut self, n: usize, comment: &str) -> Result<()> {
-        let body = comment.strip_prefix('#').unwrap_or(comment).trim();
-        if let Some(version) = version(body) {
-            return match version {
-                "1" => Ok(()),
-                v if v.parse::<u64>().is_ok_and(|v| v > 1) => Err(csv_error(
-                    n,
-                    Some(1),
-                    format!(
-                        "this file is in CurveLab file format {v}, made by a newer CurveLab; \
-                         this version reads format 1"
-                    ),
-                )),
-                v => Err(csv_error(
-                    n,
-                    Some(1),
-                    format!("\"{v}\" is not a file format version; expected \"# curvelab 1\""),
-                )),
-            };
-        }
-        let Some((key, value)) = body.split_once(':') else {
-            return Ok(());
-        };
-        let Some((key, value)) = clean_metadata(key, value) else {
-            return Ok(());
-        };
-        if !key.eq_ignore_ascii_case("curve") {
-            self.metadata.push((key, value));
-            return Ok(());
-        }
-        if let Some((_, first)) = self.curve {
-            return Err(csv_error(
-                n,
-                Some(1),
-                format!(
-                    "a second \"# curve:\" line; the curve type is already set on line {first}"
-                ),
-            ));
-        }
-        let ids: Vec<&str> = CurveKind::ALL.iter().map(|k| k.id()).collect();
-        let kind = CurveKind::parse(&value).map_err(|_| {
-            let what = if value.is_empty() {
-                "the curve type is missing after \"# curve:\"".to_owned()
-            } else {
-                format!("\"{value}\" is not a curve type")
-            };
-            csv_error(
-                n,
-                Some(1),
-                format!("{what}; expected one of {}", ids.join(", ")),
-            )
-        })?;
-        self.curve = Some((kind, n));
-        Ok(())
-    }
-
-    /// Takes a data row.
-    fn row(&mut self, n: usize, row: Row, marks: &[(Mark, usize)]) -> Result<()> {
-        for &(mark, column) in marks {
-            match self.mark {
-                None => self.mark = Some((mark, n)),
-                Some((first, line)) if first != mark => {
-                    return Err(csv_error(
-                        n,
-                        Some(column),
-                        format!(
-                            "this number has {} but line {line} has {}; use one decimal mark in the whole file",
-                            mark.name(),
-                            first.name()
-                        ),
-                    ));
-                }
-                Some(_) => {}
-            }
-        }
-        match row {
-            Row::P(index, point) => {
-                self.check_index(n, "P", index, self.points.len())?;
-                self.check_room(n)?;
-                self.points.push(point);
-                self.point_lines.push(n);
-            }
-            Row::Xy(point) => {
-                self.check_room(n)?;
-                self.points.push(point);
-                self.point_lines.push(n);
-            }
-            Row::V(index, point) => {
-                let expected = self.vectors.len();
-                self.check_index(n, "V", index, expected)?;
-                if expected >= self.points.len() {
-                    return Err(csv_error(
-                        n,
-                        Some(1),
-                        format!(
-                            "V {expected} comes before its point P {expected}; \
-                             put each V row after the P row with the same index"
-                        ),
-                    ));
-                }
-                self.check_room(n)?;
-                self.vectors.push(point);
-            }
-            Row::C { arc, t } => self.sample(n, arc, t)?,
-        }
-        Ok(())
-    }
-
-    /// Checks that P or V rows are numbered 0, 1, 2, … in order.
-    fn check_index(
-        &self,
-        n: usize,
-        kind: &str,
-        index: Option<usize>,
-        expected: usize,
-    ) -> Result<()> {
-        let Some(index) = index else { return Ok(()) };
-        if index == expected {
-            return Ok(());
-        }
-        let message = if index < expected && kind == "P" {
-            format!(
-                "P {index} is already on line {}; expected P {expected} here \
-                 ({kind} rows are numbered 0, 1, 2, … in order)",
-                self.point_lines[index]
-            )
-        } else if index < expected {
-            format!("V {index} appears twice; expected V {expected} here (V rows are numbered 0, 1, 2, … in order)")
-        } else {
-            format!(
-                "expected {kind} {expected} here, found {kind} {index}: \
-                 {kind} rows are numbered 0, 1, 2, … in order, without gaps"
-            )
-        };
-        Err(csv_error(n, Some(2), message))
-    }
-
-    /// Refuses the entry that would go over [`MAX_ENTRIES`].
-    fn check_room(&self, n: usize) -> Result<()> {
-        if self.points.len() + self.vectors.len() >= MAX_ENTRIES {
-            return Err(csv_error(
-                n,
-                None,
-                "more than 100 000 points and vectors; CurveLab imports at most 100 000",
-            ));
-        }
-        Ok(())
-    }
-
-    /// Takes a `C` row: arcs in order from 0, each from t = 0 up to t = 1.
-    fn sample(&mut self, n: usize, arc: usize, t: f64) -> Result<()> {
-        if !(0.0..=1.0).contains(&t) {
-            return Err(csv_error(n, Some(6), format!("t = {t} is outside 0 … 1")));
-        }
-        let current = self.ts.len().checked_sub(1);
-        let new_arc = match current {
-            None if arc == 0 => true,
-            None => {
-                return Err(csv_error(
-                    n,
-                    Some(5),
-                    format!("expected arc 0 here, found arc {arc}: C rows go arc by arc, from arc 0"),
-                ))
-            }
-            Some(c) if arc == c => false,
-            Some(c) if arc == c + 1 => true,
-            Some(c) => {
-                return Err(csv_error(
-                    n,
-                    Some(5),
-                    format!(
-                        "expected arc {c} or {} here, found arc {arc}: C rows go arc by arc, from arc 0",
-                        c + 1
-                    ),
-                ))
-            }
-        };
-        if new_arc {
-            self.check_arc_end()?;
-            if t != 0.0 {
-                return Err(csv_error(
-                    n,
-                    Some(6),
-                    format!("arc {arc} starts at t = {t}; each arc's samples start at t = 0"),
-                ));
-            }
-            self.ts.push(vec![t]);
-        } else if let Some(ts) = self.ts.last_mut() {
-            let previous = ts.last().copied().unwrap_or(0.0);
-            if t <= previous {
-                return Err(csv_error(
-                    n,
-                    Some(6),
-                    format!(
-                        "t = {t} does not come after the previous t = {previous}; \
-                         the samples of an arc go up in t"
-                    ),
-                ));
-            }
-            ts.push(t);
-        }
-        self.last_c_line = n;
-        Ok(())
-    }
-
-    /// Checks that the last arc so far ends at t = 1.
-    fn check_arc_end(&self) -> Result<()> {
-        let Some(ts) = self.ts.last() else {
-            return Ok(());
-        };
-        match ts.last() {
-            Some(&last) if last != 1.0 => Err(csv_error(
-                self.last_c_line,
-                Some(6),
-                format!(
-                    "arc {} ends at t = {last}; each arc's samples end at t = 1",
-                    self.ts.len() - 1
-                ),
-            )),
-            _ => Ok(()),
+    #[test]
+    fn sep_lines_name_their_delimiter() {
+        for (line, expected) in [
+            ("sep=;", Some(';')),
+            ("SEP=,", Some(',')),
+            ("sep=\t", Some('\t')),
+            ("sep=|", Some('|')),
+            ("sep=", None),
+            ("sep=;;", None),
+            ("x,y", None),
+        ] {
+            assert_eq!(sep_line(line), expected, "{line:?}");
         }
     }
 
-    /// Checks the file as a whole and builds the project.
-    fn finish(self) -> Result<Project> {
-        self.check_arc_end()?;
-        let (p, v) = (self.points.len(), self.vectors.len());
-        if v > 0 && v + 1 < p {
-            return Err(csv_error(
-                self.point_lines[v],
-                Some(1),
-                format!(
-                    "P {v} has no V row: the file has {p} P rows but only {v} V rows; \
-                     in a Hermite file every point has the V row of its vector \
-                     (only the last point may be without one)"
-                ),
-            ));
-        }
-        let mut entries = Vec::with_capacity(p + v);
-        let mut vectors = self.vectors.into_iter();
-        for (i, point) in self.points.into_iter().enumerate() {
-            entries.push(Entry::p(i, point));
-            if let Some(tip) = vectors.next() {
-                entries.push(Entry::v(i, tip));
-            }
-        }
-        Ok(Project {
-            curve: self.curve.map(|(kind, _)| kind),
-            entries,
-            recorded_ts: self.ts,
-            metadata: self.metadata,
-        })
+    #[test]
+    fn known_headers_in_any_case_with_padding() {
+        assert_eq!(
+            header("Kind;Index;X;Y;Arc;T", ';'),
+            Some(Layout::Kinds),
+            "full"
+        );
+        assert_eq!(
+            header("kind,index,x,y,,", ','),
+            Some(Layout::Kinds),
+            "short, padded"
+        );
+        assert_eq!(header("\"X\"\t\"Y\"", '\t'), Some(Layout::Xy), "quoted x,y");
+        assert_eq!(header("kind;index;x;y;arc;t", ','), None, "wrong delimiter");
+        assert_eq!(header("x,y,z", ','), None, "unknown column");
     }
-}
 
-/// The version of a `curvelab N` line (the text after `#`), if it is one.
-fn version(body: &str) -> Option<&str> {
-    let rest = body
-        .get(..8)?
-        .eq_ignore_ascii_case("curvelab")
-        .then(|| &body[8..])?;
-    if rest.contains(':') || !(rest.is_empty() || rest.starts_with(char::is_whitespace)) {
-        return None;
+    #[test]
+    fn comment_cells_lose_their_padding() {
+        assert_eq!(
+            comment_text("# curve: bezier-2;;;;;").as_deref(),
+            Some("# curve: bezier-2"),
+            "plain"
+        );
+        assert_eq!(
+            comment_text("\"# note: a \"\"b\"\";c\";;").as_deref(),
+            Some("# note: a \"b\";c"),
+            "quoted"
+        );
+        assert_eq!(comment_text("P,0,1,2"), None, "a row");
     }
-    Some(rest.trim())
 }

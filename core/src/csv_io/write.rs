@@ -3,7 +3,7 @@
 use std::fmt::Write as _;
 
 use super::number::format_number;
-use super::read::clean_metadata;
+use super::rules::clean_metadata;
 use super::CsvPreset;
 use crate::{EntryKind, Project, Sample};
 
@@ -60,4 +60,58 @@ pub(super) fn write(project: &Project, samples: &[Sample], preset: CsvPreset) ->
         let _ = write!(out, "C{d}{i}{d}{x}{d}{y}{d}{arc}{d}{t}{newline}");
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{CurveKind, Entry, Point};
+
+    fn design_example() -> (Project, Vec<Sample>) {
+        let project = Project {
+            curve: Some(CurveKind::HermiteN),
+            entries: vec![
+                Entry::p(0, Point::new(120.0, 80.0)),
+                Entry::v(0, Point::new(180.0, 160.0)),
+            ],
+            ..Project::default()
+        };
+        let samples = vec![
+            Sample {
+                arc: 0,
+                t: 0.0,
+                point: Point::new(120.0, 80.0),
+            },
+            Sample {
+                arc: 0,
+                t: 0.01,
+                point: Point::new(123.51, -0.0),
+            },
+        ];
+        (project, samples)
+    }
+
+    #[test]
+    fn canonical_form_as_the_design_shows_it() {
+        let (project, samples) = design_example();
+        let text = write(&project, &samples, CsvPreset::Canonical);
+        assert_eq!(
+            text,
+            "# curvelab 1\n# curve: hermite-n\nkind,index,x,y,arc,t\nP,0,120,80,,\nV,0,180,160,,\n\
+             C,0,120,80,0,0\nC,1,123.51,0,0,0.01\n",
+            "canonical"
+        );
+    }
+
+    #[test]
+    fn spreadsheet_preset_uses_semicolons_commas_bom_and_crlf() {
+        let (project, samples) = design_example();
+        let text = write(&project, &samples, CsvPreset::Spreadsheet);
+        assert_eq!(
+            text,
+            "\u{FEFF}# curvelab 1\r\n# curve: hermite-n\r\nkind;index;x;y;arc;t\r\nP;0;120;80;;\r\n\
+             V;0;180;160;;\r\nC;0;120;80;0;0\r\nC;1;123,51;0;0;0,01\r\n",
+            "spreadsheet"
+        );
+    }
 }
