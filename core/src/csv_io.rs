@@ -13,11 +13,11 @@ mod write;
 use crate::{Project, Result, Sample};
 
 /// The largest file [`read_csv`] takes, in bytes (32 MiB).
-pub const MAX_FILE_BYTES: usize = 32 * 1024 * 1024;
+pub const MAX_CSV_BYTES: usize = 32 * 1024 * 1024;
 /// The most lines [`read_csv`] reads (blank lines and comments count).
-pub const MAX_LINES: usize = 1_100_000;
+pub const MAX_CSV_LINES: usize = 1_100_000;
 /// The most placed entries (`P` and `V` rows together) a file may hold.
-pub const MAX_ENTRIES: usize = 100_000;
+pub const MAX_CSV_ENTRIES: usize = 100_000;
 
 /// How [`write_csv`] lays out the file.
 #[derive(
@@ -41,7 +41,7 @@ pub enum CsvPreset {
 /// that happens when the curve is built.
 ///
 /// # Errors
-/// [`Error::FileTooLarge`](crate::Error::FileTooLarge) over [`MAX_FILE_BYTES`];
+/// [`Error::FileTooLarge`](crate::Error::FileTooLarge) over [`MAX_CSV_BYTES`];
 /// [`Error::Encoding`](crate::Error::Encoding) for text that is not UTF-8 or
 /// UTF-16; [`Error::Csv`](crate::Error::Csv) naming the line (and column) of
 /// the first problem and what was expected there.

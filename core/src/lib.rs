@@ -14,7 +14,7 @@ mod point;
 mod project;
 mod sample;
 
-pub use csv_io::{read_csv, write_csv, CsvPreset, MAX_ENTRIES, MAX_FILE_BYTES, MAX_LINES};
+pub use csv_io::{read_csv, write_csv, CsvPreset, MAX_CSV_BYTES, MAX_CSV_ENTRIES, MAX_CSV_LINES};
 pub use error::{Error, Result};
 pub use kind::{CurveFamily, CurveKind};
 pub use point::{Point, Vec2};

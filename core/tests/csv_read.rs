@@ -2,7 +2,7 @@
 
 use curvelab_core::{
     read_csv, write_csv, CsvPreset, CurveKind, Entry, EntryKind, Error, Point, Project,
-    MAX_ENTRIES, MAX_FILE_BYTES, MAX_LINES,
+    MAX_CSV_BYTES, MAX_CSV_ENTRIES, MAX_CSV_LINES,
 };
 
 fn read(text: &str) -> Project {
@@ -226,34 +226,34 @@ fn c_rows_need_arc_and_t() {
 
 #[test]
 fn line_count_is_bounded() {
-    let text = "\n".repeat(MAX_LINES + 5);
+    let text = "\n".repeat(MAX_CSV_LINES + 5);
     let err = refuse(&format!("x,y\n1,2\n{text}"));
-    assert_eq!(err.line(), Some(MAX_LINES + 1), "{err}");
+    assert_eq!(err.line(), Some(MAX_CSV_LINES + 1), "{err}");
     assert!(err.to_string().contains("at most 1 100 000"), "{err}");
 }
 
 #[test]
 fn point_count_is_bounded() {
     let mut text = String::from("x,y\n");
-    for i in 0..=MAX_ENTRIES {
+    for i in 0..=MAX_CSV_ENTRIES {
         text.push_str(&format!("{i},1\n"));
     }
     let err = refuse(&text);
-    assert_eq!(err.line(), Some(MAX_ENTRIES + 2), "{err}");
+    assert_eq!(err.line(), Some(MAX_CSV_ENTRIES + 2), "{err}");
     assert!(err.to_string().contains("at most 100 000"), "{err}");
     let under = read_csv(text.rsplit_once("100000,1").unwrap().0.as_bytes()).unwrap();
-    assert_eq!(under.entries.len(), MAX_ENTRIES, "exactly at the bound");
+    assert_eq!(under.entries.len(), MAX_CSV_ENTRIES, "exactly at the bound");
 }
 
 #[test]
 fn file_size_is_bounded() {
-    let big = vec![b' '; MAX_FILE_BYTES + 1];
+    let big = vec![b' '; MAX_CSV_BYTES + 1];
     let err = read_csv(&big).unwrap_err();
     assert_eq!(
         err.to_string(),
         format!(
             "the file has {} bytes, but at most 33554432 bytes (32 MiB) can be imported",
-            MAX_FILE_BYTES + 1
+            MAX_CSV_BYTES + 1
         ),
         "size"
     );

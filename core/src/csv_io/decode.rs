@@ -2,7 +2,7 @@
 
 use std::borrow::Cow;
 
-use super::MAX_FILE_BYTES;
+use super::MAX_CSV_BYTES;
 use crate::{Error, Result};
 
 /// How to save a file as UTF-8, said once for every encoding refusal.
@@ -14,13 +14,13 @@ const SAVE_AS_UTF8: &str =
 /// recognised by its NUL bytes).
 ///
 /// # Errors
-/// [`Error::FileTooLarge`] over [`MAX_FILE_BYTES`], [`Error::Encoding`] for
+/// [`Error::FileTooLarge`] over [`MAX_CSV_BYTES`], [`Error::Encoding`] for
 /// anything that is not UTF-8 or UTF-16 text.
 pub(super) fn decode(bytes: &[u8]) -> Result<Cow<'_, str>> {
-    if bytes.len() > MAX_FILE_BYTES {
+    if bytes.len() > MAX_CSV_BYTES {
         return Err(Error::FileTooLarge {
             size: bytes.len(),
-            limit: MAX_FILE_BYTES,
+            limit: MAX_CSV_BYTES,
         });
     }
     if let Some(rest) = bytes.strip_prefix(b"\xEF\xBB\xBF") {
@@ -216,10 +216,10 @@ mod tests {
 
     #[test]
     fn size_is_bounded() {
-        let big = vec![b'\n'; MAX_FILE_BYTES + 1];
+        let big = vec![b'\n'; MAX_CSV_BYTES + 1];
         let err = decode(&big).unwrap_err();
         assert!(
-            matches!(err, Error::FileTooLarge { size, .. } if size == MAX_FILE_BYTES + 1),
+            matches!(err, Error::FileTooLarge { size, .. } if size == MAX_CSV_BYTES + 1),
             "{err:?}"
         );
     }

@@ -3,7 +3,7 @@
 use super::fields::{lines, Field, Fields};
 use super::number::{grouped, parse_index, parse_number, Mark};
 use super::rules::Builder;
-use super::MAX_LINES;
+use super::MAX_CSV_LINES;
 use crate::{Error, Point, Project, Result};
 
 /// The delimiters tried when no `sep=` line names one, in this order.
@@ -95,7 +95,7 @@ pub(super) fn read(text: &str) -> Result<Project> {
     };
     let mut builder = Builder::default();
     for (n, line) in lines(text) {
-        if n > MAX_LINES {
+        if n > MAX_CSV_LINES {
             return Err(too_many_lines(n));
         }
         let trimmed = line.trim();
@@ -119,7 +119,7 @@ fn too_many_lines(line: usize) -> Error {
         None,
         format!(
             "the file has more than {max} lines; CurveLab imports at most {max}",
-            max = grouped(MAX_LINES)
+            max = grouped(MAX_CSV_LINES)
         ),
     )
 }
@@ -131,7 +131,7 @@ fn too_many_lines(line: usize) -> Error {
 fn detect(text: &str) -> Result<Option<Shape>> {
     let mut sep = None;
     for (n, line) in lines(text) {
-        if n > MAX_LINES {
+        if n > MAX_CSV_LINES {
             return Err(too_many_lines(n));
         }
         let trimmed = line.trim();

@@ -2,7 +2,7 @@
 
 use super::number::{grouped, Mark};
 use super::read::{csv_error, strip_padding, Row};
-use super::MAX_ENTRIES;
+use super::MAX_CSV_ENTRIES;
 use crate::{CurveKind, Entry, Point, Project, Result};
 
 /// Collects rows and metadata, checking each row against the ones before it.
@@ -158,15 +158,15 @@ impl Builder {
         Err(csv_error(n, Some(2), message))
     }
 
-    /// Refuses the entry that would go over [`MAX_ENTRIES`].
+    /// Refuses the entry that would go over [`MAX_CSV_ENTRIES`].
     fn check_room(&self, n: usize) -> Result<()> {
-        if self.points.len() + self.vectors.len() >= MAX_ENTRIES {
+        if self.points.len() + self.vectors.len() >= MAX_CSV_ENTRIES {
             return Err(csv_error(
                 n,
                 None,
                 format!(
                     "more than {max} points and vectors; CurveLab imports at most {max}",
-                    max = grouped(MAX_ENTRIES)
+                    max = grouped(MAX_CSV_ENTRIES)
                 ),
             ));
         }
