@@ -294,3 +294,23 @@ fn metadata_with_control_characters_writes_back_the_same() {
     let text = write_csv(&project, &[], CsvPreset::Canonical);
     assert_eq!(read(&text), project, "{text:?}");
 }
+
+#[test]
+fn format_version_line() {
+    assert!(
+        read_csv(b"# CURVELAB 01\nx,y\n1,2\n").is_ok(),
+        "version 1 in any spelling"
+    );
+    let err = refuse("# curvelab\nx,y\n1,2\n");
+    assert_eq!(
+        err.to_string(),
+        "line 1, column 1: the file format version is missing; expected \"# curvelab 1\"",
+        "missing"
+    );
+    let err = refuse("# curvelab one\nx,y\n1,2\n");
+    assert_eq!(
+        err.to_string(),
+        "line 1, column 1: \"one\" is not a file format version; expected \"# curvelab 1\"",
+        "word"
+    );
+}

@@ -24,9 +24,9 @@ impl Builder {
     pub(super) fn comment(&mut self, n: usize, comment: &str) -> Result<()> {
         let body = comment.strip_prefix('#').unwrap_or(comment).trim();
         if let Some(version) = version(body) {
-            return match version {
-                "1" => Ok(()),
-                v if v.parse::<u64>().is_ok_and(|v| v > 1) => Err(csv_error(
+            return match version.parse::<u64>() {
+                Ok(1) => Ok(()),
+                Ok(v) if v > 1 => Err(csv_error(
                     n,
                     Some(1),
                     format!(
@@ -34,10 +34,17 @@ impl Builder {
                          this version reads format 1"
                     ),
                 )),
-                v => Err(csv_error(
+                _ if version.is_empty() => Err(csv_error(
                     n,
                     Some(1),
-                    format!("\"{v}\" is not a file format version; expected \"# curvelab 1\""),
+                    "the file format version is missing; expected \"# curvelab 1\"",
+                )),
+                _ => Err(csv_error(
+                    n,
+                    Some(1),
+                    format!(
+                        "\"{version}\" is not a file format version; expected \"# curvelab 1\""
+                    ),
                 )),
             };
         }
