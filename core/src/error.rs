@@ -50,4 +50,40 @@ pub enum Error {
         /// The limit.
         limit: usize,
     },
+    /// A Hermite list ends with a point that has no vector after it.
+    #[error("P{point} has no vector yet: a Hermite curve needs each point followed by the tip of its vector")]
+    MissingVector {
+        /// Index of the point without a vector (P0, P1, …).
+        point: usize,
+    },
+    /// A coordinate so large that the curve could not be computed reliably.
+    #[error("point {index} lies too far out: coordinates must be within ±{limit:e}")]
+    CoordinateTooLarge {
+        /// Index of the offending point in the placed list.
+        index: usize,
+        /// The largest allowed absolute coordinate.
+        limit: f64,
+    },
+    /// A curve parameter t that is not a number from 0 to 1.
+    #[error("the parameter t = {0} must be a number from 0 to 1")]
+    BadParameter(f64),
+    /// An arc index past the last arc.
+    #[error("arc {arc} does not exist: this curve has {arcs} arc(s), numbered from 0")]
+    NoSuchArc {
+        /// The requested arc.
+        arc: usize,
+        /// How many arcs the curve has.
+        arcs: usize,
+    },
+    /// A Bézier curve of degree above 3 asked for as one cubic.
+    #[error("a Bézier curve of degree {0} is not a cubic, so it has no single cubic Bézier form")]
+    NotCubic(usize),
+    /// A de Casteljau construction too large to show.
+    #[error("the de Casteljau construction is shown for up to {limit} control points, but this curve has {points}")]
+    ConstructionTooLarge {
+        /// How many control points the curve has.
+        points: usize,
+        /// The most for which the construction is built.
+        limit: usize,
+    },
 }

@@ -7,12 +7,22 @@
 
 #![warn(missing_docs)]
 
+mod bernstein;
+mod bezier;
+mod coons;
+mod cubic;
+mod curve;
+mod dd;
 mod error;
+mod hermite;
 mod kind;
 mod point;
 mod sample;
 
+pub use curve::{
+    basis, ArcEval, Construction, Curve, MAX_CONSTRUCTION_POINTS, MAX_COORDINATE, MAX_POINTS,
+};
 pub use error::{Error, Result};
 pub use kind::{CurveFamily, CurveKind};
 pub use point::{Point, Vec2};
-pub use sample::Sample;
+pub use sample::{sample, sample_into, step_ts, ArcSampling, Sample, Step, MAX_SAMPLES};

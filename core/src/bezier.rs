@@ -1,0 +1,217 @@
+//! Bézier curves of any degree: accurate O(n) evaluation and the de Casteljau construction.
+
+use crate::bernstein::{self, Split, LANES};
+use crate::{Point, Vec2};
+
+/// A Bézier curve of degree `n ≥ 1` through its first and last control point:
+///
+/// `B(t) = Σ_{i=0..n} C(n,i) (1−t)^(n−i) t^i P_i`, t ∈ [0, 1].
+///
+/// (The paper's eq. (3) misprints the cubic's `B1`, which is `3t(1−t)²`, and
+/// its eq. (9) drops the Σ.) The textbook sum overflows past degree ~1030
+/// and plain de Casteljau costs O(n²) per point, so points are computed by
+/// the Volk–Schumaker Horner scheme of [`crate::bernstein`], which is O(n)
+/// and within a few ulps of the largest coordinate at degree 2000.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Bezier {
+    /// x of `P_0..P_n`, then the same reversed, for the mirrored form.
+    xs: Vec<f64>,
+    ys: Vec<f64>,
+    rxs: Vec<f64>,
+    rys: Vec<f64>,
+    /// `r_i = (n − i)/(i + 1)`.
+    ratios: Vec<f64>,
+}
+
+impl Bezier {
+    /// The curve with these control points (at least two).
+    pub(crate) fn new(points: &[Point]) -> Self {
+        debug_assert!(points.len() >= 2, "a Bézier needs two points");
+        let xs: Vec<f64> = points.iter().map(|p| p.x).collect();
+        let ys: Vec<f64> = points.iter().map(|p| p.y).collect();
+        let rxs = xs.iter().rev().copied().collect();
+        let rys = ys.iter().rev().copied().collect();
+        Self {
+            ratios: bernstein::ratios(points.len() - 1),
+            xs,
+            ys,
+            rxs,
+            rys,
+        }
+    }
+
+    /// The polynomial degree n (one less than the number of control points).
+    pub(crate) fn degree(&self) -> usize {
+        self.xs.len() - 1
+    }
+
+    /// The control point `P_i`.
+    pub(crate) fn point(&self, i: usize) -> Point {
+        Point::new(self.xs[i], self.ys[i])
+    }
+
+    /// The point at `t` in [0, 1].
+    pub(crate) fn eval(&self, t: f64) -> Point {
+        let mut out = [Point::default()];
+        self.eval_many(&[t], &mut out);
+        out[0]
+    }
+
+    /// The points at each `ts[k]` (all in [0, 1]), written to `out[k]`.
+    ///
+    /// Values of `t` on the same side of 1/2 share one pass over the control
+    /// points, `LANES` at a time, which keeps both FPU pipes busy.
+    pub(crate) fn eval_many(&self, ts: &[f64], out: &mut [Point]) {
+        debug_assert_eq!(ts.len(), out.len(), "one output per t");
+        let n = self.degree();
+        for mirrored in [false, true] {
+            let (xs, ys) = if mirrored {
+                (&self.rxs, &self.rys)
+            } else {
+                (&self.xs, &self.ys)
+            };
+            let mut idx = [0usize; LANES];
+            let mut splits = [Split::new(0.0); LANES];
+            let mut filled = 0;
+            let mut flush = |idx: &[usize; LANES], splits: &[Split; LANES], filled: usize| {
+                let mut s = [0.0; LANES];
+                for l in 0..filled {
+                    s[l] = splits[l].s;
+                }
+                let sums = bernstein::horner_lanes(xs, ys, &self.ratios, s);
+                for l in 0..filled {
+                    let f = splits[l].factor(n);
+                    let (x, y, e) = sums[l];
+                    out[idx[l]] = Point::new(f.scale(x, e), f.scale(y, e));
+                }
+            };
+            for (k, &t) in ts.iter().enumerate() {
+                let split = Split::new(t);
+                if split.mirrored != mirrored {
+                    continue;
+                }
+                idx[filled] = k;
+                splits[filled] = split;
+                filled += 1;
+                if filled == LANES {
+                    flush(&idx, &splits, filled);
+                    filled = 0;
+                }
+            }
+            if filled > 0 {
+                flush(&idx, &splits, filled);
+            }
+        }
+    }
+
+    /// The derivative `B'(t) = n Σ_{i<n} b_(n−1,i)(t) (P_(i+1) − P_i)`.
+    pub(crate) fn derivative(&self, t: f64) -> Vec2 {
+        let n = self.degree();
+        let diffs: Vec<Point> = (0..n)
+            .map(|i| (self.point(i + 1) - self.point(i)).to_point())
+            .collect();
+        let d = if n == 1 {
+            diffs[0]
+        } else {
+            Self::new(&diffs).eval(t)
+        };
+        Vec2::new(d.x * n as f64, d.y * n as f64)
+    }
+
+    /// The Bernstein weights `b_(n,i)(t)` of each control point.
+    pub(crate) fn weights(&self, t: f64) -> Vec<f64> {
+        bernstein::bernstein_weights(self.degree(), t)
+    }
+
+    /// The de Casteljau construction at `t`: level 0 is the control polygon,
+    /// level k has `n + 1 − k` points `(1 − t)·a + t·b` of consecutive points
+    /// of level k − 1, and the last level is the single point of the curve.
+    /// O(n²) points: the caller bounds n.
+    pub(crate) fn levels(&self, t: f64) -> Vec<Vec<Point>> {
+        let n = self.degree();
+        let mut levels = Vec::with_capacity(n + 1);
+        let first: Vec<Point> = (0..=n).map(|i| self.point(i)).collect();
+        levels.push(first);
+        for k in 1..=n {
+            let prev = &levels[k - 1];
+            let next: Vec<Point> = prev.windows(2).map(|w| lerp(w[0], w[1], t)).collect();
+            levels.push(next);
+        }
+        levels
+    }
+}
+
+/// `a + t·(b − a)`, exact at both ends.
+pub(crate) fn lerp(a: Point, b: Point, t: f64) -> Point {
+    if t == 1.0 {
+        return b;
+    }
+    a + (b - a) * t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cubic() -> Bezier {
+        Bezier::new(&[
+            Point::new(0.0, 0.0),
+            Point::new(1.0, 2.0),
+            Point::new(3.0, 3.0),
+            Point::new(4.0, 0.0),
+        ])
+    }
+
+    #[test]
+    fn cubic_matches_the_closed_form() {
+        let b = cubic();
+        for k in 0..=20 {
+            let t = k as f64 / 20.0;
+            let u = 1.0 - t;
+            let w = [u * u * u, 3.0 * t * u * u, 3.0 * t * t * u, t * t * t];
+            let want = (0..4).fold(Vec2::default(), |acc, i| acc + b.point(i).to_vec2() * w[i]);
+            let got = b.eval(t);
+            assert!(
+                (got - want.to_point()).length() < 1e-14,
+                "t = {t}: got {got:?}, want {want:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn bezier_hits_both_endpoints_exactly() {
+        let b = cubic();
+        assert_eq!(b.eval(0.0), Point::new(0.0, 0.0), "t = 0");
+        assert_eq!(b.eval(1.0), Point::new(4.0, 0.0), "t = 1");
+    }
+
+    #[test]
+    fn de_casteljau_ends_at_the_curve_point() {
+        let b = cubic();
+        let levels = b.levels(0.3);
+        assert_eq!(levels.len(), 4, "n + 1 levels");
+        let last = levels[3][0];
+        let p = b.eval(0.3);
+        assert!((last - p).length() < 1e-14, "construction {last:?}, curve {p:?}");
+    }
+
+    #[test]
+    fn derivative_of_a_line_is_its_direction() {
+        let b = Bezier::new(&[Point::new(1.0, 1.0), Point::new(4.0, 5.0)]);
+        assert_eq!(b.derivative(0.4), Vec2::new(3.0, 4.0), "line derivative");
+    }
+
+    #[test]
+    fn many_and_one_agree() {
+        let pts: Vec<Point> = (0..50)
+            .map(|i| Point::new(i as f64, ((i * 7) % 13) as f64))
+            .collect();
+        let b = Bezier::new(&pts);
+        let ts: Vec<f64> = (0..=37).map(|k| k as f64 / 37.0).collect();
+        let mut out = vec![Point::default(); ts.len()];
+        b.eval_many(&ts, &mut out);
+        for (t, p) in ts.iter().zip(&out) {
+            assert_eq!(*p, b.eval(*t), "t = {t}");
+        }
+    }
+}

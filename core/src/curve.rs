@@ -1,0 +1,537 @@
+//! A validated curve of one of the ten kinds, read from the user's ordered list of placed points.
+
+use crate::bezier::Bezier;
+use crate::coons::{self, CoonsArc};
+use crate::cubic::PowerCubic;
+use crate::hermite::{self, HermiteArc};
+use crate::{bernstein, CurveFamily, CurveKind, Error, Point, Result, Vec2};
+
+/// The most control points (P) a curve may have.
+pub const MAX_POINTS: usize = 10_000;
+
+/// The largest absolute coordinate accepted (far outside any view, and small
+/// enough that differences and derivatives stay finite and accurate).
+pub const MAX_COORDINATE: f64 = 1e15;
+
+/// The most control points for which [`Curve::construction`] builds the
+/// de Casteljau levels (they hold about n²/2 points).
+pub const MAX_CONSTRUCTION_POINTS: usize = 1_000;
+
+/// A validated curve: its kind and its control points (and, for Hermite,
+/// the tangent vectors), ready to be evaluated.
+///
+/// The placed list is the user's ordered list of entries:
+///
+/// - Bézier and Coons read every entry in order as a control point `P_i`.
+/// - Hermite reads it as alternating `P_0, tip_0, P_1, tip_1, …`, where the
+///   tangent is `V_j = tip_j − P_j`.
+///
+/// Arcs: Hermite has one per pair of neighbouring points (`n` for `n + 1`
+/// points), Bézier one of degree `n` for `n + 1` points, Coons one per four
+/// consecutive points (`n − 3` for `n` points). See [`Curve::new`] for the
+/// counts each kind accepts.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Curve {
+    kind: CurveKind,
+    placed: Vec<Point>,
+    shape: Shape,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+enum Shape {
+    Hermite(Vec<(HermiteArc, PowerCubic)>),
+    Bezier(Bezier),
+    Coons(Vec<(CoonsArc, PowerCubic)>),
+}
+
+/// The value of one arc at one `t`: the point, its derivative and the weights
+/// of the placed entries that make it.
+///
+/// `point = Σ weights[i] · placed[weighted[i]]` (as position vectors), and the
+/// weights sum to 1:
+///
+/// - Bézier: `weighted = 0..=n`, `weights[i] = b_(n,i)(t)`, the Bernstein
+///   polynomials (non-negative).
+/// - Coons arc j: `weighted = [j, j+1, j+2, j+3]`, `weights` the four Coons
+///   functions (non-negative), as in [`basis`].
+/// - Hermite arc j: `weighted = [2j, 2j+1, 2j+2, 2j+3]`, the entries
+///   `P_j, tip_j, P_(j+1), tip_(j+1)`. The tangents `V = tip − P` carry the
+///   functions F3 and F4, so the tips weigh `F3` and `F4` and the points weigh
+///   `F1 − F3` and `F2 − F4`. The plain `[F1, F2, F3, F4]` (multiplying
+///   `P_j, P_(j+1), V_j, V_(j+1)`) are in `basis`.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct ArcEval {
+    /// The point of the arc at `t`.
+    pub point: Point,
+    /// The first derivative with respect to `t` (for Bézier, of the whole curve).
+    pub derivative: Vec2,
+    /// The weight of each entry of the placed list named in `weighted`.
+    pub weights: Vec<f64>,
+    /// Indices into the placed list, one per weight.
+    pub weighted: Vec<usize>,
+    /// The kind's basis functions at `t`, in the order of its formula: the
+    /// Bernstein `b_(n,0..=n)`, the Hermite `[F1, F2, F3, F4]`, or the four
+    /// Coons functions. Equal to `weights` except for Hermite.
+    pub basis: Vec<f64>,
+}
+
+/// What the construction of a curve point looks like at one `t`, for drawing.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(tag = "type", rename_all = "lowercase")]
+pub enum Construction {
+    /// The de Casteljau levels: `levels[0]` are the control points, level k
+    /// holds the `n + 1 − k` points `(1 − t)·a + t·b` of neighbours of level
+    /// k − 1, and the last level is the single point at `t`.
+    Bezier {
+        /// Levels of the de Casteljau scheme.
+        levels: Vec<Vec<Point>>,
+    },
+    /// The arc's two points and their tangent vectors (not the tips).
+    Hermite {
+        /// Start point `P_j`.
+        p0: Point,
+        /// End point `P_(j+1)`.
+        p1: Point,
+        /// Tangent at the start, `V_j = tip_j − P_j`.
+        v0: Vec2,
+        /// Tangent at the end, `V_(j+1)`.
+        v1: Vec2,
+    },
+    /// The arc's four control points and its start and end `R(j)`, `R(j+1)`.
+    Coons {
+        /// `P_j..P_(j+3)`.
+        controls: [Point; 4],
+        /// `R(j) = (P_j + 4P_(j+1) + P_(j+2))/6`.
+        r0: Point,
+        /// `R(j+1)`.
+        r1: Point,
+    },
+}
+
+impl Curve {
+    /// Reads the user's ordered list of placed points as a curve of `kind`.
+    ///
+    /// Accepted counts, in control points P (Hermite places two entries per
+    /// point): `hermite-1/2/3` exactly 2/3/4, `hermite-n` at least 2;
+    /// `bezier-1/2/3` exactly 2/3/4, `bezier-n` at least 2; `coons-4` exactly
+    /// 4, `coons-n` at least 4; never more than [`MAX_POINTS`].
+    ///
+    /// # Errors
+    /// - [`Error::TooFewPoints`] / [`Error::TooManyPoints`] for a count the kind does not take,
+    /// - [`Error::MissingVector`] when a Hermite list ends with a point without its vector,
+    /// - [`Error::NonFinite`] for a NaN or infinite coordinate,
+    /// - [`Error::CoordinateTooLarge`] beyond ±[`MAX_COORDINATE`].
+    pub fn new(kind: CurveKind, placed: &[Point]) -> Result<Self> {
+        let per = kind.entries_per_point();
+        let points = placed.len().div_ceil(per);
+        let (min, max) = match kind.fixed_points() {
+            Some(n) => (n, n),
+            None => (kind.min_points(), MAX_POINTS),
+        };
+        if points < min {
+            return Err(Error::TooFewPoints {
+                kind,
+                needed: min,
+                got: points,
+            });
+        }
+        if points > max {
+            return Err(Error::TooManyPoints {
+                kind,
+                allowed: max,
+                got: points,
+            });
+        }
+        if placed.len() % per != 0 {
+            return Err(Error::MissingVector { point: points - 1 });
+        }
+        for (index, p) in placed.iter().enumerate() {
+            if !p.is_finite() {
+                return Err(Error::NonFinite { index });
+            }
+            if p.x.abs() > MAX_COORDINATE || p.y.abs() > MAX_COORDINATE {
+                return Err(Error::CoordinateTooLarge {
+                    index,
+                    limit: MAX_COORDINATE,
+                });
+            }
+        }
+        let shape = match kind.family() {
+            CurveFamily::Hermite => Shape::Hermite(
+                placed
+                    .chunks_exact(2)
+                    .collect::<Vec<_>>()
+                    .windows(2)
+                    .map(|w| {
+                        let arc = HermiteArc {
+                            p0: w[0][0],
+                            p1: w[1][0],
+                            v0: w[0][1] - w[0][0],
+                            v1: w[1][1] - w[1][0],
+                        };
+                        (arc, arc.power())
+                    })
+                    .collect(),
+            ),
+            CurveFamily::Bezier => Shape::Bezier(Bezier::new(placed)),
+            CurveFamily::Coons => Shape::Coons(
+                placed
+                    .windows(4)
+                    .map(|w| {
+                        let arc = CoonsArc([w[0], w[1], w[2], w[3]]);
+                        (arc, arc.power())
+                    })
+                    .collect(),
+            ),
+        };
+        Ok(Self {
+            kind,
+            placed: placed.to_vec(),
+            shape,
+        })
+    }
+
+    /// The curve type.
+    pub fn kind(&self) -> CurveKind {
+        self.kind
+    }
+
+    /// The placed list the curve was made from.
+    pub fn placed(&self) -> &[Point] {
+        &self.placed
+    }
+
+    /// The control points P (for Hermite every other entry, the tips left out).
+    pub fn points(&self) -> Vec<Point> {
+        self.placed
+            .iter()
+            .step_by(self.kind.entries_per_point())
+            .copied()
+            .collect()
+    }
+
+    /// The Hermite tangents `V_j = tip_j − P_j`; empty for Bézier and Coons.
+    pub fn tangents(&self) -> Vec<Vec2> {
+        if !self.kind.has_vectors() {
+            return Vec::new();
+        }
+        self.placed.chunks_exact(2).map(|c| c[1] - c[0]).collect()
+    }
+
+    /// How many arcs the curve has (at least one).
+    pub fn arc_count(&self) -> usize {
+        match &self.shape {
+            Shape::Hermite(arcs) => arcs.len(),
+            Shape::Bezier(_) => 1,
+            Shape::Coons(arcs) => arcs.len(),
+        }
+    }
+
+    /// The polynomial degree of each arc: n for Bézier, 3 for Hermite and Coons.
+    pub fn degree(&self) -> usize {
+        match &self.shape {
+            Shape::Bezier(b) => b.degree(),
+            Shape::Hermite(_) | Shape::Coons(_) => 3,
+        }
+    }
+
+    /// The point, derivative and weights of `arc` at `t`.
+    ///
+    /// # Errors
+    /// [`Error::NoSuchArc`] for an arc past the last, [`Error::BadParameter`]
+    /// for a `t` that is not a number in [0, 1].
+    pub fn eval(&self, arc: usize, t: f64) -> Result<ArcEval> {
+        self.check(arc, t)?;
+        let e = match &self.shape {
+            Shape::Hermite(arcs) => {
+                let (_, c) = &arcs[arc];
+                ArcEval {
+                    point: c.eval(t),
+                    derivative: c.derivative(t),
+                    weights: hermite::hermite_entry_weights(t).to_vec(),
+                    weighted: (2 * arc..2 * arc + 4).collect(),
+                    basis: hermite::hermite_basis(t).to_vec(),
+                }
+            }
+            Shape::Bezier(b) => {
+                let w = b.weights(t);
+                ArcEval {
+                    point: b.eval(t),
+                    derivative: b.derivative(t),
+                    weighted: (0..w.len()).collect(),
+                    basis: w.clone(),
+                    weights: w,
+                }
+            }
+            Shape::Coons(arcs) => {
+                let (_, c) = &arcs[arc];
+                let w = coons::coons_basis(t).to_vec();
+                ArcEval {
+                    point: c.eval(t),
+                    derivative: c.derivative(t),
+                    weighted: (arc..arc + 4).collect(),
+                    basis: w.clone(),
+                    weights: w,
+                }
+            }
+        };
+        Ok(e)
+    }
+
+    /// Just the point of `arc` at `t`.
+    ///
+    /// # Errors
+    /// As [`Curve::eval`].
+    pub fn point(&self, arc: usize, t: f64) -> Result<Point> {
+        self.check(arc, t)?;
+        Ok(self.point_unchecked(arc, t))
+    }
+
+    /// The construction of the point of `arc` at `t`, for drawing.
+    ///
+    /// # Errors
+    /// As [`Curve::eval`], and [`Error::ConstructionTooLarge`] for a Bézier
+    /// of more than [`MAX_CONSTRUCTION_POINTS`] control points.
+    pub fn construction(&self, arc: usize, t: f64) -> Result<Construction> {
+        self.check(arc, t)?;
+        Ok(match &self.shape {
+            Shape::Hermite(arcs) => {
+                let (a, _) = arcs[arc];
+                Construction::Hermite {
+                    p0: a.p0,
+                    p1: a.p1,
+                    v0: a.v0,
+                    v1: a.v1,
+                }
+            }
+            Shape::Bezier(b) => {
+                let points = b.degree() + 1;
+                if points > MAX_CONSTRUCTION_POINTS {
+                    return Err(Error::ConstructionTooLarge {
+                        points,
+                        limit: MAX_CONSTRUCTION_POINTS,
+                    });
+                }
+                Construction::Bezier {
+                    levels: b.levels(t),
+                }
+            }
+            Shape::Coons(arcs) => {
+                let (a, _) = arcs[arc];
+                Construction::Coons {
+                    controls: a.0,
+                    r0: a.start(),
+                    r1: a.end(),
+                }
+            }
+        })
+    }
+
+    /// The arc as a cubic Bézier `[B0, B1, B2, B3]` tracing the same points.
+    ///
+    /// Hermite: `[P_j, P_j + V_j/3, P_(j+1) − V_(j+1)/3, P_(j+1)]`. Coons:
+    /// `[R(j), (2P_(j+1) + P_(j+2))/3, (P_(j+1) + 2P_(j+2))/3, R(j+1)]`.
+    /// Bézier of degree 3: its points; of degree 1 or 2: degree-elevated.
+    ///
+    /// # Errors
+    /// [`Error::NoSuchArc`], or [`Error::NotCubic`] for a Bézier of degree above 3.
+    pub fn arc_bezier(&self, arc: usize) -> Result<[Point; 4]> {
+        self.check(arc, 0.0)?;
+        match &self.shape {
+            Shape::Hermite(arcs) => Ok(arcs[arc].0.to_bezier()),
+            Shape::Coons(arcs) => Ok(arcs[arc].0.to_bezier()),
+            Shape::Bezier(b) => {
+                let p = |i| b.point(i);
+                let third = 1.0 / 3.0;
+                match b.degree() {
+                    1 => Ok([
+                        p(0),
+                        p(0) + (p(1) - p(0)) * third,
+                        p(1) + (p(0) - p(1)) * third,
+                        p(1),
+                    ]),
+                    2 => Ok([
+                        p(0),
+                        p(1) + (p(0) - p(1)) * third,
+                        p(1) + (p(2) - p(1)) * third,
+                        p(2),
+                    ]),
+                    3 => Ok([p(0), p(1), p(2), p(3)]),
+                    n => Err(Error::NotCubic(n)),
+                }
+            }
+        }
+    }
+
+    /// The Coons points `R(0..=arcs)`, where arc j starts at `R(j)` and ends
+    /// at `R(j+1)`; empty for Hermite and Bézier.
+    pub fn r_points(&self) -> Vec<Point> {
+        match &self.shape {
+            Shape::Coons(arcs) => {
+                let mut r: Vec<Point> = arcs.iter().map(|(a, _)| a.start()).collect();
+                if let Some((last, _)) = arcs.last() {
+                    r.push(last.end());
+                }
+                r
+            }
+            Shape::Hermite(_) | Shape::Bezier(_) => Vec::new(),
+        }
+    }
+
+    fn check(&self, arc: usize, t: f64) -> Result<()> {
+        let arcs = self.arc_count();
+        if arc >= arcs {
+            return Err(Error::NoSuchArc { arc, arcs });
+        }
+        check_t(t)
+    }
+
+    /// The point of a valid `arc` at a `t` in [0, 1].
+    pub(crate) fn point_unchecked(&self, arc: usize, t: f64) -> Point {
+        match &self.shape {
+            Shape::Hermite(arcs) => arcs[arc].1.eval(t),
+            Shape::Bezier(b) => b.eval(t),
+            Shape::Coons(arcs) => arcs[arc].1.eval(t),
+        }
+    }
+
+    /// The points of a valid `arc` at each `t` of `ts` (all in [0, 1]).
+    pub(crate) fn points_unchecked(&self, arc: usize, ts: &[f64], out: &mut [Point]) {
+        match &self.shape {
+            Shape::Hermite(arcs) => eval_cubic(&arcs[arc].1, ts, out),
+            Shape::Bezier(b) => b.eval_many(ts, out),
+            Shape::Coons(arcs) => eval_cubic(&arcs[arc].1, ts, out),
+        }
+    }
+}
+
+fn eval_cubic(c: &PowerCubic, ts: &[f64], out: &mut [Point]) {
+    for (o, &t) in out.iter_mut().zip(ts) {
+        *o = c.eval(t);
+    }
+}
+
+/// Checks that `t` is a number in [0, 1].
+pub(crate) fn check_t(t: f64) -> Result<()> {
+    if (0.0..=1.0).contains(&t) {
+        Ok(())
+    } else {
+        Err(Error::BadParameter(t))
+    }
+}
+
+/// The values at `t` of the basis functions of a curve family, for plotting them.
+///
+/// - Bézier of degree `degree` (≥ 1): the `degree + 1` Bernstein polynomials
+///   `b_(n,i)(t) = C(n,i)(1 − t)^(n−i) t^i`.
+/// - Hermite: `[F1, F2, F3, F4]` (see [`ArcEval`]); `degree` is ignored.
+/// - Coons: `[(1−t)³, 3t³ − 6t² + 4, −3t³ + 3t² + 3t + 1, t³]/6`; `degree` is ignored.
+///
+/// # Errors
+/// [`Error::BadParameter`] for `t` outside [0, 1]; for Bézier,
+/// [`Error::TooFewPoints`] for degree 0 and [`Error::TooManyPoints`] for a
+/// degree of [`MAX_POINTS`] or more.
+pub fn basis(family: CurveFamily, degree: usize, t: f64) -> Result<Vec<f64>> {
+    check_t(t)?;
+    Ok(match family {
+        CurveFamily::Hermite => hermite::hermite_basis(t).to_vec(),
+        CurveFamily::Coons => coons::coons_basis(t).to_vec(),
+        CurveFamily::Bezier => {
+            let kind = CurveKind::BezierN;
+            if degree < 1 {
+                return Err(Error::TooFewPoints {
+                    kind,
+                    needed: 2,
+                    got: degree + 1,
+                });
+            }
+            if degree >= MAX_POINTS {
+                return Err(Error::TooManyPoints {
+                    kind,
+                    allowed: MAX_POINTS,
+                    got: degree.saturating_add(1),
+                });
+            }
+            bernstein::bernstein_weights(degree, t)
+        }
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pts(coords: &[(f64, f64)]) -> Vec<Point> {
+        coords.iter().map(|&(x, y)| Point::new(x, y)).collect()
+    }
+
+    #[test]
+    fn counts_follow_the_kind() {
+        let four = pts(&[(0.0, 0.0), (1.0, 1.0), (2.0, 0.0), (3.0, 1.0)]);
+        assert_eq!(Curve::new(CurveKind::Bezier3, &four).map(|c| c.arc_count()), Ok(1));
+        assert_eq!(Curve::new(CurveKind::Coons4, &four).map(|c| c.arc_count()), Ok(1));
+        assert_eq!(Curve::new(CurveKind::Hermite1, &four).map(|c| c.arc_count()), Ok(1));
+        assert_eq!(
+            Curve::new(CurveKind::Bezier2, &four),
+            Err(Error::TooManyPoints {
+                kind: CurveKind::Bezier2,
+                allowed: 3,
+                got: 4
+            }),
+            "bezier-2 takes three"
+        );
+        assert_eq!(
+            Curve::new(CurveKind::CoonsN, &four[..3]),
+            Err(Error::TooFewPoints {
+                kind: CurveKind::CoonsN,
+                needed: 4,
+                got: 3
+            }),
+            "coons needs four"
+        );
+        assert_eq!(
+            Curve::new(CurveKind::HermiteN, &four[..3]),
+            Err(Error::MissingVector { point: 1 }),
+            "P1 without V1"
+        );
+    }
+
+    #[test]
+    fn bad_values_are_refused_with_their_index() {
+        let mut p = pts(&[(0.0, 0.0), (1.0, 1.0), (2.0, 0.0)]);
+        p[2].y = f64::NAN;
+        assert_eq!(
+            Curve::new(CurveKind::BezierN, &p),
+            Err(Error::NonFinite { index: 2 }),
+            "NaN"
+        );
+        p[2].y = 2e15;
+        assert!(
+            matches!(
+                Curve::new(CurveKind::BezierN, &p),
+                Err(Error::CoordinateTooLarge { index: 2, .. })
+            ),
+            "2e15 is too far out"
+        );
+    }
+
+    #[test]
+    fn eval_refuses_bad_arcs_and_t() {
+        let c = Curve::new(CurveKind::Bezier1, &pts(&[(0.0, 0.0), (1.0, 1.0)])).unwrap();
+        assert_eq!(c.eval(1, 0.5), Err(Error::NoSuchArc { arc: 1, arcs: 1 }), "arc 1");
+        assert!(c.eval(0, f64::NAN).is_err(), "NaN t");
+        assert_eq!(c.eval(0, 1.5), Err(Error::BadParameter(1.5)), "t = 1.5");
+        assert_eq!(c.eval(0, -0.0).map(|e| e.point), Ok(Point::new(0.0, 0.0)), "t = -0");
+    }
+
+    #[test]
+    fn construction_serializes_with_a_type_tag() {
+        let c = Curve::new(
+            CurveKind::Hermite1,
+            &pts(&[(0.0, 0.0), (1.0, 0.0), (4.0, 0.0), (4.0, 1.0)]),
+        )
+        .unwrap();
+        let json = serde_json::to_string(&c.construction(0, 0.5).unwrap()).unwrap();
+        assert!(json.starts_with("{\"type\":\"hermite\""), "json {json}");
+    }
+}
