@@ -1,1 +1,223 @@
-fn main() {}
+//! Speed of curve evaluation: Bézier by degree (against the textbook sum and
+//! de Casteljau as baselines) and cubic Hermite / Coons arcs, in ns per point.
+//!
+//! `cargo bench -p curvelab-core` runs the criterion groups, then prints a
+//! summary table in ns/point measured the same way on every case.
+
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+use criterion::{BenchmarkId, Criterion, Throughput};
+use curvelab_core::{sample, step_ts, ArcSampling, Curve, CurveKind, Point, Step};
+
+/// Degrees of the Bézier cases.
+const DEGREES: [usize; 5] = [3, 10, 100, 1000, 2000];
+
+/// The 1001 values of t, 0 to 1 by 0.001.
+fn ts() -> Vec<f64> {
+    step_ts(Step::new(0.001).expect("valid step"))
+}
+
+/// A wavy control polygon with n + 1 points in the default view.
+fn polygon(n: usize) -> Vec<Point> {
+    (0..=n)
+        .map(|i| {
+            let a = i as f64 * 0.7;
+            Point::new(500.0 + 400.0 * a.cos(), 350.0 + 300.0 * (1.3 * a).sin())
+        })
+        .collect()
+}
+
+/// Baseline: the textbook sum `Σ C(n,i)(1−t)^(n−i) t^i P_i` (overflows past degree ~1030).
+fn textbook(points: &[Point], t: f64) -> Point {
+    let n = points.len() - 1;
+    let (mut x, mut y) = (0.0, 0.0);
+    let mut binom = 1.0;
+    for (i, p) in points.iter().enumerate() {
+        let w = binom * (1.0 - t).powi((n - i) as i32) * t.powi(i as i32);
+        x += w * p.x;
+        y += w * p.y;
+        binom = binom * (n - i) as f64 / (i + 1) as f64;
+    }
+    Point::new(x, y)
+}
+
+/// Baseline: plain de Casteljau, O(n²) per point.
+fn de_casteljau(points: &[Point], t: f64, scratch: &mut Vec<Point>) -> Point {
+    scratch.clear();
+    scratch.extend_from_slice(points);
+    for k in (1..points.len()).rev() {
+        for i in 0..k {
+            let (a, b) = (scratch[i], scratch[i + 1]);
+            scratch[i] = a + (b - a) * t;
+        }
+    }
+    scratch[0]
+}
+
+fn bezier_curve(n: usize) -> Curve {
+    Curve::new(CurveKind::BezierN, &polygon(n)).expect("valid curve")
+}
+
+/// A Hermite curve of 100 arcs and a Coons curve of 100 arcs.
+fn cubic_curves() -> [(&'static str, Curve); 2] {
+    let pts = polygon(202);
+    let hermite = Curve::new(CurveKind::HermiteN, &pts[..202]).expect("valid Hermite");
+    let coons = Curve::new(CurveKind::CoonsN, &pts[..103]).expect("valid Coons");
+    [("hermite", hermite), ("coons", coons)]
+}
+
+fn bench_bezier(c: &mut Criterion) {
+    let ts = ts();
+    let mut group = c.benchmark_group("bezier_1001_points");
+    group.throughput(Throughput::Elements(ts.len() as u64));
+    for n in DEGREES {
+        let curve = bezier_curve(n);
+        let sampling = [ArcSampling::Ts(ts.clone())];
+        group.bench_with_input(BenchmarkId::new("curvelab", n), &n, |b, _| {
+            b.iter(|| sample(black_box(&curve), &sampling).expect("sampled"))
+        });
+        let pts = polygon(n);
+        group.bench_with_input(BenchmarkId::new("textbook_sum", n), &n, |b, _| {
+            b.iter(|| {
+                ts.iter()
+                    .map(|&t| textbook(black_box(&pts), t))
+                    .collect::<Vec<_>>()
+            })
+        });
+    }
+    group.finish();
+    // de Casteljau is O(n²): fewer points keep the run short.
+    let few: Vec<f64> = (0..=100).map(|k| k as f64 / 100.0).collect();
+    let mut group = c.benchmark_group("bezier_de_casteljau_101_points");
+    group.throughput(Throughput::Elements(few.len() as u64));
+    for n in DEGREES {
+        let pts = polygon(n);
+        let mut scratch = Vec::new();
+        group.bench_with_input(BenchmarkId::new("de_casteljau", n), &n, |b, _| {
+            b.iter(|| {
+                few.iter()
+                    .map(|&t| de_casteljau(black_box(&pts), t, &mut scratch))
+                    .collect::<Vec<_>>()
+            })
+        });
+    }
+    group.finish();
+}
+
+fn bench_cubic(c: &mut Criterion) {
+    let mut group = c.benchmark_group("cubic_arcs_100_arcs_dt_0.01");
+    for (name, curve) in cubic_curves() {
+        let n = sample(&curve, &[]).expect("sampled").len();
+        group.throughput(Throughput::Elements(n as u64));
+        group.bench_function(name, |b| {
+            b.iter(|| sample(black_box(&curve), &[]).expect("sampled"))
+        });
+    }
+    group.finish();
+}
+
+/// Median ns per point of `f`, which computes `points` points per call.
+fn ns_per_point(points: usize, mut f: impl FnMut()) -> f64 {
+    let start = Instant::now();
+    let mut calls = 0u32;
+    while start.elapsed() < Duration::from_millis(100) || calls < 3 {
+        f();
+        calls += 1;
+    }
+    let reps = calls.clamp(3, 200);
+    let mut times: Vec<f64> = (0..reps)
+        .map(|_| {
+            let t0 = Instant::now();
+            f();
+            t0.elapsed().as_secs_f64()
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2] * 1e9 / points as f64
+}
+
+fn summary() {
+    println!();
+    println!("| case | ns/point | per call |");
+    println!("|---|---:|---:|");
+    let ts = ts();
+    for n in DEGREES {
+        let curve = bezier_curve(n);
+        let sampling = [ArcSampling::Ts(ts.clone())];
+        let ns = ns_per_point(ts.len(), || {
+            black_box(sample(black_box(&curve), &sampling).expect("sampled"));
+        });
+        println!(
+            "| Bézier degree {n}, CurveLab (1001 t) | {ns:.1} | {:.3} ms |",
+            ns * ts.len() as f64 * 1e-6
+        );
+        let pts = polygon(n);
+        let ns = ns_per_point(ts.len(), || {
+            for &t in &ts {
+                black_box(textbook(black_box(&pts), t));
+            }
+        });
+        println!("| Bézier degree {n}, textbook sum | {ns:.1} | |");
+        let few = &ts[..101];
+        let mut scratch = Vec::new();
+        let ns = ns_per_point(few.len(), || {
+            for &t in few {
+                black_box(de_casteljau(black_box(&pts), t, &mut scratch));
+            }
+        });
+        println!("| Bézier degree {n}, de Casteljau | {ns:.1} | |");
+    }
+    for (name, curve) in cubic_curves() {
+        let n = sample(&curve, &[]).expect("sampled").len();
+        let ns = ns_per_point(n, || {
+            black_box(sample(black_box(&curve), &[]).expect("sampled"));
+        });
+        println!("| {name}, 100 arcs, Δt = 0.01 ({n} points) | {ns:.1} | |");
+    }
+}
+
+fn main() {
+    let quick = std::env::args().any(|a| a == "--summary");
+    if !quick {
+        let mut c = Criterion::default()
+            .sample_size(20)
+            .warm_up_time(Duration::from_millis(500))
+            .measurement_time(Duration::from_secs(2))
+            .configure_from_args();
+        bench_bezier(&mut c);
+        bench_cubic(&mut c);
+        c.final_summary();
+    }
+    summary();
+}
+fn main() {
+    let quick = std::env::args().any(|a| a == "--summary");
+    if !quick {
+        let mut c = Criterion::default()
+            .sample_size(20)
+            .warm_up_time(Duration::from_millis(500))
+            .measurement_time(Duration::from_secs(2))
+            .configure_from_args();
+        bench_bezier(&mut c);
+        bench_cubic(&mut c);
+        c.final_summary();
+    }
+    summary();
+}
+#[allow(dead_code)]
+fn probe() {
+    for n in [500, 1000, 1500, 2000] {
+        let curve = bezier_curve(n);
+        for (lo, hi) in [(0.0, 0.25), (0.25, 0.5), (0.5, 0.75), (0.75, 1.0)] {
+            let ts: Vec<f64> = (0..400)
+                .map(|k| lo + (hi - lo) * k as f64 / 400.0)
+                .collect();
+            let sampling = [ArcSampling::Ts(ts.clone())];
+            let ns = ns_per_point(ts.len(), || {
+                black_box(sample(black_box(&curve), &sampling).expect("sampled"));
+            });
+            println!("n {n} t in [{lo}, {hi}): {ns:.0} ns/point");
+        }
+    }
+}

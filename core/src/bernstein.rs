@@ -14,14 +14,17 @@
 //!   rescaled by an exact power of two whenever they get large, and the factor
 //!   `(1 − t)^n` is a double-double with its own exponent ([`ScaledDd`]).
 //! - Forming `1 − t` and `s` in floating point rounds, and a relative error δ in
-//!   `s` becomes `n·δ` in `s^n`, which at degree 2000 alone would exceed
-//!   1e-13. Instead the factor is computed as `(1/(1 + s))^n` from the very `s`
-//!   used by Horner, in double-double. The pair is then exactly the Bernstein
-//!   form at `t' = s/(1 + s)`, which differs from `t` by about one ulp: the
-//!   remaining error is that of Horner's rule with non-negative weights,
-//!   a few ulps of the largest coordinate.
+//!   `s` becomes `n·δ` in `s^n` (and in `(1 − t)^n`), which at degree 2000
+//!   alone would exceed 1e-13. So `s` is formed as a double-double
+//!   `s_hi + s_lo` with error-free transformations, Horner runs in `s_hi` and
+//!   carries the first-order term of `s_lo` alongside (the part of the
+//!   compensated Horner scheme of Graillat, Langlois and Louvet, "Algorithms for
+//!   accurate, validated and fast polynomial evaluation", 2009, that matters
+//!   here), and the factor is `(1/(1 + s_hi + s_lo))^n` in double-double. What
+//!   remains is the rounding of Horner's rule with non-negative weights, a few
+//!   ulps of the largest coordinate, growing like √n rather than n.
 
-use crate::dd::ScaledDd;
+use crate::dd::{two_prod, ScaledDd};
 
 /// How many `t` values one pass of the Horner kernel evaluates side by side.
 pub(crate) const LANES: usize = 4;
@@ -39,51 +42,96 @@ const SHIFT: i64 = 512;
 pub(crate) struct Split {
     /// Whether the mirrored form (reversed points, `s = (1 − t)/t`) is used.
     pub(crate) mirrored: bool,
-    /// The Horner variable, in [0, 1].
+    /// The Horner variable, in [0, 1]: `t/(1 − t)` (or `(1 − t)/t`) nudged up
+    /// by a relative 2^-40 (see [`Split::new`]).
     pub(crate) s: f64,
+    /// The rest: `s + s_lo` is `t/(1 − t)` (or `(1 − t)/t`) to about 2^-100.
+    pub(crate) s_lo: f64,
 }
 
 impl Split {
-    /// The split of a `t` in [0, 1]; `1 − t` is exact for `t ≥ 1/2` (Sterbenz).
+    /// The split of a `t` in [0, 1].
+    ///
+    /// The Horner variable is nudged by a relative 2^-40, and the nudge goes
+    /// into `s_lo`, which the kernel carries to first order (the second-order
+    /// remainder is below (n·2^-40)², negligible). Without it, an `s` just
+    /// off a short binary fraction (`t = 1/3` gives `s = 0.5 − 2^-54`) makes
+    /// every product `s·r_i` round the same way, and that bias adds up to
+    /// about `n·ε/3` at degree n; the nudged `s` rounds at random.
     pub(crate) fn new(t: f64) -> Self {
-        if t <= 0.5 {
-            Self {
-                mirrored: false,
-                s: t / (1.0 - t),
-            }
+        let (mirrored, s, s_lo) = if t <= 0.5 {
+            // u = 1 − t rounds; u_lo is its exact error (Fast2Sum, as 1 ≥ t).
+            let u = 1.0 - t;
+            let u_lo = -t - (u - 1.0);
+            let s = t / u;
+            // t − s·u exactly (t − p is exact: p is within an ulp of t), then − s·u_lo.
+            let (p, e) = two_prod(s, u);
+            (false, s, (((t - p) - e) - s * u_lo) / u)
         } else {
-            Self {
-                mirrored: true,
-                s: (1.0 - t) / t,
-            }
+            // w = 1 − t is exact for t ≥ 1/2 (Sterbenz).
+            let w = 1.0 - t;
+            let s = w / t;
+            let (p, e) = two_prod(s, t);
+            (true, s, ((w - p) - e) / t)
+        };
+        let nudged = s + s * NUDGE;
+        // s − nudged is exact (Sterbenz).
+        Self {
+            mirrored,
+            s: nudged,
+            s_lo: (s - nudged) + s_lo,
         }
     }
 
-    /// The factor `(1/(1 + s))^n`, which stands for `(1 − t)^n` (or `t^n` mirrored).
+    /// `t/(1 − t)` (or `(1 − t)/t`) rounded to one double.
+    fn plain(self) -> f64 {
+        self.s + self.s_lo
+    }
+
+    /// The factor `(1/(1 + s + s_lo))^n`, which is `(1 − t)^n` (or `t^n` mirrored).
     pub(crate) fn factor(self, n: usize) -> ScaledDd {
-        ScaledDd::recip_one_plus(self.s).powi(n as u64)
+        ScaledDd::recip_one_plus(self.s, self.s_lo).powi(n as u64)
     }
 }
 
-/// The ratios `r_i = (n − i)/(i + 1)` for `i = 0..n`.
-pub(crate) fn ratios(n: usize) -> Vec<f64> {
-    (0..n).map(|i| (n - i) as f64 / (i + 1) as f64).collect()
+/// The relative nudge of the Horner variable, 2^-40.
+const NUDGE: f64 = 1.0 / (1u64 << 40) as f64;
+
+/// The ratios `r_i = (n − i)/(i + 1)` for `i = 0..n` as `[r_i, err]`: the
+/// rounded ratio and its rounding error `(n − i)/(i + 1) − r_i`.
+pub(crate) fn ratios(n: usize) -> Vec<[f64; 2]> {
+    (0..n)
+        .map(|i| {
+            let (num, den) = ((n - i) as f64, (i + 1) as f64);
+            let r = num / den;
+            // num − r·den exactly (num − p is exact: p is within an ulp of num).
+            let (p, e) = two_prod(r, den);
+            let err = ((num - p) - e) / den;
+            [r, err]
+        })
+        .collect()
 }
 
-/// Horner sums `Σ C(n,i) s^i (x_i, y_i)` for `LANES` values of `s` at once.
+/// Horner sums `Σ C(n,i) s^i (x_i, y_i)` for `LANES` splits at once.
 ///
 /// `xs`, `ys` hold the `n + 1` coefficients in index order and `r` the
-/// ratios of [`ratios`]. Each lane's result is `(x, y) · 2^exp`.
+/// ratios of [`ratios`]. Each lane's result is `(x, y) · 2^exp`, including
+/// the first-order corrections for `s_lo` and for the rounding of each `r_i`.
 pub(crate) fn horner_lanes(
     xs: &[f64],
     ys: &[f64],
-    r: &[f64],
-    s: [f64; LANES],
+    r: &[[f64; 2]],
+    splits: &[Split; LANES],
 ) -> [(f64, f64, i64); LANES] {
     let n = xs.len() - 1;
     debug_assert!(ys.len() == n + 1 && r.len() == n, "horner sizes");
+    let s = splits.map(|sp| sp.s);
+    let s_lo = splits.map(|sp| sp.s_lo);
     let mut qx = [xs[n]; LANES];
     let mut qy = [ys[n]; LANES];
+    // The s_lo terms: ex_i = s·r_i·ex_(i+1) + s_lo·r_i·q_(i+1).
+    let mut ex = [0.0; LANES];
+    let mut ey = [0.0; LANES];
     // Scale of the coefficients still to be added, 2^-exp.
     let mut sc = [1.0; LANES];
     let mut exp = [0i64; LANES];
@@ -93,9 +141,12 @@ pub(crate) fn horner_lanes(
     while end > 0 {
         let start = end.saturating_sub(CHUNK);
         for j in (start..end).rev() {
-            let (px, py, rj) = (xs[j], ys[j], r[j]);
+            let (px, py, [rj, re]) = (xs[j], ys[j], r[j]);
             for l in 0..LANES {
                 let c = s[l] * rj;
+                let c_lo = s_lo[l] * rj + s[l] * re;
+                ex[l] = c * ex[l] + c_lo * qx[l];
+                ey[l] = c * ey[l] + c_lo * qy[l];
                 qx[l] = px * sc[l] + c * qx[l];
                 qy[l] = py * sc[l] + c * qy[l];
             }
@@ -105,14 +156,25 @@ pub(crate) fn horner_lanes(
             if qx[l].abs().max(qy[l].abs()) > big {
                 qx[l] *= small;
                 qy[l] *= small;
-                sc[l] *= small;
+                ex[l] *= small;
+                ey[l] *= small;
                 exp[l] += SHIFT;
+                // After two rescales the sums exceed 2^1024 while coordinates
+                // stay below 2^50 (MAX_COORDINATE), and they only grow from
+                // here (the c_i increase along the loop): the remaining
+                // coefficients no longer change a bit, and dropping them
+                // avoids slow subnormal arithmetic.
+                sc[l] = if exp[l] >= 2 * SHIFT {
+                    0.0
+                } else {
+                    sc[l] * small
+                };
             }
         }
     }
     let mut out = [(0.0, 0.0, 0); LANES];
     for l in 0..LANES {
-        out[l] = (qx[l], qy[l], exp[l]);
+        out[l] = (qx[l] + ex[l], qy[l] + ey[l], exp[l]);
     }
     out
 }
@@ -125,7 +187,8 @@ pub(crate) fn horner_lanes(
 /// overflows and tiny ones underflow to zero only at the end.
 pub(crate) fn bernstein_weights(n: usize, t: f64) -> Vec<f64> {
     let split = Split::new(t);
-    let f = split.factor(n);
+    let s = split.plain();
+    let f = ScaledDd::recip_one_plus(s, 0.0).powi(n as u64);
     let mut w = Vec::with_capacity(n + 1);
     let mut m = f.hi + f.lo;
     let mut e = f.exp;
@@ -133,7 +196,7 @@ pub(crate) fn bernstein_weights(n: usize, t: f64) -> Vec<f64> {
     let small = 2f64.powi(-SHIFT as i32);
     w.push(crate::dd::ldexp(m, e));
     for i in 0..n {
-        m *= split.s * ((n - i) as f64 / (i + 1) as f64);
+        m *= s * ((n - i) as f64 / (i + 1) as f64);
         if m > big {
             m *= small;
             e += SHIFT;
@@ -179,7 +242,10 @@ mod tests {
         // C(2000, 1000) / 2^2000 ≈ 0.017839 (Stirling: 1/sqrt(π·1000) · (1 − 1/8000)).
         let w = bernstein_weights(2000, 0.5)[1000];
         let approx = (1.0 / (std::f64::consts::PI * 1000.0)).sqrt() * (1.0 - 1.0 / 8000.0);
-        assert!((w - approx).abs() < 1e-8, "b_1000(1/2) = {w}, about {approx}");
+        assert!(
+            (w - approx).abs() < 1e-8,
+            "b_1000(1/2) = {w}, about {approx}"
+        );
     }
 
     #[test]
@@ -187,7 +253,8 @@ mod tests {
         let n = 2000;
         let ones = vec![1.0; n + 1];
         let r = ratios(n);
-        let out = horner_lanes(&ones, &ones, &r, [1.0, 0.5, 0.0, 1e-310]);
+        let splits = [0.5, 1.0 / 3.0, 0.0, 1e-310].map(Split::new);
+        let out = horner_lanes(&ones, &ones, &r, &splits);
         // Σ C(n,i) = 2^n at s = 1.
         let (x, _, e) = out[0];
         let log2 = x.log2() + e as f64;

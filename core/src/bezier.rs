@@ -1,6 +1,7 @@
 //! Bézier curves of any degree: accurate O(n) evaluation and the de Casteljau construction.
 
 use crate::bernstein::{self, Split, LANES};
+use crate::cubic::PowerCubic;
 use crate::{Point, Vec2};
 
 /// A Bézier curve of degree `n ≥ 1` through its first and last control point:
@@ -20,7 +21,9 @@ pub(crate) struct Bezier {
     rxs: Vec<f64>,
     rys: Vec<f64>,
     /// `r_i = (n − i)/(i + 1)`.
-    ratios: Vec<f64>,
+    ratios: Vec<[f64; 2]>,
+    /// For degree ≤ 3, the power form, which is faster at the same accuracy.
+    low: Option<PowerCubic>,
 }
 
 impl Bezier {
@@ -32,6 +35,7 @@ impl Bezier {
         let rxs = xs.iter().rev().copied().collect();
         let rys = ys.iter().rev().copied().collect();
         Self {
+            low: low_degree(points),
             ratios: bernstein::ratios(points.len() - 1),
             xs,
             ys,
@@ -63,6 +67,12 @@ impl Bezier {
     /// points, `LANES` at a time, which keeps both FPU pipes busy.
     pub(crate) fn eval_many(&self, ts: &[f64], out: &mut [Point]) {
         debug_assert_eq!(ts.len(), out.len(), "one output per t");
+        if let Some(c) = &self.low {
+            for (o, &t) in out.iter_mut().zip(ts) {
+                *o = c.eval(t);
+            }
+            return;
+        }
         let n = self.degree();
         for mirrored in [false, true] {
             let (xs, ys) = if mirrored {
@@ -74,11 +84,11 @@ impl Bezier {
             let mut splits = [Split::new(0.0); LANES];
             let mut filled = 0;
             let mut flush = |idx: &[usize; LANES], splits: &[Split; LANES], filled: usize| {
-                let mut s = [0.0; LANES];
-                for l in 0..filled {
-                    s[l] = splits[l].s;
+                let mut lanes = *splits;
+                for lane in lanes.iter_mut().skip(filled) {
+                    *lane = Split::new(0.0);
                 }
-                let sums = bernstein::horner_lanes(xs, ys, &self.ratios, s);
+                let sums = bernstein::horner_lanes(xs, ys, &self.ratios, &lanes);
                 for l in 0..filled {
                     let f = splits[l].factor(n);
                     let (x, y, e) = sums[l];
@@ -141,6 +151,39 @@ impl Bezier {
     }
 }
 
+/// The power form of a Bézier of degree 1 to 3 about each end:
+/// `B(t) = P0 + 3(P1 − P0)t + 3(P2 − 2P1 + P0)t² + (P3 − 3P2 + 3P1 − P0)t³`
+/// for a cubic (and the reversed points about `t = 1`), with the analogous
+/// shorter forms for degrees 1 and 2.
+fn low_degree(points: &[Point]) -> Option<PowerCubic> {
+    fn expand(p: &[Point]) -> (Point, [Vec2; 3]) {
+        let zero = Vec2::default();
+        let d1 = p[1] - p[0];
+        match p.len() {
+            2 => (p[0], [d1, zero, zero]),
+            3 => {
+                let d2 = p[2] - p[1];
+                (p[0], [d1 * 2.0, d2 - d1, zero])
+            }
+            _ => {
+                let d2 = p[2] - p[1];
+                let d3 = p[3] - p[2];
+                let dd1 = d2 - d1;
+                let dd2 = d3 - d2;
+                (p[0], [d1 * 3.0, dd1 * 3.0, dd2 - dd1])
+            }
+        }
+    }
+    if points.len() > 4 {
+        return None;
+    }
+    let rev: Vec<Point> = points.iter().rev().copied().collect();
+    Some(PowerCubic {
+        start: expand(points),
+        end: expand(&rev),
+    })
+}
+
 /// `a + t·(b − a)`, exact at both ends.
 pub(crate) fn lerp(a: Point, b: Point, t: f64) -> Point {
     if t == 1.0 {
@@ -192,7 +235,10 @@ mod tests {
         assert_eq!(levels.len(), 4, "n + 1 levels");
         let last = levels[3][0];
         let p = b.eval(0.3);
-        assert!((last - p).length() < 1e-14, "construction {last:?}, curve {p:?}");
+        assert!(
+            (last - p).length() < 1e-14,
+            "construction {last:?}, curve {p:?}"
+        );
     }
 
     #[test]

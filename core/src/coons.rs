@@ -68,7 +68,11 @@ fn expand(p0: Point, p1: Point, p2: Point, p3: Point) -> (Point, [Vec2; 3]) {
     let start = p1 + (a + b) * (1.0 / 6.0);
     (
         start,
-        [(b - a) * 0.5, (a + b) * 0.5, (c - a - b * 3.0) * (1.0 / 6.0)],
+        [
+            (b - a) * 0.5,
+            (a + b) * 0.5,
+            (c - a - b * 3.0) * (1.0 / 6.0),
+        ],
     )
 }
 

@@ -59,7 +59,11 @@ mod tests {
         let c = PowerCubic {
             start: (
                 Point::new(0.0, 0.0),
-                [Vec2::new(0.0, 0.0), Vec2::new(0.0, 1.0), Vec2::new(1.0, 0.0)],
+                [
+                    Vec2::new(0.0, 0.0),
+                    Vec2::new(0.0, 1.0),
+                    Vec2::new(1.0, 0.0),
+                ],
             ),
             end: (
                 Point::new(1.0, 1.0),

@@ -40,7 +40,7 @@ pub struct Curve {
 #[derive(Debug, Clone, PartialEq)]
 enum Shape {
     Hermite(Vec<(HermiteArc, PowerCubic)>),
-    Bezier(Bezier),
+    Bezier(Box<Bezier>),
     Coons(Vec<(CoonsArc, PowerCubic)>),
 }
 
@@ -173,7 +173,7 @@ impl Curve {
                     })
                     .collect(),
             ),
-            CurveFamily::Bezier => Shape::Bezier(Bezier::new(placed)),
+            CurveFamily::Bezier => Shape::Bezier(Box::new(Bezier::new(placed))),
             CurveFamily::Coons => Shape::Coons(
                 placed
                     .windows(4)
@@ -468,9 +468,18 @@ mod tests {
     #[test]
     fn counts_follow_the_kind() {
         let four = pts(&[(0.0, 0.0), (1.0, 1.0), (2.0, 0.0), (3.0, 1.0)]);
-        assert_eq!(Curve::new(CurveKind::Bezier3, &four).map(|c| c.arc_count()), Ok(1));
-        assert_eq!(Curve::new(CurveKind::Coons4, &four).map(|c| c.arc_count()), Ok(1));
-        assert_eq!(Curve::new(CurveKind::Hermite1, &four).map(|c| c.arc_count()), Ok(1));
+        assert_eq!(
+            Curve::new(CurveKind::Bezier3, &four).map(|c| c.arc_count()),
+            Ok(1)
+        );
+        assert_eq!(
+            Curve::new(CurveKind::Coons4, &four).map(|c| c.arc_count()),
+            Ok(1)
+        );
+        assert_eq!(
+            Curve::new(CurveKind::Hermite1, &four).map(|c| c.arc_count()),
+            Ok(1)
+        );
         assert_eq!(
             Curve::new(CurveKind::Bezier2, &four),
             Err(Error::TooManyPoints {
@@ -518,10 +527,18 @@ mod tests {
     #[test]
     fn eval_refuses_bad_arcs_and_t() {
         let c = Curve::new(CurveKind::Bezier1, &pts(&[(0.0, 0.0), (1.0, 1.0)])).unwrap();
-        assert_eq!(c.eval(1, 0.5), Err(Error::NoSuchArc { arc: 1, arcs: 1 }), "arc 1");
+        assert_eq!(
+            c.eval(1, 0.5),
+            Err(Error::NoSuchArc { arc: 1, arcs: 1 }),
+            "arc 1"
+        );
         assert!(c.eval(0, f64::NAN).is_err(), "NaN t");
         assert_eq!(c.eval(0, 1.5), Err(Error::BadParameter(1.5)), "t = 1.5");
-        assert_eq!(c.eval(0, -0.0).map(|e| e.point), Ok(Point::new(0.0, 0.0)), "t = -0");
+        assert_eq!(
+            c.eval(0, -0.0).map(|e| e.point),
+            Ok(Point::new(0.0, 0.0)),
+            "t = -0"
+        );
     }
 
     #[test]

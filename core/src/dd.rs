@@ -142,9 +142,10 @@ impl ScaledDd {
         acc
     }
 
-    /// `1 / (1 + s)` for `s` in [0, 1], to double-double accuracy.
-    pub(crate) fn recip_one_plus(s: f64) -> Self {
+    /// `1 / (1 + s + s_lo)` for `s` in [0, 1] and a tiny `s_lo`, to double-double accuracy.
+    pub(crate) fn recip_one_plus(s: f64, s_lo: f64) -> Self {
         let (a_hi, a_lo) = fast_two_sum(1.0, s);
+        let (a_hi, a_lo) = fast_two_sum(a_hi, a_lo + s_lo);
         let y0 = 1.0 / a_hi;
         // Residual r = 1 − y0·a; 1 − p is exact because p is within an ulp of 1.
         let (p, e) = two_prod(y0, a_hi);
@@ -179,14 +180,18 @@ mod tests {
         assert_eq!(ldexp(1.0, -1074), f64::from_bits(1), "smallest subnormal");
         assert_eq!(ldexp(0.75, 1024), 1.5 * 2f64.powi(1023), "0.75 · 2^1024");
         assert_eq!(ldexp(1.0, -2000), 0.0, "2^-2000 underflows to zero");
-        assert_eq!(exponent(f64::from_bits(1)), -1073, "2^-1074 = 0.5 · 2^-1073");
+        assert_eq!(
+            exponent(f64::from_bits(1)),
+            -1073,
+            "2^-1074 = 0.5 · 2^-1073"
+        );
         assert_eq!(exponent(0.75), 0, "0.75 = 0.75 · 2^0");
         assert_eq!(exponent(3.0), 2, "3 = 0.75 · 2^2");
     }
 
     #[test]
     fn powers_of_one_half_do_not_underflow() {
-        let half = ScaledDd::recip_one_plus(1.0);
+        let half = ScaledDd::recip_one_plus(1.0, 0.0);
         let p = half.powi(2000);
         assert_eq!((p.hi, p.lo, p.exp), (0.5, 0.0, -1999), "2^-2000 is {p:?}");
     }
@@ -194,13 +199,13 @@ mod tests {
     #[test]
     fn recip_one_plus_is_accurate_to_double_double() {
         // 1 + 0.375 is exact, so the residual of 8/11 can be checked directly.
-        let r = ScaledDd::recip_one_plus(0.375);
+        let r = ScaledDd::recip_one_plus(0.375, 0.0);
         let (y, ylo) = (ldexp(r.hi, r.exp), ldexp(r.lo, r.exp));
         let (p, e) = two_prod(1.375, y);
         let res = (p - 1.0) + e + 1.375 * ylo;
         assert!(res.abs() < 1e-30, "residual {res:e}");
         // 1 + 1e-17 is not a double; the low part must still carry it.
-        let r = ScaledDd::recip_one_plus(1e-17);
+        let r = ScaledDd::recip_one_plus(1e-17, 0.0);
         let (y, ylo) = (ldexp(r.hi, r.exp), ldexp(r.lo, r.exp));
         let diff = (y - 1.0) + ylo;
         assert!((diff + 1e-17).abs() < 1e-32, "1/(1 + 1e-17) - 1 = {diff:e}");

@@ -245,7 +245,11 @@ mod tests {
         assert_eq!((ts[33], ts[34]), (0.99, 1.0), "last two");
         assert_eq!(step_ts(Step::new(1.0).unwrap()), vec![0.0, 1.0], "Δt = 1");
         let fine = step_ts(Step::new(1e-4).unwrap());
-        assert_eq!((fine.len(), fine[1], fine[10000]), (10001, 1e-4, 1.0), "Δt = 1e-4");
+        assert_eq!(
+            (fine.len(), fine[1], fine[10000]),
+            (10001, 1e-4, 1.0),
+            "Δt = 1e-4"
+        );
         // A step that is no short decimal: 1/7 rounded.
         let odd = Step::new(1.0 / 7.0).unwrap();
         let ts = step_ts(odd);
@@ -259,7 +263,10 @@ mod tests {
         for k in 1..=1000 {
             let dt = k as f64 / 1000.0;
             let ts = step_ts(Step::new(dt).unwrap());
-            assert!(ts.windows(2).all(|w| w[0] < w[1]), "Δt = {dt}: not increasing");
+            assert!(
+                ts.windows(2).all(|w| w[0] < w[1]),
+                "Δt = {dt}: not increasing"
+            );
             assert_eq!(ts.last(), Some(&1.0), "Δt = {dt}: ends at 1");
             let gap = ts[ts.len() - 1] - ts[ts.len() - 2];
             assert!(gap > 1e-9 && gap <= dt + 1e-12, "Δt = {dt}: last gap {gap}");
@@ -280,14 +287,20 @@ mod tests {
             .map(|k| ArcSampling::Step(Step::new(0.01 * k as f64).unwrap()))
             .collect();
         let s = sample(&c, &sampling).unwrap();
-        let per_arc: Vec<usize> = (0..5).map(|a| s.iter().filter(|x| x.arc == a).count()).collect();
+        let per_arc: Vec<usize> = (0..5)
+            .map(|a| s.iter().filter(|x| x.arc == a).count())
+            .collect();
         assert_eq!(per_arc, vec![101, 51, 35, 26, 21], "samples per arc");
         for arc in 0..5 {
             let first = s.iter().find(|x| x.arc == arc).unwrap();
             let last = s.iter().rev().find(|x| x.arc == arc).unwrap();
             assert_eq!((first.t, last.t), (0.0, 1.0), "arc {arc} spans 0..1");
             assert_eq!(first.point, c.points()[arc], "arc {arc} starts at its P");
-            assert_eq!(last.point, c.points()[arc + 1], "arc {arc} ends at the next P");
+            assert_eq!(
+                last.point,
+                c.points()[arc + 1],
+                "arc {arc} ends at the next P"
+            );
         }
     }
 
