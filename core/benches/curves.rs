@@ -191,33 +191,3 @@ fn main() {
     }
     summary();
 }
-fn main() {
-    let quick = std::env::args().any(|a| a == "--summary");
-    if !quick {
-        let mut c = Criterion::default()
-            .sample_size(20)
-            .warm_up_time(Duration::from_millis(500))
-            .measurement_time(Duration::from_secs(2))
-            .configure_from_args();
-        bench_bezier(&mut c);
-        bench_cubic(&mut c);
-        c.final_summary();
-    }
-    summary();
-}
-#[allow(dead_code)]
-fn probe() {
-    for n in [500, 1000, 1500, 2000] {
-        let curve = bezier_curve(n);
-        for (lo, hi) in [(0.0, 0.25), (0.25, 0.5), (0.5, 0.75), (0.75, 1.0)] {
-            let ts: Vec<f64> = (0..400)
-                .map(|k| lo + (hi - lo) * k as f64 / 400.0)
-                .collect();
-            let sampling = [ArcSampling::Ts(ts.clone())];
-            let ns = ns_per_point(ts.len(), || {
-                black_box(sample(black_box(&curve), &sampling).expect("sampled"));
-            });
-            println!("n {n} t in [{lo}, {hi}): {ns:.0} ns/point");
-        }
-    }
-}
