@@ -7,16 +7,26 @@
 
 #![warn(missing_docs)]
 
+mod bernstein;
+mod bezier;
+mod coons;
 mod csv_io;
+mod cubic;
+mod curve;
+mod dd;
 mod error;
+mod hermite;
 mod kind;
 mod point;
 mod project;
 mod sample;
 
 pub use csv_io::{read_csv, write_csv, CsvPreset, MAX_CSV_BYTES, MAX_CSV_ENTRIES, MAX_CSV_LINES};
+pub use curve::{
+    basis, ArcEval, Construction, Curve, MAX_CONSTRUCTION_POINTS, MAX_COORDINATE, MAX_POINTS,
+};
 pub use error::{Error, Result};
 pub use kind::{CurveFamily, CurveKind};
 pub use point::{Point, Vec2};
 pub use project::{Entry, EntryKind, Project};
-pub use sample::Sample;
+pub use sample::{sample, sample_into, step_ts, ArcSampling, Sample, Step, MAX_SAMPLES};
