@@ -50,6 +50,11 @@ pub enum Error {
         /// The limit.
         limit: usize,
     },
+    /// A file that does not say which curve it holds, read without a type chosen.
+    #[error(
+        "the file does not say which curve type it holds (it has no \"# curve:\" line): choose one"
+    )]
+    NoCurveType,
     /// A Hermite list ends with a point that has no vector after it.
     #[error("P{point} has no vector yet: a Hermite curve needs each point followed by the tip of its vector")]
     MissingVector {

@@ -14,6 +14,7 @@ mod csv_io;
 mod cubic;
 mod curve;
 mod dd;
+mod document;
 mod error;
 mod hermite;
 mod kind;
@@ -25,8 +26,11 @@ pub use csv_io::{read_csv, write_csv, CsvPreset, MAX_CSV_BYTES, MAX_CSV_ENTRIES,
 pub use curve::{
     basis, ArcEval, Construction, Curve, MAX_CONSTRUCTION_POINTS, MAX_COORDINATE, MAX_POINTS,
 };
+pub use document::export_csv;
 pub use error::{Error, Result};
 pub use kind::{CurveFamily, CurveKind};
 pub use point::{Point, Vec2};
 pub use project::{Entry, EntryKind, Project};
-pub use sample::{sample, sample_into, step_ts, ArcSampling, Sample, Step, MAX_SAMPLES};
+pub use sample::{
+    sample, sample_into, step_ts, step_ts_from, ArcSampling, Sample, Step, MAX_SAMPLES,
+};

@@ -98,6 +98,26 @@ pub fn step_ts(step: Step) -> Vec<f64> {
     ts
 }
 
+/// The rest of an arc whose Δt changed at `from` while it was being plotted:
+/// `from, from + Δt, from + 2Δt, …` below 1, then exactly 1.
+///
+/// Each value is `from + t_k` with `t_k` from [`step_ts`], so nothing is
+/// accumulated. `from = 1` gives just `[1]`.
+///
+/// # Errors
+/// [`Error::BadParameter`] unless `from` is a number in [0, 1].
+pub fn step_ts_from(from: f64, step: Step) -> Result<Vec<f64>> {
+    check_t(from)?;
+    let below_one = 1.0 - 1e-9 * step.get();
+    let mut ts: Vec<f64> = step_ts(step)
+        .into_iter()
+        .map(|t| from + t)
+        .take_while(|&t| t < below_one)
+        .collect();
+    ts.push(1.0);
+    Ok(ts)
+}
+
 /// How one arc is sampled.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ArcSampling {
@@ -222,6 +242,18 @@ fn for_each_arc(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_changed_step_continues_from_the_current_t_to_exactly_one() {
+        let ts = step_ts_from(0.37, Step::new(0.25).expect("valid step")).expect("valid from");
+        assert_eq!(ts, vec![0.37, 0.62, 0.87, 1.0], "ts: {ts:?}");
+        let end = step_ts_from(1.0, Step::DEFAULT).expect("t = 1 is valid");
+        assert_eq!(end, vec![1.0], "from the end: {end:?}");
+        assert!(
+            step_ts_from(1.5, Step::DEFAULT).is_err(),
+            "t beyond 1 is refused"
+        );
+    }
     use crate::{CurveKind, MAX_POINTS};
 
     fn figure8() -> Curve {
