@@ -60,3 +60,10 @@ pub fn read_csv(bytes: &[u8]) -> Result<Project> {
 pub fn write_csv(project: &Project, samples: &[Sample], preset: CsvPreset) -> String {
     write::write(project, samples, preset)
 }
+
+/// The samples alone as CSV: the header `arc,t,x,y`, then one row per sample,
+/// numbers in the shortest form that reads back to the same f64 (what
+/// `curvelab sample` prints).
+pub fn write_samples_csv(samples: &[Sample]) -> String {
+    write::samples_only(samples)
+}

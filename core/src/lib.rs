@@ -22,7 +22,10 @@ mod point;
 mod project;
 mod sample;
 
-pub use csv_io::{read_csv, write_csv, CsvPreset, MAX_CSV_BYTES, MAX_CSV_ENTRIES, MAX_CSV_LINES};
+pub use csv_io::{
+    read_csv, write_csv, write_samples_csv, CsvPreset, MAX_CSV_BYTES, MAX_CSV_ENTRIES,
+    MAX_CSV_LINES,
+};
 pub use curve::{
     basis, ArcEval, Construction, Curve, MAX_CONSTRUCTION_POINTS, MAX_COORDINATE, MAX_POINTS,
 };

@@ -62,6 +62,21 @@ pub(super) fn write(project: &Project, samples: &[Sample], preset: CsvPreset) ->
     out
 }
 
+/// `arc,t,x,y` rows of `samples`, canonical numbers, LF.
+pub(super) fn samples_only(samples: &[Sample]) -> String {
+    let mut out = String::with_capacity(16 + 40 * samples.len());
+    out.push_str("arc,t,x,y\n");
+    for s in samples {
+        let (t, x, y) = (
+            format_number(s.t, false),
+            format_number(s.point.x, false),
+            format_number(s.point.y, false),
+        );
+        let _ = writeln!(out, "{},{t},{x},{y}", s.arc);
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,0 +1,119 @@
+//! Reading one input file as a curve, with errors in the `FILE:LINE: message` form.
+
+use std::fmt;
+use std::fs::File;
+use std::io::Read;
+use std::path::Path;
+
+use curvelab_core::{ArcSampling, Curve, CurveKind, Step, MAX_CSV_BYTES};
+
+/// What a command needs from its arguments to turn a file into a curve.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct CurveChoice {
+    /// The curve type; the file's `# curve:` line when `None`.
+    pub(crate) kind: Option<CurveKind>,
+    /// Δt for every arc; the file's recorded sampling (else 0.01) when `None`.
+    pub(crate) step: Option<Step>,
+}
+
+/// A file read as a curve with its sampling.
+#[derive(Debug, Clone)]
+pub(crate) struct Loaded {
+    pub(crate) curve: Curve,
+    pub(crate) sampling: Vec<ArcSampling>,
+}
+
+/// One input that could not be used: `FILE:LINE: message` or `FILE: message`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(crate) struct InputError {
+    file: String,
+    line: Option<usize>,
+    message: String,
+}
+
+impl InputError {
+    pub(crate) fn new(file: &Path, line: Option<usize>, message: impl Into<String>) -> Self {
+        Self {
+            file: file.display().to_string(),
+            line,
+            message: message.into(),
+        }
+    }
+}
+
+impl fmt::Display for InputError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.line {
+            Some(line) => write!(f, "{}:{line}: {}", self.file, self.message),
+            None => write!(f, "{}: {}", self.file, self.message),
+        }
+    }
+}
+
+/// A command failed and has already said why on stderr.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Failure {
+    Reported,
+}
+
+/// Reads `path` and makes its curve as `choice` says.
+pub(crate) fn load(path: &Path, choice: CurveChoice) -> Result<Loaded, InputError> {
+    let bytes = read_bounded(path)?;
+    let project = curvelab_core::read_csv(&bytes).map_err(|e| core_error(path, &e))?;
+    let curve = project
+        .to_curve(choice.kind)
+        .map_err(|e| core_error(path, &e))?;
+    let sampling = match choice.step {
+        Some(step) => vec![ArcSampling::Step(step)],
+        None => project.recorded_sampling(),
+    };
+    Ok(Loaded { curve, sampling })
+}
+
+fn read_bounded(path: &Path) -> Result<Vec<u8>, InputError> {
+    let file = File::open(path).map_err(|e| InputError::new(path, None, io_message(&e)))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_CSV_BYTES as u64 + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| InputError::new(path, None, io_message(&e)))?;
+    Ok(bytes)
+}
+
+fn io_message(err: &std::io::Error) -> String {
+    match err.kind() {
+        std::io::ErrorKind::NotFound => "no such file".into(),
+        std::io::ErrorKind::PermissionDenied => "permission denied".into(),
+        _ if err.raw_os_error() == Some(21) => "is a folder, not a file".into(),
+        _ => err.to_string(),
+    }
+}
+
+/// A core error about `path`: its line in the prefix, its message after it.
+pub(crate) fn core_error(path: &Path, err: &curvelab_core::Error) -> InputError {
+    let message = match err {
+        curvelab_core::Error::Csv { message, column: Some(column), .. } => {
+            format!("column {column}: {message}")
+        }
+        curvelab_core::Error::Csv { message, .. }
+        | curvelab_core::Error::Encoding { message, .. } => message.clone(),
+        curvelab_core::Error::NoCurveType => {
+            "the file does not say which curve type it holds (it has no \"# curve:\" line): give one with --curve ID".into()
+        }
+        other => other.to_string(),
+    };
+    InputError::new(path, err.line(), message)
+}
+
+/// Parses `--curve`: any id of the ten, or `hermite`, `bezier`, `coons` for the n-variants.
+pub(crate) fn parse_curve(text: &str) -> Result<CurveKind, String> {
+    CurveKind::parse(text).map_err(|e| e.to_string())
+}
+
+/// Parses `--step`: a Δt in [0.0001, 1].
+pub(crate) fn parse_step(text: &str) -> Result<Step, String> {
+    let dt: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("\"{text}\" is not a number"))?;
+    Step::new(dt).map_err(|e| e.to_string())
+}

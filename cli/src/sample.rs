@@ -1,0 +1,49 @@
+//! `curvelab sample FILE`: the curve's samples as CSV on stdout.
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use clap::Args;
+use curvelab_core::{CurveKind, Step};
+
+use crate::input::{self, CurveChoice, Failure};
+
+/// Print every sample of the curve in FILE as CSV (arc,t,x,y).
+#[derive(Debug, Args)]
+#[command(
+    after_help = "Example:\n  curvelab sample task1.csv --curve hermite-n --step 0.02\n\nFILE is a CurveLab CSV file, a spreadsheet export of one, or a plain list of x,y\nrows. Without --curve the file's \"# curve:\" line names the curve type. Without\n--step the file's recorded sampling (its C rows) is used, else Δt = 0.01."
+)]
+pub(crate) struct SampleArgs {
+    /// The CSV file to read.
+    file: PathBuf,
+    /// The curve type: hermite-1..3, hermite-n, bezier-1..3, bezier-n, coons-4, coons-n
+    /// (hermite, bezier, coons mean the n-variants).
+    #[arg(long, value_name = "ID", value_parser = input::parse_curve)]
+    curve: Option<CurveKind>,
+    /// Δt for every arc, from 0.0001 to 1.
+    #[arg(long, value_name = "DT", value_parser = input::parse_step)]
+    step: Option<Step>,
+}
+
+/// Runs `curvelab sample`.
+pub(crate) fn run(args: &SampleArgs) -> Result<(), Failure> {
+    let choice = CurveChoice {
+        kind: args.curve,
+        step: args.step,
+    };
+    let loaded = input::load(&args.file, choice).map_err(|e| {
+        eprintln!("{e}");
+        Failure::Reported
+    })?;
+    let samples = curvelab_core::sample(&loaded.curve, &loaded.sampling).map_err(|e| {
+        eprintln!("{}", input::core_error(&args.file, &e));
+        Failure::Reported
+    })?;
+    let text = curvelab_core::write_samples_csv(&samples);
+    let mut stdout = std::io::stdout().lock();
+    // A closed pipe (`| head`) is not an error of the input.
+    let _ = stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush());
+    Ok(())
+}

@@ -1,0 +1,156 @@
+//! `curvelab sample` as a user runs it: on the shared fixtures, good and bad.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn fixtures() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures")
+}
+
+fn curvelab(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_curvelab"))
+        .args(args)
+        .current_dir(fixtures())
+        .output()
+        .expect("the curvelab binary runs")
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+#[test]
+fn replays_the_recorded_sampling_of_figure_8() {
+    let out = curvelab(&["sample", "figure8-hermite-n.csv"]);
+    assert!(
+        out.status.success(),
+        "status {:?}, stderr {}",
+        out.status,
+        text(&out.stderr)
+    );
+    let stdout = text(&out.stdout);
+    let file = std::fs::read_to_string(fixtures().join("figure8-hermite-n.csv")).expect("fixture");
+    // Every C row of the file (x, y, arc, t) comes back as a sample row (arc, t, x, y).
+    let expected: Vec<String> = file
+        .lines()
+        .filter(|l| l.starts_with("C,"))
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            format!("{},{},{},{}", f[4], f[5], f[2], f[3])
+        })
+        .collect();
+    let got: Vec<&str> = stdout.lines().skip(1).collect();
+    assert_eq!(
+        stdout.lines().next(),
+        Some("arc,t,x,y"),
+        "header of {stdout}"
+    );
+    assert_eq!(got.len(), expected.len(), "sample count");
+    for (g, e) in got.iter().zip(&expected) {
+        let g: Vec<f64> = g.split(',').map(|v| v.parse().expect("number")).collect();
+        let e: Vec<f64> = e.split(',').map(|v| v.parse().expect("number")).collect();
+        assert_eq!(g[..2], e[..2], "arc and t replayed exactly: {g:?} vs {e:?}");
+        // The file's x, y come from an independent evaluation of the same formula.
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs().max(1.0);
+        assert!(
+            close(g[2], e[2]) && close(g[3], e[3]),
+            "point {g:?} vs the file's {e:?}"
+        );
+    }
+    let arcs: std::collections::BTreeSet<&str> =
+        got.iter().filter_map(|l| l.split(',').next()).collect();
+    assert_eq!(arcs.len(), 5, "five arcs: {arcs:?}");
+}
+
+#[test]
+fn a_plain_xy_list_needs_a_curve_type_and_takes_a_step() {
+    let out = curvelab(&["sample", "xy-headerless.csv"]);
+    assert_eq!(out.status.code(), Some(2), "exit status");
+    let err = text(&out.stderr);
+    assert!(
+        err.starts_with("xy-headerless.csv: "),
+        "FILE: prefix: {err}"
+    );
+    assert!(err.contains("--curve"), "says how to fix it: {err}");
+    assert_eq!(err.lines().count(), 1, "one line: {err}");
+
+    let out = curvelab(&[
+        "sample",
+        "xy-headerless.csv",
+        "--curve",
+        "bezier",
+        "--step",
+        "0.5",
+    ]);
+    assert!(out.status.success(), "stderr {}", text(&out.stderr));
+    let rows: Vec<String> = text(&out.stdout).lines().map(str::to_owned).collect();
+    assert_eq!(rows.len(), 4, "header and t = 0, 0.5, 1: {rows:?}");
+    assert_eq!(
+        rows[1].split(',').take(2).collect::<Vec<_>>(),
+        ["0", "0"],
+        "first row {rows:?}"
+    );
+    assert_eq!(
+        rows[3].split(',').take(2).collect::<Vec<_>>(),
+        ["0", "1"],
+        "last row {rows:?}"
+    );
+}
+
+#[test]
+fn every_bad_fixture_is_one_line_with_its_line_number_and_status_2() {
+    let bad = fixtures().join("bad");
+    let mut names: Vec<_> = std::fs::read_dir(&bad)
+        .expect("bad fixtures")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert!(names.len() >= 15, "at least 15 bad files: {names:?}");
+    for name in names {
+        let rel = format!("bad/{name}");
+        let out = curvelab(&["sample", &rel, "--curve", "hermite-n"]);
+        let err = text(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{name}: status, stderr {err}");
+        assert!(
+            err.starts_with(&format!("{rel}:")),
+            "{name}: FILE: prefix: {err}"
+        );
+        assert_eq!(err.lines().count(), 1, "{name}: one line: {err}");
+        assert!(!err.contains("panicked"), "{name}: {err}");
+    }
+}
+
+#[test]
+fn a_bad_line_is_named_in_the_prefix() {
+    let out = curvelab(&["sample", "bad/arc-ends-before-1.csv"]);
+    let err = text(&out.stderr);
+    assert!(
+        err.starts_with("bad/arc-ends-before-1.csv:7: column 6: "),
+        "line and column: {err}"
+    );
+}
+
+#[test]
+fn help_explains_with_an_example() {
+    let out = curvelab(&["sample", "--help"]);
+    let help = text(&out.stdout);
+    assert!(out.status.success(), "status {:?}", out.status);
+    assert!(
+        help.contains("curvelab sample task1.csv"),
+        "example in {help}"
+    );
+    assert!(help.contains("--step"), "options in {help}");
+    let top = text(&curvelab(&["--help"]).stdout);
+    assert!(top.contains("sample"), "subcommands in {top}");
+}
+
+#[test]
+fn a_step_outside_the_range_is_refused() {
+    let out = curvelab(&["sample", "figure8-hermite-n.csv", "--step", "3"]);
+    assert_eq!(out.status.code(), Some(2), "usage errors exit 2 too");
+    assert!(
+        text(&out.stderr).contains("0.0001"),
+        "says the range: {}",
+        text(&out.stderr)
+    );
+}
