@@ -50,4 +50,20 @@ pub enum Error {
         /// The limit.
         limit: usize,
     },
+    /// The scale of an exported picture is not a finite number in 0.25 … 8.
+    #[error("the image scale {0} is outside the allowed range 0.25 … 8")]
+    BadScale(f32),
+    /// A point of a picture cannot be drawn.
+    #[error("{what}{index} cannot be drawn: {reason}")]
+    Undrawable {
+        /// What the point is, e.g. "point P", "vector tip V", "curve sample ".
+        what: &'static str,
+        /// Its index among its kind.
+        index: usize,
+        /// Why it cannot be drawn.
+        reason: &'static str,
+    },
+    /// The PNG encoder failed.
+    #[error("the PNG image could not be written: {0}")]
+    ImageEncoding(String),
 }

@@ -10,9 +10,16 @@
 mod error;
 mod kind;
 mod point;
+#[cfg(feature = "render")]
+mod render;
 mod sample;
 
 pub use error::{Error, Result};
 pub use kind::{CurveFamily, CurveKind};
 pub use point::{Point, Vec2};
+#[cfg(feature = "render")]
+pub use render::{
+    render_pixmap, render_png, Palette, RenderOptions, Rgb, Scene, Theme, MAX_COORDINATE,
+    MAX_SCALE, MIN_SCALE,
+};
 pub use sample::Sample;

@@ -1,0 +1,369 @@
+//! Drawing a validated scene, layer by layer, from the grid up to the caption.
+
+use tiny_skia::{
+    FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, Stroke, StrokeDash, Transform,
+};
+
+use super::palette::{Palette, Rgb};
+use super::text::{draw_labels, Anchor, Font, Label};
+use super::view::View;
+use super::{RenderOptions, Scene};
+use crate::{CurveFamily, Point};
+
+/// Sizes at scale 1, in pixels (= logical units of the default view).
+mod size {
+    pub(super) const GRID: f32 = 1.0;
+    pub(super) const AXES: f32 = 1.5;
+    pub(super) const POLYGON: f32 = 1.5;
+    pub(super) const POLYGON_DASH: [f32; 2] = [7.0, 5.0];
+    pub(super) const CONSTRUCTION: f32 = 1.25;
+    pub(super) const CONSTRUCTION_DASH: [f32; 2] = [3.0, 4.0];
+    pub(super) const MIDPOINT_RADIUS: f32 = 2.5;
+    pub(super) const CURVE: f32 = 2.0;
+    pub(super) const SAMPLE_RADIUS: f32 = 2.25;
+    pub(super) const VECTOR: f32 = 2.25;
+    pub(super) const ARROW_LENGTH: f32 = 13.0;
+    pub(super) const ARROW_HALF_WIDTH: f32 = 5.5;
+    pub(super) const POINT_RADIUS: f32 = 6.0;
+    pub(super) const R_RADIUS: f32 = 6.0;
+    /// Background ring around point markers, so they stand off the curve.
+    pub(super) const RING: f32 = 2.0;
+    pub(super) const LABEL: f32 = 15.0;
+    /// Gap between a marker's edge and its label.
+    pub(super) const LABEL_GAP: f32 = 6.0;
+    pub(super) const HALO: f32 = 4.0;
+    pub(super) const CAPTION: f32 = 15.0;
+    pub(super) const CAPTION_MARGIN: f32 = 12.0;
+}
+
+/// Draws every layer of `scene` onto `pixmap` (which the caller sized).
+pub(super) fn draw(pixmap: &mut Pixmap, scene: &Scene, options: &RenderOptions) {
+    let colors = options.theme.palette();
+    let s = options.scale;
+    let all = scene
+        .placed
+        .iter()
+        .chain(scene.samples.iter().map(|x| &x.point))
+        .chain(&scene.r_points);
+    let view = View::fit(all, f64::from(pixmap.width()));
+    let hermite = scene.kind.family() == CurveFamily::Hermite;
+    let (points, tips): (Vec<Point>, Vec<Point>) = if hermite {
+        (
+            scene.placed.iter().step_by(2).copied().collect(),
+            scene.placed.iter().skip(1).step_by(2).copied().collect(),
+        )
+    } else {
+        (scene.placed.clone(), Vec::new())
+    };
+    let px = |p: &Point| view.pixel(*p);
+
+    pixmap.fill(colors.background.to_skia());
+    if options.grid {
+        grid(pixmap, &view, &colors, s);
+    }
+    if options.construction && scene.kind.family() == CurveFamily::Coons {
+        // R(j) = (P(j) + 4 P(j+1) + P(j+2)) / 6 lies on the median from P(j+1)
+        // to the midpoint M of P(j) P(j+2), one third of the way to M.
+        let (mut medians, mut ends) = (PathBuilder::new(), PathBuilder::new());
+        for w in points.windows(3).take(scene.r_points.len()) {
+            let mid = px(&Point::new(
+                (w[0].x + w[2].x) / 2.0,
+                (w[0].y + w[2].y) / 2.0,
+            ));
+            segment(&mut medians, px(&w[1]), mid);
+            ends.push_circle(mid.0, mid.1, size::MIDPOINT_RADIUS * s);
+        }
+        let dash = size::CONSTRUCTION_DASH.map(|d| d * s);
+        stroke(
+            pixmap,
+            medians,
+            colors.construction,
+            size::CONSTRUCTION * s,
+            Some(&dash),
+        );
+        fill(pixmap, ends.finish(), colors.construction);
+    }
+    if !hermite {
+        let mut pb = PathBuilder::new();
+        polyline(&mut pb, points.iter().map(px));
+        let dash = size::POLYGON_DASH.map(|d| d * s);
+        stroke(pixmap, pb, colors.polygon, size::POLYGON * s, Some(&dash));
+    }
+    curve(pixmap, scene, &view, &colors, s);
+    let arrows = arrows(pixmap, &points, &tips, &view, colors.vectors, s);
+    markers(
+        pixmap,
+        &scene.r_points,
+        &view,
+        colors.construction,
+        colors.background,
+        s,
+        Marker::Diamond,
+    );
+    markers(
+        pixmap,
+        &points,
+        &view,
+        colors.points,
+        colors.background,
+        s,
+        Marker::Disc,
+    );
+
+    let Some(mut font) = Font::bundled() else {
+        return;
+    };
+    let mut labels = Vec::new();
+    if options.indices {
+        let below = |p: &Point| {
+            let (x, y) = px(p);
+            Anchor::TopCenter(x, y + (size::POINT_RADIUS + size::LABEL_GAP) * s)
+        };
+        let label = |text: String, anchor, color| Label {
+            text,
+            anchor,
+            size: size::LABEL * s,
+            color,
+        };
+        for (j, p) in points.iter().enumerate() {
+            labels.push(label(format!("P{j}"), below(p), colors.points));
+        }
+        for (j, p) in scene.r_points.iter().enumerate() {
+            labels.push(label(format!("R{j}"), below(p), colors.construction));
+        }
+        for (j, (arrow, p)) in arrows.iter().zip(&points).enumerate() {
+            let text = format!("V{j}");
+            let (w, h) = (font.width(&text, size::LABEL * s), 0.729 * size::LABEL * s);
+            let anchor = match arrow {
+                Some((tip, (ux, uy))) => {
+                    let reach = size::LABEL_GAP * s + 0.5 * (ux.abs() * w + uy.abs() * h);
+                    Anchor::Center(tip.0 + ux * reach, tip.1 + uy * reach)
+                }
+                None => {
+                    let (x, y) = px(p);
+                    let off = (size::POINT_RADIUS + size::LABEL_GAP) * s;
+                    Anchor::Center(x + off + w / 2.0, y - off - h / 2.0)
+                }
+            };
+            labels.push(label(text, anchor, colors.vectors));
+        }
+    }
+    if options.caption {
+        let y = pixmap.height() as f32 - size::CAPTION_MARGIN * s;
+        labels.push(Label {
+            text: caption(scene, points.len(), tips.len()),
+            anchor: Anchor::BaselineLeft(size::CAPTION_MARGIN * s, y),
+            size: size::CAPTION * s,
+            color: colors.caption,
+        });
+    }
+    draw_labels(
+        pixmap,
+        &mut font,
+        &labels,
+        colors.background,
+        size::HALO * s,
+    );
+}
+
+/// "Bézier, third degree · 4 points · 1 arc · 101 samples".
+fn caption(scene: &Scene, points: usize, vectors: usize) -> String {
+    let count =
+        |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
+    let mut parts = vec![
+        scene.kind.label().to_owned(),
+        count(points, "point", "points"),
+    ];
+    if scene.kind.has_vectors() {
+        parts.push(count(vectors, "vector", "vectors"));
+    }
+    parts.push(count(scene.kind.arcs_for(points), "arc", "arcs"));
+    parts.push(count(scene.samples.len(), "sample", "samples"));
+    parts.join(" · ")
+}
+
+/// Grid lines at multiples of the grid step, then the axes where they are in view.
+fn grid(pixmap: &mut Pixmap, view: &View, colors: &Palette, s: f32) {
+    let step = view.grid_step();
+    let (w, h) = (pixmap.width() as f32, pixmap.height() as f32);
+    let mut pb = PathBuilder::new();
+    let mut x = (view.left / step).ceil() * step;
+    while x <= view.left + view.width {
+        let (px, _) = view.pixel(Point::new(x, 0.0));
+        segment(&mut pb, (px, 0.0), (px, h));
+        x += step;
+    }
+    let mut y = (view.bottom / step).ceil() * step;
+    while y <= view.bottom + view.height() {
+        let (_, py) = view.pixel(Point::new(0.0, y));
+        segment(&mut pb, (0.0, py), (w, py));
+        y += step;
+    }
+    stroke(pixmap, pb, colors.grid, size::GRID * s, None);
+    let (ox, oy) = view.pixel(Point::new(0.0, 0.0));
+    let mut pb = PathBuilder::new();
+    segment(&mut pb, (ox, 0.0), (ox, h));
+    segment(&mut pb, (0.0, oy), (w, oy));
+    stroke(pixmap, pb, colors.axes, size::AXES * s, None);
+}
+
+/// The curve line through the samples, broken between arcs, and a dot at each sample.
+fn curve(pixmap: &mut Pixmap, scene: &Scene, view: &View, colors: &Palette, s: f32) {
+    let mut line = PathBuilder::new();
+    let mut dots = PathBuilder::new();
+    let mut arc = None;
+    for sample in &scene.samples {
+        let (x, y) = view.pixel(sample.point);
+        if arc == Some(sample.arc) {
+            line.line_to(x, y);
+        } else {
+            line.move_to(x, y);
+            arc = Some(sample.arc);
+        }
+        dots.push_circle(x, y, size::SAMPLE_RADIUS * s);
+    }
+    stroke(pixmap, line, colors.curve, size::CURVE * s, None);
+    fill(pixmap, dots.finish(), colors.samples);
+}
+
+/// A pixel position and the unit direction of a drawn arrow.
+type Arrow = ((f32, f32), (f32, f32));
+
+/// Hermite vectors as arrows from P(j) to the tip; `None` for a vector too
+/// short to show a direction.
+fn arrows(
+    pixmap: &mut Pixmap,
+    points: &[Point],
+    tips: &[Point],
+    view: &View,
+    color: Rgb,
+    s: f32,
+) -> Vec<Option<Arrow>> {
+    let mut shafts = PathBuilder::new();
+    let mut heads = PathBuilder::new();
+    let mut out = Vec::with_capacity(tips.len());
+    for (p, tip) in points.iter().zip(tips) {
+        let (a, b) = (view.pixel(*p), view.pixel(*tip));
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let len = dx.hypot(dy);
+        if !len.is_finite() || len < 0.5 * s {
+            out.push(None);
+            continue;
+        }
+        let (ux, uy) = (dx / len, dy / len);
+        let head = (size::ARROW_LENGTH * s).min(0.6 * len);
+        let half = head * size::ARROW_HALF_WIDTH / size::ARROW_LENGTH;
+        let base = (b.0 - ux * head, b.1 - uy * head);
+        let shaft_end = (b.0 - ux * head * 0.8, b.1 - uy * head * 0.8);
+        segment(&mut shafts, a, shaft_end);
+        heads.move_to(b.0, b.1);
+        heads.line_to(base.0 - uy * half, base.1 + ux * half);
+        heads.line_to(base.0 + uy * half, base.1 - ux * half);
+        heads.close();
+        out.push(Some((b, (ux, uy))));
+    }
+    let line = Stroke {
+        width: size::VECTOR * s,
+        line_cap: LineCap::Round,
+        ..Stroke::default()
+    };
+    if let Some(path) = shafts.finish() {
+        pixmap.stroke_path(&path, &paint(color), &line, Transform::identity(), None);
+    }
+    fill(pixmap, heads.finish(), color);
+    out
+}
+
+/// The shape of a point marker.
+#[derive(Clone, Copy)]
+enum Marker {
+    /// Control points.
+    Disc,
+    /// Coons R(j) points, so they differ from control points by shape too.
+    Diamond,
+}
+
+/// Point markers with a ring of the background colour around each.
+fn markers(
+    pixmap: &mut Pixmap,
+    points: &[Point],
+    view: &View,
+    color: Rgb,
+    ring: Rgb,
+    s: f32,
+    marker: Marker,
+) {
+    let shape = |pb: &mut PathBuilder, (x, y): (f32, f32), r: f32| match marker {
+        Marker::Disc => pb.push_circle(x, y, r),
+        Marker::Diamond => {
+            let r = r * 1.25;
+            pb.move_to(x, y - r);
+            pb.line_to(x + r, y);
+            pb.line_to(x, y + r);
+            pb.line_to(x - r, y);
+            pb.close();
+        }
+    };
+    let radius = match marker {
+        Marker::Disc => size::POINT_RADIUS,
+        Marker::Diamond => size::R_RADIUS,
+    } * s;
+    let (mut outer, mut inner) = (PathBuilder::new(), PathBuilder::new());
+    for p in points {
+        let at = view.pixel(*p);
+        shape(&mut outer, at, radius + size::RING * s);
+        shape(&mut inner, at, radius);
+    }
+    fill(pixmap, outer.finish(), ring);
+    fill(pixmap, inner.finish(), color);
+}
+
+fn paint(color: Rgb) -> Paint<'static> {
+    let mut paint = Paint {
+        anti_alias: true,
+        ..Paint::default()
+    };
+    paint.set_color(color.to_skia());
+    paint
+}
+
+fn segment(pb: &mut PathBuilder, a: (f32, f32), b: (f32, f32)) {
+    pb.move_to(a.0, a.1);
+    pb.line_to(b.0, b.1);
+}
+
+fn polyline(pb: &mut PathBuilder, mut points: impl Iterator<Item = (f32, f32)>) {
+    if let Some((x, y)) = points.next() {
+        pb.move_to(x, y);
+        for (x, y) in points {
+            pb.line_to(x, y);
+        }
+    }
+}
+
+/// Strokes a path with round joins; an empty or degenerate path draws nothing.
+fn stroke(pixmap: &mut Pixmap, pb: PathBuilder, color: Rgb, width: f32, dash: Option<&[f32; 2]>) {
+    let Some(path) = pb.finish() else {
+        return;
+    };
+    let stroke = Stroke {
+        width,
+        line_cap: LineCap::Round,
+        line_join: LineJoin::Round,
+        dash: dash.and_then(|d| StrokeDash::new(d.to_vec(), 0.0)),
+        ..Stroke::default()
+    };
+    pixmap.stroke_path(&path, &paint(color), &stroke, Transform::identity(), None);
+}
+
+fn fill(pixmap: &mut Pixmap, path: Option<Path>, color: Rgb) {
+    if let Some(path) = path {
+        pixmap.fill_path(
+            &path,
+            &paint(color),
+            FillRule::Winding,
+            Transform::identity(),
+            None,
+        );
+    }
+}

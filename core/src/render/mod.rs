@@ -1,0 +1,240 @@
+//! PNG export of a CurveLab picture, drawn from data with tiny-skia.
+//!
+//! The picture is the app's canvas: the logical plane 0..1000 × 0..700
+//! (x right, y up) on an image of `1000·scale × 700·scale` pixels, with an
+//! optional grid, the control points, Hermite vectors, the control polygon,
+//! the curve through its samples, Coons R(j) points, labels and a caption.
+//! When some point lies outside the default view, the view grows to show
+//! everything (see [`Scene`] for the rule).
+
+mod draw;
+mod palette;
+mod text;
+mod view;
+
+pub use palette::{Palette, Rgb, Theme};
+
+use crate::{CurveFamily, CurveKind, Error, Point, Result, Sample};
+
+/// The smallest accepted [`RenderOptions::scale`].
+pub const MIN_SCALE: f32 = 0.25;
+/// The largest accepted [`RenderOptions::scale`].
+pub const MAX_SCALE: f32 = 8.0;
+/// Coordinates farther than this from the origin are refused: no picture of
+/// them could show anything, and their arithmetic would lose all precision.
+pub const MAX_COORDINATE: f64 = 1e9;
+
+/// What a picture shows: the data of one curve, as the app holds it.
+///
+/// The view is the default 0..1000 × 0..700 when every point (placed,
+/// sample and R point) lies in it. Otherwise it is the box around the
+/// default view and all points, grown by 5 % on each side and widened to the
+/// 10 : 7 shape of the image, so nothing is cut off; line widths, dots and
+/// text keep their size.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scene {
+    /// The curve type; its family decides how `placed` is read.
+    pub kind: CurveKind,
+    /// The placed points in placement order. Hermite reads them as
+    /// P0, tip of V0, P1, tip of V1, …; Bézier and Coons as P0, P1, ….
+    pub placed: Vec<Point>,
+    /// The computed curve samples, arcs in order; the line is drawn through
+    /// them in this order and broken where the arc index changes.
+    pub samples: Vec<Sample>,
+    /// Coons R(j) points (the arcs' start points), empty for other curves.
+    pub r_points: Vec<Point>,
+}
+
+/// How to draw a [`Scene`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RenderOptions {
+    /// Pixels per logical unit: 1 gives 1000 × 700 pixels, 4 gives
+    /// 4000 × 2800. Must be finite and in 0.25 ..= 8. Line widths, dots and
+    /// text grow with it.
+    pub scale: f32,
+    /// A light grid every 50 units and the axes x = 0, y = 0.
+    pub grid: bool,
+    /// Labels P0, P1, …, V0, V1, … and R0, R1, … beside the points.
+    pub indices: bool,
+    /// A caption with the curve type and the counts, bottom left.
+    pub caption: bool,
+    /// Construction lines (Coons: the median from P(j+1) to the midpoint of
+    /// P(j) P(j+2), on which R(j) lies one third of the way); other curve
+    /// types have none.
+    pub construction: bool,
+    /// Light (default) or dark colours.
+    pub theme: Theme,
+}
+
+impl Default for RenderOptions {
+    fn default() -> Self {
+        Self {
+            scale: 1.0,
+            grid: true,
+            indices: true,
+            caption: true,
+            construction: false,
+            theme: Theme::Light,
+        }
+    }
+}
+
+/// Draws `scene` and encodes it as PNG bytes (8-bit RGBA, opaque).
+///
+/// # Errors
+/// [`Error::BadScale`] when the scale is not a finite number in 0.25 ..= 8;
+/// [`Error::Undrawable`] when a point, sample or R point has a coordinate that
+/// is not finite or lies beyond [`MAX_COORDINATE`]; [`Error::ImageEncoding`]
+/// if the PNG encoder fails.
+pub fn render_png(scene: &Scene, options: &RenderOptions) -> Result<Vec<u8>> {
+    let pixmap = render_pixmap(scene, options)?;
+    pixmap
+        .encode_png()
+        .map_err(|e| Error::ImageEncoding(e.to_string()))
+}
+
+/// Draws `scene` into a new pixmap of `1000·scale × 700·scale` pixels
+/// (premultiplied RGBA, fully opaque).
+///
+/// # Errors
+/// As [`render_png`], except for encoding.
+pub fn render_pixmap(scene: &Scene, options: &RenderOptions) -> Result<tiny_skia::Pixmap> {
+    check_scale(options.scale)?;
+    check_scene(scene)?;
+    let width = (1000.0 * options.scale).round() as u32;
+    let height = (700.0 * options.scale).round() as u32;
+    let mut pixmap = tiny_skia::Pixmap::new(width, height).ok_or(Error::BadScale(options.scale))?;
+    draw::draw(&mut pixmap, scene, options);
+    Ok(pixmap)
+}
+
+fn check_scale(scale: f32) -> Result<()> {
+    if scale.is_finite() && (MIN_SCALE..=MAX_SCALE).contains(&scale) {
+        Ok(())
+    } else {
+        Err(Error::BadScale(scale))
+    }
+}
+
+fn check_scene(scene: &Scene) -> Result<()> {
+    let hermite = scene.kind.family() == CurveFamily::Hermite;
+    let placed = scene.placed.iter().enumerate().map(|(i, p)| {
+        let what = match (hermite, i % 2) {
+            (true, 0) => ("point P", i / 2),
+            (true, _) => ("vector tip V", i / 2),
+            (false, _) => ("point P", i),
+        };
+        (what, *p)
+    });
+    let samples = scene
+        .samples
+        .iter()
+        .enumerate()
+        .map(|(i, s)| (("curve sample ", i), s.point));
+    let r_points = scene
+        .r_points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (("point R", i), *p));
+    for ((what, index), p) in placed.chain(samples).chain(r_points) {
+        let reason = if !p.is_finite() {
+            "a coordinate is not a finite number"
+        } else if p.x.abs() > MAX_COORDINATE || p.y.abs() > MAX_COORDINATE {
+            "it lies more than 1 000 000 000 units from the origin"
+        } else {
+            continue;
+        };
+        return Err(Error::Undrawable {
+            what,
+            index,
+            reason,
+        });
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scene(placed: Vec<Point>) -> Scene {
+        Scene {
+            kind: CurveKind::HermiteN,
+            placed,
+            samples: Vec::new(),
+            r_points: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn scale_outside_the_range_is_refused() {
+        let s = scene(Vec::new());
+        for scale in [0.0, 0.2, 8.5, f32::NAN, f32::INFINITY, -1.0] {
+            let options = RenderOptions {
+                scale,
+                ..RenderOptions::default()
+            };
+            let got = render_pixmap(&s, &options).map(|p| p.width());
+            assert!(
+                matches!(got, Err(Error::BadScale(_))),
+                "scale {scale} gave {got:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn image_size_follows_the_scale() {
+        let s = scene(Vec::new());
+        for (scale, w, h) in [(0.25, 250, 175), (1.0, 1000, 700), (2.0, 2000, 1400)] {
+            let options = RenderOptions {
+                scale,
+                ..RenderOptions::default()
+            };
+            let p = render_pixmap(&s, &options).expect("an empty scene draws");
+            assert_eq!((p.width(), p.height()), (w, h), "scale {scale}");
+        }
+    }
+
+    #[test]
+    fn non_finite_vector_tip_is_named_in_the_error() {
+        let s = scene(vec![
+            Point::new(1.0, 2.0),
+            Point::new(3.0, 4.0),
+            Point::new(5.0, 6.0),
+            Point::new(f64::NAN, 0.0),
+        ]);
+        let err = render_png(&s, &RenderOptions::default()).expect_err("NaN is refused");
+        assert_eq!(
+            err.to_string(),
+            "vector tip V1 cannot be drawn: a coordinate is not a finite number",
+            "{err:?}"
+        );
+    }
+
+    #[test]
+    fn far_away_sample_and_r_point_are_refused() {
+        let mut s = scene(Vec::new());
+        s.kind = CurveKind::CoonsN;
+        s.r_points = vec![Point::new(0.0, 0.0), Point::new(0.0, -2e9)];
+        let err = render_png(&s, &RenderOptions::default()).expect_err("far R point");
+        assert!(err.to_string().starts_with("point R1 cannot"), "{err}");
+        s.r_points.clear();
+        s.samples = vec![Sample {
+            arc: 0,
+            t: 0.0,
+            point: Point::new(f64::INFINITY, 1.0),
+        }];
+        let err = render_png(&s, &RenderOptions::default()).expect_err("infinite sample");
+        assert!(
+            err.to_string().starts_with("curve sample 0 cannot"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn png_bytes_start_with_the_signature() {
+        let s = scene(vec![Point::new(100.0, 100.0)]);
+        let png = render_png(&s, &RenderOptions::default()).expect("draws");
+        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "PNG signature");
+    }
+}
