@@ -1,10 +1,10 @@
 //! Drawing a validated scene, layer by layer, from the grid up to the caption.
 
-use tiny_skia::{
-    FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, Stroke, StrokeDash, Transform,
-};
+use tiny_skia::{FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, Stroke, Transform};
 
+use super::ink::Ink;
 use super::palette::{Palette, Rgb};
+use super::stamp::Stamp;
 use super::text::{draw_labels, Anchor, Font, Label};
 use super::view::View;
 use super::{RenderOptions, Scene};
@@ -58,39 +58,35 @@ pub(super) fn draw(pixmap: &mut Pixmap, scene: &Scene, options: &RenderOptions) 
     let px = |p: &Point| view.pixel(*p);
 
     pixmap.fill(colors.background.to_skia());
+    let mut ink = Ink::for_pixmap(pixmap);
     if options.grid {
         grid(pixmap, &view, &colors, s);
     }
     if options.construction && scene.kind.family() == CurveFamily::Coons {
         // R(j) = (P(j) + 4 P(j+1) + P(j+2)) / 6 lies on the median from P(j+1)
         // to the midpoint M of P(j) P(j+2), one third of the way to M.
-        let (mut medians, mut ends) = (PathBuilder::new(), PathBuilder::new());
+        let dash = (
+            size::CONSTRUCTION_DASH[0] * s,
+            size::CONSTRUCTION_DASH[1] * s,
+        );
         for w in points.windows(3).take(scene.r_points.len()) {
             let mid = px(&Point::new(
                 (w[0].x + w[2].x) / 2.0,
                 (w[0].y + w[2].y) / 2.0,
             ));
-            segment(&mut medians, px(&w[1]), mid);
-            ends.push_circle(mid.0, mid.1, size::MIDPOINT_RADIUS * s);
+            ink.dashed(&[px(&w[1]), mid], size::CONSTRUCTION * s, dash);
+            ink.dot(mid, size::MIDPOINT_RADIUS * s);
         }
-        let dash = size::CONSTRUCTION_DASH.map(|d| d * s);
-        stroke(
-            pixmap,
-            medians,
-            colors.construction,
-            size::CONSTRUCTION * s,
-            Some(&dash),
-        );
-        fill(pixmap, ends.finish(), colors.construction);
+        ink.flush(pixmap, colors.construction);
     }
     if !hermite {
-        let mut pb = PathBuilder::new();
-        polyline(&mut pb, points.iter().map(px));
-        let dash = size::POLYGON_DASH.map(|d| d * s);
-        stroke(pixmap, pb, colors.polygon, size::POLYGON * s, Some(&dash));
+        let corners: Vec<(f32, f32)> = points.iter().map(px).collect();
+        let dash = (size::POLYGON_DASH[0] * s, size::POLYGON_DASH[1] * s);
+        ink.dashed(&corners, size::POLYGON * s, dash);
+        ink.flush(pixmap, colors.polygon);
     }
-    curve(pixmap, scene, &view, &colors, s);
-    let arrows = arrows(pixmap, &points, &tips, &view, colors.vectors, s);
+    curve(pixmap, &mut ink, scene, &view, &colors, s);
+    let arrows = arrows(pixmap, &mut ink, &points, &tips, &view, colors.vectors, s);
     markers(
         pixmap,
         &scene.r_points,
@@ -199,31 +195,37 @@ fn grid(pixmap: &mut Pixmap, view: &View, colors: &Palette, s: f32) {
         segment(&mut pb, (0.0, py), (w, py));
         y += step;
     }
-    stroke(pixmap, pb, colors.grid, size::GRID * s, None);
+    stroke(pixmap, pb, colors.grid, size::GRID * s);
     let (ox, oy) = view.pixel(Point::new(0.0, 0.0));
     let mut pb = PathBuilder::new();
     segment(&mut pb, (ox, 0.0), (ox, h));
     segment(&mut pb, (0.0, oy), (w, oy));
-    stroke(pixmap, pb, colors.axes, size::AXES * s, None);
+    stroke(pixmap, pb, colors.axes, size::AXES * s);
 }
 
 /// The curve line through the samples, broken between arcs, and a dot at each sample.
-fn curve(pixmap: &mut Pixmap, scene: &Scene, view: &View, colors: &Palette, s: f32) {
-    let mut line = PathBuilder::new();
-    let mut dots = PathBuilder::new();
-    let mut arc = None;
+fn curve(pixmap: &mut Pixmap, ink: &mut Ink, scene: &Scene, view: &View, colors: &Palette, s: f32) {
+    let mut last: Option<(usize, (f32, f32))> = None;
     for sample in &scene.samples {
-        let (x, y) = view.pixel(sample.point);
-        if arc == Some(sample.arc) {
-            line.line_to(x, y);
-        } else {
-            line.move_to(x, y);
-            arc = Some(sample.arc);
+        let at = view.pixel(sample.point);
+        match last {
+            Some((arc, from)) if arc == sample.arc => ink.segment(from, at, size::CURVE * s),
+            _ => ink.dot(at, size::CURVE * s / 2.0),
         }
-        dots.push_circle(x, y, size::SAMPLE_RADIUS * s);
+        last = Some((sample.arc, at));
     }
-    stroke(pixmap, line, colors.curve, size::CURVE * s, None);
-    fill(pixmap, dots.finish(), colors.samples);
+    if colors.samples != colors.curve {
+        ink.flush(pixmap, colors.curve);
+    }
+    let r = size::SAMPLE_RADIUS * s;
+    if let Some(dot) = Stamp::new(r, |pb, x, y| pb.push_circle(x, y, r)) {
+        for sample in &scene.samples {
+            if let Some((coverage, pixel)) = dot.at(view.pixel(sample.point)) {
+                ink.stamp(coverage, pixel);
+            }
+        }
+    }
+    ink.flush(pixmap, colors.samples);
 }
 
 /// A pixel position and the unit direction of a drawn arrow.
@@ -233,13 +235,13 @@ type Arrow = ((f32, f32), (f32, f32));
 /// short to show a direction.
 fn arrows(
     pixmap: &mut Pixmap,
+    ink: &mut Ink,
     points: &[Point],
     tips: &[Point],
     view: &View,
     color: Rgb,
     s: f32,
 ) -> Vec<Option<Arrow>> {
-    let mut shafts = PathBuilder::new();
     let mut heads = PathBuilder::new();
     let mut out = Vec::with_capacity(tips.len());
     for (p, tip) in points.iter().zip(tips) {
@@ -255,21 +257,14 @@ fn arrows(
         let half = head * size::ARROW_HALF_WIDTH / size::ARROW_LENGTH;
         let base = (b.0 - ux * head, b.1 - uy * head);
         let shaft_end = (b.0 - ux * head * 0.8, b.1 - uy * head * 0.8);
-        segment(&mut shafts, a, shaft_end);
+        ink.segment(a, shaft_end, size::VECTOR * s);
         heads.move_to(b.0, b.1);
         heads.line_to(base.0 - uy * half, base.1 + ux * half);
         heads.line_to(base.0 + uy * half, base.1 - ux * half);
         heads.close();
         out.push(Some((b, (ux, uy))));
     }
-    let line = Stroke {
-        width: size::VECTOR * s,
-        line_cap: LineCap::Round,
-        ..Stroke::default()
-    };
-    if let Some(path) = shafts.finish() {
-        pixmap.stroke_path(&path, &paint(color), &line, Transform::identity(), None);
-    }
+    ink.flush(pixmap, color);
     fill(pixmap, heads.finish(), color);
     out
 }
@@ -293,29 +288,33 @@ fn markers(
     s: f32,
     marker: Marker,
 ) {
-    let shape = |pb: &mut PathBuilder, (x, y): (f32, f32), r: f32| match marker {
-        Marker::Disc => pb.push_circle(x, y, r),
-        Marker::Diamond => {
-            let r = r * 1.25;
-            pb.move_to(x, y - r);
-            pb.line_to(x + r, y);
-            pb.line_to(x, y + r);
-            pb.line_to(x - r, y);
-            pb.close();
-        }
-    };
     let radius = match marker {
         Marker::Disc => size::POINT_RADIUS,
-        Marker::Diamond => size::R_RADIUS,
+        Marker::Diamond => size::R_RADIUS * 1.25,
     } * s;
-    let (mut outer, mut inner) = (PathBuilder::new(), PathBuilder::new());
-    for p in points {
-        let at = view.pixel(*p);
-        shape(&mut outer, at, radius + size::RING * s);
-        shape(&mut inner, at, radius);
+    let stamp = |r: f32| {
+        Stamp::new(r, move |pb, x, y| match marker {
+            Marker::Disc => pb.push_circle(x, y, r),
+            Marker::Diamond => {
+                pb.move_to(x, y - r);
+                pb.line_to(x + r, y);
+                pb.line_to(x, y + r);
+                pb.line_to(x - r, y);
+                pb.close();
+            }
+        })
+    };
+    let at: Vec<(f32, f32)> = points.iter().map(|p| view.pixel(*p)).collect();
+    for (stamp, color) in [
+        (stamp(radius + size::RING * s), ring),
+        (stamp(radius), color),
+    ] {
+        if let Some(stamp) = stamp {
+            for &p in &at {
+                stamp.draw(pixmap, p, color);
+            }
+        }
     }
-    fill(pixmap, outer.finish(), ring);
-    fill(pixmap, inner.finish(), color);
 }
 
 fn paint(color: Rgb) -> Paint<'static> {
@@ -332,17 +331,8 @@ fn segment(pb: &mut PathBuilder, a: (f32, f32), b: (f32, f32)) {
     pb.line_to(b.0, b.1);
 }
 
-fn polyline(pb: &mut PathBuilder, mut points: impl Iterator<Item = (f32, f32)>) {
-    if let Some((x, y)) = points.next() {
-        pb.move_to(x, y);
-        for (x, y) in points {
-            pb.line_to(x, y);
-        }
-    }
-}
-
-/// Strokes a path with round joins; an empty or degenerate path draws nothing.
-fn stroke(pixmap: &mut Pixmap, pb: PathBuilder, color: Rgb, width: f32, dash: Option<&[f32; 2]>) {
+/// Strokes a path with round caps and joins; an empty or degenerate path draws nothing.
+fn stroke(pixmap: &mut Pixmap, pb: PathBuilder, color: Rgb, width: f32) {
     let Some(path) = pb.finish() else {
         return;
     };
@@ -350,7 +340,6 @@ fn stroke(pixmap: &mut Pixmap, pb: PathBuilder, color: Rgb, width: f32, dash: Op
         width,
         line_cap: LineCap::Round,
         line_join: LineJoin::Round,
-        dash: dash.and_then(|d| StrokeDash::new(d.to_vec(), 0.0)),
         ..Stroke::default()
     };
     pixmap.stroke_path(&path, &paint(color), &stroke, Transform::identity(), None);

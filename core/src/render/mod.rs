@@ -8,7 +8,9 @@
 //! everything (see [`Scene`] for the rule).
 
 mod draw;
+mod ink;
 mod palette;
+mod stamp;
 mod text;
 mod view;
 
@@ -79,7 +81,7 @@ impl Default for RenderOptions {
     }
 }
 
-/// Draws `scene` and encodes it as PNG bytes (8-bit RGBA, opaque).
+/// Draws `scene` and encodes it as PNG bytes (8-bit RGB).
 ///
 /// # Errors
 /// [`Error::BadScale`] when the scale is not a finite number in 0.25 ..= 8;
@@ -88,9 +90,25 @@ impl Default for RenderOptions {
 /// if the PNG encoder fails.
 pub fn render_png(scene: &Scene, options: &RenderOptions) -> Result<Vec<u8>> {
     let pixmap = render_pixmap(scene, options)?;
-    pixmap
-        .encode_png()
-        .map_err(|e| Error::ImageEncoding(e.to_string()))
+    encode_rgb(&pixmap).map_err(|e| Error::ImageEncoding(e.to_string()))
+}
+
+/// Encodes an opaque pixmap as an 8-bit RGB PNG: a quarter less data than
+/// RGBA, and no un-premultiplying since every pixel is opaque.
+fn encode_rgb(pixmap: &tiny_skia::Pixmap) -> Result<Vec<u8>, png::EncodingError> {
+    let rgb: Vec<u8> = pixmap
+        .data()
+        .chunks_exact(4)
+        .flat_map(|p| [p[0], p[1], p[2]])
+        .collect();
+    let mut out = Vec::new();
+    let mut encoder = png::Encoder::new(&mut out, pixmap.width(), pixmap.height());
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.set_compression(png::Compression::Fast);
+    encoder.set_filter(png::FilterType::Sub);
+    encoder.write_header()?.write_image_data(&rgb)?;
+    Ok(out)
 }
 
 /// Draws `scene` into a new pixmap of `1000·scale × 700·scale` pixels

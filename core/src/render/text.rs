@@ -1,14 +1,16 @@
 //! Labels and the caption: glyph outlines of the bundled `DejaVu Sans` subset, filled by tiny-skia.
 //!
 //! tiny-skia draws no text, so each glyph's outline is read with `ttf-parser`
-//! and filled as an ordinary anti-aliased path. A halo (the background colour,
+//! and filled by tiny-skia into a coverage mask (once per size and quarter-pixel
+//! offset), then blended onto the picture. A halo (the background colour,
 //! stroked around the letters) keeps labels legible where they cross a line.
 
 use std::collections::HashMap;
 
-use tiny_skia::{FillRule, LineJoin, Paint, Path, PathBuilder, Pixmap, Stroke, Transform};
+use tiny_skia::{LineJoin, Path, PathBuilder, Pixmap, Stroke, Transform};
 
 use super::palette::Rgb;
+use super::stamp::{split, Coverage, SUBPIXELS};
 
 /// `DejaVu Sans` reduced to Latin-1 and a few symbols (see `assets/DejaVuSans-LICENSE.txt`).
 const FONT_DATA: &[u8] = include_bytes!("../../assets/DejaVuSans-subset.ttf");
@@ -40,11 +42,17 @@ pub(crate) struct Label {
     pub(crate) color: Rgb,
 }
 
-/// The bundled font with a cache of glyph outlines in font units (y up).
+/// A glyph at one size and sub-pixel offset: its halo and its letter coverage.
+type GlyphCoverage = Option<(Coverage, Coverage)>;
+
+/// The bundled font with caches of glyph outlines (font units, y up) and of
+/// rasterised glyphs.
 pub(crate) struct Font {
     face: ttf_parser::Face<'static>,
     units_per_em: f32,
     glyphs: HashMap<char, Option<(Option<Path>, f32)>>,
+    /// Keyed by character, size and halo width (as bits), sub-pixel x and y.
+    raster: HashMap<(char, u32, u32, usize, usize), GlyphCoverage>,
 }
 
 impl Font {
@@ -57,6 +65,7 @@ impl Font {
             face,
             units_per_em,
             glyphs: HashMap::new(),
+            raster: HashMap::new(),
         })
     }
 
@@ -88,27 +97,76 @@ impl Font {
             * scale
     }
 
-    /// The outline of a label in pixel coordinates, `None` for blank text.
-    pub(crate) fn layout(&mut self, label: &Label) -> Option<Path> {
-        let scale = label.size / self.units_per_em;
+    /// The left end of the baseline of a label.
+    fn origin(&mut self, label: &Label) -> (f32, f32) {
         let cap = CAP_HEIGHT * label.size;
-        let (mut pen, baseline) = match label.anchor {
+        match label.anchor {
             Anchor::TopCenter(x, y) => (x - self.width(&label.text, label.size) / 2.0, y + cap),
             Anchor::Center(x, y) => (x - self.width(&label.text, label.size) / 2.0, y + cap / 2.0),
             Anchor::BaselineLeft(x, y) => (x, y),
-        };
-        let mut builder = PathBuilder::new();
+        }
+    }
+
+    /// The glyphs of a label: character and pen position (pixels) of each.
+    fn place(&mut self, label: &Label) -> Vec<(char, (f32, f32))> {
+        let scale = label.size / self.units_per_em;
+        let (mut pen, baseline) = self.origin(label);
+        let mut out = Vec::with_capacity(label.text.len());
         for c in label.text.chars() {
-            let Some((path, advance)) = self.glyph(c) else {
+            let Some((_, advance)) = self.glyph(c) else {
                 continue;
             };
-            let ts = Transform::from_row(scale, 0.0, 0.0, -scale, pen, baseline);
-            if let Some(placed) = path.clone().and_then(|p| p.transform(ts)) {
-                builder.push_path(&placed);
-            }
+            let advance = *advance;
+            out.push((c, (pen, baseline)));
             pen += advance * scale;
         }
-        builder.finish()
+        out
+    }
+
+    /// The halo and letter coverage of `c` at `size` with its pen at the
+    /// sub-pixel offset (`i`, `j`) quarters; `None` for blank glyphs.
+    fn raster(
+        &mut self,
+        c: char,
+        size: f32,
+        halo: f32,
+        (i, j): (usize, usize),
+    ) -> Option<&(Coverage, Coverage)> {
+        let key = (c, size.to_bits(), halo.to_bits(), i, j);
+        if !self.raster.contains_key(&key) {
+            let scale = size / self.units_per_em;
+            let outline = self.glyph(c).and_then(|g| g.0.clone());
+            let entry = outline.and_then(|outline| {
+                let b = outline.bounds();
+                let pad = halo / 2.0 + 1.0;
+                let bounds = (
+                    b.left() * scale - pad,
+                    -b.bottom() * scale - pad,
+                    b.right() * scale + pad,
+                    -b.top() * scale + pad,
+                );
+                let step = 1.0 / SUBPIXELS as f32;
+                let offset = (i as f32 * step, j as f32 * step);
+                let at = |x, y| Transform::from_row(scale, 0.0, 0.0, -scale, x, y);
+                let letter = |x, y| outline.clone().transform(at(x, y)).into_iter().collect();
+                let stroke = Stroke {
+                    width: halo,
+                    line_join: LineJoin::Round,
+                    ..Stroke::default()
+                };
+                let ring = |x, y| {
+                    let fill = outline.clone().transform(at(x, y));
+                    let rim = fill.as_ref().and_then(|p| p.stroke(&stroke, 1.0));
+                    fill.into_iter().chain(rim).collect()
+                };
+                Some((
+                    Coverage::new(bounds, offset, ring)?,
+                    Coverage::new(bounds, offset, letter)?,
+                ))
+            });
+            self.raster.insert(key, entry);
+        }
+        self.raster.get(&key)?.as_ref()
     }
 }
 
@@ -121,26 +179,21 @@ pub(crate) fn draw_labels(
     halo: Rgb,
     halo_width: f32,
 ) {
-    let shaped: Vec<(Path, Rgb)> = labels
+    let placed: Vec<_> = labels
         .iter()
-        .filter_map(|l| font.layout(l).map(|p| (p, l.color)))
+        .map(|l| (font.place(l), l.size, l.color))
         .collect();
-    let mut paint = Paint {
-        anti_alias: true,
-        ..Paint::default()
-    };
-    paint.set_color(halo.to_skia());
-    let stroke = Stroke {
-        width: halo_width,
-        line_join: LineJoin::Round,
-        ..Stroke::default()
-    };
-    for (path, _) in &shaped {
-        pixmap.stroke_path(path, &paint, &stroke, Transform::identity(), None);
-    }
-    for (path, color) in &shaped {
-        paint.set_color(color.to_skia());
-        pixmap.fill_path(path, &paint, FillRule::Winding, Transform::identity(), None);
+    for pass in [true, false] {
+        for (glyphs, size, color) in &placed {
+            for &(c, (x, y)) in glyphs {
+                // Baselines snap to whole pixels; pens keep quarter pixels.
+                let ((ix, i), iy) = (split(x), y.round() as i64);
+                if let Some((ring, letter)) = font.raster(c, *size, halo_width, (i, 0)) {
+                    let (coverage, color) = if pass { (ring, halo) } else { (letter, *color) };
+                    coverage.blend(pixmap, (ix, iy), color);
+                }
+            }
+        }
     }
 }
 
@@ -190,14 +243,36 @@ mod tests {
     }
 
     #[test]
-    fn blank_text_has_no_outline() {
+    fn blank_glyphs_have_no_coverage_and_letters_do() {
+        let mut font = Font::bundled().expect("the committed font parses");
+        assert!(
+            font.raster(' ', 20.0, 4.0, (0, 0)).is_none(),
+            "space draws nothing"
+        );
+        assert!(
+            font.raster('P', 20.0, 4.0, (1, 2)).is_some(),
+            "P has coverage"
+        );
+    }
+
+    #[test]
+    fn a_label_puts_its_letters_left_to_right() {
         let mut font = Font::bundled().expect("the committed font parses");
         let label = Label {
-            text: "  ".into(),
-            anchor: Anchor::Center(10.0, 10.0),
-            size: 12.0,
+            text: "R12".into(),
+            anchor: Anchor::TopCenter(100.0, 50.0),
+            size: 20.0,
             color: Rgb(0, 0, 0),
         };
-        assert!(font.layout(&label).is_none(), "spaces draw nothing");
+        let glyphs = font.place(&label);
+        let xs: Vec<f32> = glyphs.iter().map(|g| g.1 .0).collect();
+        assert!(xs.windows(2).all(|w| w[0] < w[1]), "pen positions {xs:?}");
+        let mid = (xs[0] + font.width("R12", 20.0) / 2.0 - 100.0).abs();
+        assert!(mid < 1e-3, "centred on the anchor, off by {mid}");
+        assert!(
+            (glyphs[0].1 .1 - (50.0 + 0.729 * 20.0)).abs() < 1e-3,
+            "baseline {:?}",
+            glyphs[0]
+        );
     }
 }
