@@ -150,7 +150,7 @@ fn check_golden(name: &str, scene: &Scene, options: &RenderOptions) {
     let png = render_png(scene, options).expect("the scene renders");
     let path = format!("{}/tests/golden/{name}.png", env!("CARGO_MANIFEST_DIR"));
     if std::env::var_os("CURVELAB_BLESS").is_some_and(|v| v == "1") {
-        std::fs::write(&path, &png).expect("golden written");
+        std::fs::write(&path, compact_png(&png)).expect("golden written");
         return;
     }
     let want = Pixmap::load_png(&path)
@@ -177,6 +177,27 @@ fn check_golden(name: &str, scene: &Scene, options: &RenderOptions) {
         std::fs::write(&actual, &png).expect("actual written");
         panic!("{name}: {differing} pixels ({fraction:.5}) differ from {path}; this render is in {actual}");
     }
+}
+
+/// The same pixels, compressed as well as the encoder can (goldens are
+/// compared by pixel, so only their size in the repository changes).
+fn compact_png(png: &[u8]) -> Vec<u8> {
+    let pixmap = Pixmap::decode_png(png).expect("own PNG decodes");
+    let rgb: Vec<u8> = pixmap
+        .data()
+        .chunks_exact(4)
+        .flat_map(|p| [p[0], p[1], p[2]])
+        .collect();
+    let mut out = Vec::new();
+    let mut encoder = png::Encoder::new(&mut out, pixmap.width(), pixmap.height());
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_compression(png::Compression::Best);
+    encoder.set_adaptive_filter(png::AdaptiveFilterType::Adaptive);
+    encoder
+        .write_header()
+        .and_then(|mut w| w.write_image_data(&rgb))
+        .expect("golden encodes");
+    out
 }
 
 #[test]

@@ -161,9 +161,15 @@ impl Ink {
             else {
                 continue;
             };
-            for (a, pixel) in cover.iter_mut().zip(pixels.chunks_exact_mut(4)) {
-                if *a != 0 {
-                    super::stamp::over(pixel, src, u32::from(std::mem::take(a)));
+            // Most of a line layer is empty: skip it eight pixels at a time.
+            for (cover8, pixels8) in cover.chunks_mut(8).zip(pixels.chunks_mut(32)) {
+                if cover8.iter().all(|&a| a == 0) {
+                    continue;
+                }
+                for (a, pixel) in cover8.iter_mut().zip(pixels8.chunks_exact_mut(4)) {
+                    if *a != 0 {
+                        super::stamp::over(pixel, src, u32::from(std::mem::take(a)));
+                    }
                 }
             }
         }
