@@ -5,7 +5,7 @@ use tiny_skia::{FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, S
 use super::ink::Ink;
 use super::palette::{Palette, Rgb};
 use super::stamp::Stamp;
-use super::text::{draw_labels, Anchor, Font, Label};
+use super::text::{draw_labels, Anchor, Font, Label, CAP_HEIGHT};
 use super::view::View;
 use super::{RenderOptions, Scene};
 use crate::{CurveFamily, Point};
@@ -63,21 +63,15 @@ pub(super) fn draw(pixmap: &mut Pixmap, scene: &Scene, options: &RenderOptions) 
         grid(pixmap, &view, &colors, s);
     }
     if options.construction && scene.kind.family() == CurveFamily::Coons {
-        // R(j) = (P(j) + 4 P(j+1) + P(j+2)) / 6 lies on the median from P(j+1)
-        // to the midpoint M of P(j) P(j+2), one third of the way to M.
-        let dash = (
-            size::CONSTRUCTION_DASH[0] * s,
-            size::CONSTRUCTION_DASH[1] * s,
+        construction(
+            pixmap,
+            &mut ink,
+            &points,
+            scene.r_points.len(),
+            &view,
+            colors.construction,
+            s,
         );
-        for w in points.windows(3).take(scene.r_points.len()) {
-            let mid = px(&Point::new(
-                (w[0].x + w[2].x) / 2.0,
-                (w[0].y + w[2].y) / 2.0,
-            ));
-            ink.dashed(&[px(&w[1]), mid], size::CONSTRUCTION * s, dash);
-            ink.dot(mid, size::MIDPOINT_RADIUS * s);
-        }
-        ink.flush(pixmap, colors.construction);
     }
     if !hermite {
         let corners: Vec<(f32, f32)> = points.iter().map(px).collect();
@@ -111,38 +105,15 @@ pub(super) fn draw(pixmap: &mut Pixmap, scene: &Scene, options: &RenderOptions) 
     };
     let mut labels = Vec::new();
     if options.indices {
-        let below = |p: &Point| {
-            let (x, y) = px(p);
-            Anchor::TopCenter(x, y + (size::POINT_RADIUS + size::LABEL_GAP) * s)
-        };
-        let label = |text: String, anchor, color| Label {
-            text,
-            anchor,
-            size: size::LABEL * s,
-            color,
-        };
-        for (j, p) in points.iter().enumerate() {
-            labels.push(label(format!("P{j}"), below(p), colors.points));
-        }
-        for (j, p) in scene.r_points.iter().enumerate() {
-            labels.push(label(format!("R{j}"), below(p), colors.construction));
-        }
-        for (j, (arrow, p)) in arrows.iter().zip(&points).enumerate() {
-            let text = format!("V{j}");
-            let (w, h) = (font.width(&text, size::LABEL * s), 0.729 * size::LABEL * s);
-            let anchor = match arrow {
-                Some((tip, (ux, uy))) => {
-                    let reach = size::LABEL_GAP * s + 0.5 * (ux.abs() * w + uy.abs() * h);
-                    Anchor::Center(tip.0 + ux * reach, tip.1 + uy * reach)
-                }
-                None => {
-                    let (x, y) = px(p);
-                    let off = (size::POINT_RADIUS + size::LABEL_GAP) * s;
-                    Anchor::Center(x + off + w / 2.0, y - off - h / 2.0)
-                }
-            };
-            labels.push(label(text, anchor, colors.vectors));
-        }
+        labels = index_labels(
+            &mut font,
+            &points,
+            &scene.r_points,
+            &arrows,
+            &view,
+            &colors,
+            s,
+        );
     }
     if options.caption {
         let y = pixmap.height() as f32 - size::CAPTION_MARGIN * s;
@@ -160,6 +131,78 @@ pub(super) fn draw(pixmap: &mut Pixmap, scene: &Scene, options: &RenderOptions) 
         colors.background,
         size::HALO * s,
     );
+}
+
+/// The construction of the Coons R(j) points: R(j) = (P(j) + 4 P(j+1) +
+/// P(j+2)) / 6 lies on the median from P(j+1) to the midpoint M of
+/// P(j) P(j+2), one third of the way to M. Draws each median and M.
+fn construction(
+    pixmap: &mut Pixmap,
+    ink: &mut Ink,
+    points: &[Point],
+    r_count: usize,
+    view: &View,
+    color: Rgb,
+    s: f32,
+) {
+    let dash = (
+        size::CONSTRUCTION_DASH[0] * s,
+        size::CONSTRUCTION_DASH[1] * s,
+    );
+    for w in points.windows(3).take(r_count) {
+        let mid = view.pixel(Point::new((w[0].x + w[2].x) / 2.0, (w[0].y + w[2].y) / 2.0));
+        ink.dashed(&[view.pixel(w[1]), mid], size::CONSTRUCTION * s, dash);
+        ink.dot(mid, size::MIDPOINT_RADIUS * s);
+    }
+    ink.flush(pixmap, color);
+}
+
+/// Labels P0, P1, … and R0, R1, … under their points, and V0, V1, … just
+/// beyond each arrow's tip (beside P(j) when the vector is too short).
+fn index_labels(
+    font: &mut Font,
+    points: &[Point],
+    r_points: &[Point],
+    arrows: &[Option<Arrow>],
+    view: &View,
+    colors: &Palette,
+    s: f32,
+) -> Vec<Label> {
+    let size = size::LABEL * s;
+    let below = |p: &Point| {
+        let (x, y) = view.pixel(*p);
+        Anchor::TopCenter(x, y + (size::POINT_RADIUS + size::LABEL_GAP) * s)
+    };
+    let label = |text: String, anchor, color| Label {
+        text,
+        anchor,
+        size,
+        color,
+    };
+    let mut labels = Vec::with_capacity(points.len() + r_points.len() + arrows.len());
+    for (j, p) in points.iter().enumerate() {
+        labels.push(label(format!("P{j}"), below(p), colors.points));
+    }
+    for (j, p) in r_points.iter().enumerate() {
+        labels.push(label(format!("R{j}"), below(p), colors.construction));
+    }
+    for (j, (arrow, p)) in arrows.iter().zip(points).enumerate() {
+        let text = format!("V{j}");
+        let (w, h) = (font.width(&text, size), CAP_HEIGHT * size);
+        let anchor = match arrow {
+            Some((tip, (ux, uy))) => {
+                let reach = size::LABEL_GAP * s + 0.5 * (ux.abs() * w + uy.abs() * h);
+                Anchor::Center(tip.0 + ux * reach, tip.1 + uy * reach)
+            }
+            None => {
+                let (x, y) = view.pixel(*p);
+                let off = (size::POINT_RADIUS + size::LABEL_GAP) * s;
+                Anchor::Center(x + off + w / 2.0, y - off - h / 2.0)
+            }
+        };
+        labels.push(label(text, anchor, colors.vectors));
+    }
+    labels
 }
 
 /// "Bézier, third degree · 4 points · 1 arc · 101 samples".

@@ -16,7 +16,7 @@ use super::stamp::{split, Coverage, SUBPIXELS};
 const FONT_DATA: &[u8] = include_bytes!("../../assets/DejaVuSans-subset.ttf");
 
 /// Height of capitals and digits, as a fraction of the font size (`DejaVu Sans`: 1493/2048).
-const CAP_HEIGHT: f32 = 0.729;
+pub(crate) const CAP_HEIGHT: f32 = 0.729;
 
 /// Where a label sits relative to its anchor point (pixels).
 #[derive(Debug, Clone, Copy, PartialEq)]
