@@ -7,16 +7,20 @@
 
 #![warn(missing_docs)]
 
+mod csv_io;
 mod error;
 mod kind;
 mod point;
+mod project;
 #[cfg(feature = "render")]
 mod render;
 mod sample;
 
+pub use csv_io::{read_csv, write_csv, CsvPreset, MAX_CSV_BYTES, MAX_CSV_ENTRIES, MAX_CSV_LINES};
 pub use error::{Error, Result};
 pub use kind::{CurveFamily, CurveKind};
 pub use point::{Point, Vec2};
+pub use project::{Entry, EntryKind, Project};
 #[cfg(feature = "render")]
 pub use render::{
     render_pixmap, render_png, Palette, RenderOptions, Rgb, Scene, Theme, MAX_COORDINATE,
