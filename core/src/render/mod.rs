@@ -204,7 +204,7 @@ mod tests {
     #[test]
     fn image_size_follows_the_scale() {
         let s = scene(Vec::new());
-        for (scale, w, h) in [(0.25, 250, 175), (1.0, 1000, 700), (2.0, 2000, 1400)] {
+        for (scale, w, h) in [(0.25, 250, 175), (1.0, 1000, 700), (8.0, 8000, 5600)] {
             let options = RenderOptions {
                 scale,
                 ..RenderOptions::default()
