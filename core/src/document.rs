@@ -64,6 +64,23 @@ pub fn export_csv(curve: &Curve, sampling: &[ArcSampling], preset: CsvPreset) ->
     Ok(write_csv(&Project::from_curve(curve), &samples, preset))
 }
 
+#[cfg(feature = "render")]
+impl crate::Scene {
+    /// The picture of `curve` sampled as `sampling` says: its placed points,
+    /// samples and (for Coons) R points.
+    ///
+    /// # Errors
+    /// Every error of [`sample`].
+    pub fn from_curve(curve: &Curve, sampling: &[ArcSampling]) -> Result<Self> {
+        Ok(Self {
+            kind: curve.kind(),
+            placed: curve.placed().to_vec(),
+            samples: sample(curve, sampling)?,
+            r_points: curve.r_points(),
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -110,6 +127,22 @@ mod tests {
             project.recorded_ts,
             vec![vec![0.0, 0.25, 0.5, 0.75, 1.0]],
             "ts of {text}"
+        );
+    }
+
+    #[cfg(feature = "render")]
+    #[test]
+    fn a_coons_scene_has_its_r_points_and_samples() {
+        let placed: Vec<Point> = (0..6)
+            .map(|i| Point::new(100.0 * f64::from(i), if i % 2 == 0 { 100.0 } else { 400.0 }))
+            .collect();
+        let curve = Curve::new(CurveKind::CoonsN, &placed).expect("six points make three arcs");
+        let scene = crate::Scene::from_curve(&curve, &[]).expect("scene");
+        assert_eq!(scene.r_points.len(), 4, "R(0)..R(3): {:?}", scene.r_points);
+        assert_eq!(scene.samples.len(), 3 * 101, "three arcs at Δt 0.01");
+        assert_eq!(
+            scene.samples[0].point, scene.r_points[0],
+            "the curve starts at R(0)"
         );
     }
 

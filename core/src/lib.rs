@@ -20,6 +20,8 @@ mod hermite;
 mod kind;
 mod point;
 mod project;
+#[cfg(feature = "render")]
+mod render;
 mod sample;
 
 pub use csv_io::{
@@ -34,6 +36,11 @@ pub use error::{Error, Result};
 pub use kind::{CurveFamily, CurveKind};
 pub use point::{Point, Vec2};
 pub use project::{Entry, EntryKind, Project};
+#[cfg(feature = "render")]
+pub use render::{
+    render_pixmap, render_png, Palette, RenderOptions, Rgb, Scene, Theme, MAX_RENDER_COORDINATE,
+    MAX_SCALE, MIN_SCALE,
+};
 pub use sample::{
     sample, sample_into, step_ts, step_ts_from, ArcSampling, Sample, Step, MAX_SAMPLES,
 };
