@@ -177,8 +177,28 @@ fn summary() {
     }
 }
 
+/// `--repeat N DEGREE`: sample a Bézier of that degree at 1001 t, N times,
+/// and nothing else, for `perf stat` (CPU time is robust on a busy machine).
+fn repeat(args: &[String]) -> bool {
+    let Some(i) = args.iter().position(|a| a == "--repeat") else {
+        return false;
+    };
+    let count: usize = args.get(i + 1).and_then(|a| a.parse().ok()).unwrap_or(100);
+    let n: usize = args.get(i + 2).and_then(|a| a.parse().ok()).unwrap_or(2000);
+    let curve = bezier_curve(n);
+    let sampling = [ArcSampling::Ts(ts())];
+    for _ in 0..count {
+        black_box(sample(black_box(&curve), &sampling).expect("sampled"));
+    }
+    true
+}
+
 fn main() {
-    let quick = std::env::args().any(|a| a == "--summary");
+    let args: Vec<String> = std::env::args().collect();
+    if repeat(&args) {
+        return;
+    }
+    let quick = args.iter().any(|a| a == "--summary");
     if !quick {
         let mut c = Criterion::default()
             .sample_size(20)

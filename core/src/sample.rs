@@ -18,8 +18,24 @@ pub struct Sample {
 }
 
 /// A validated sampling step Δt, in [`Step::MIN`, `Step::MAX`].
-#[derive(Debug, Clone, Copy, PartialEq, PartialOrd, serde::Serialize)]
+///
+/// In JSON it is a plain number; deserializing validates it like [`Step::new`].
+#[derive(Debug, Clone, Copy, PartialEq, PartialOrd, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "f64", into = "f64")]
 pub struct Step(f64);
+
+impl TryFrom<f64> for Step {
+    type Error = Error;
+    fn try_from(dt: f64) -> Result<Self> {
+        Self::new(dt)
+    }
+}
+
+impl From<Step> for f64 {
+    fn from(step: Step) -> Self {
+        step.0
+    }
+}
 
 impl Step {
     /// The smallest step, 0.0001 (10 001 samples per arc).
@@ -98,8 +114,9 @@ pub fn step_ts(step: Step) -> Vec<f64> {
     ts
 }
 
-/// How one arc is sampled.
-#[derive(Debug, Clone, PartialEq)]
+/// How one arc is sampled. In JSON: `{"step": 0.01}` or `{"ts": [0, 0.5, 1]}`.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum ArcSampling {
     /// At `0, Δt, 2Δt, …, 1`, see [`step_ts`].
     Step(Step),
@@ -278,6 +295,27 @@ mod tests {
         for dt in [0.0, 5e-5, 1.5, -0.01, f64::NAN, f64::INFINITY] {
             assert!(Step::new(dt).is_err(), "Δt = {dt} accepted");
         }
+    }
+
+    #[test]
+    fn sampling_reads_from_json_with_validation() {
+        let s: Vec<ArcSampling> =
+            serde_json::from_str(r#"[{"step": 0.02}, {"ts": [0, 0.5, 1]}]"#).unwrap();
+        assert_eq!(
+            s,
+            vec![
+                ArcSampling::Step(Step::new(0.02).unwrap()),
+                ArcSampling::Ts(vec![0.0, 0.5, 1.0])
+            ],
+            "parsed {s:?}"
+        );
+        let bad = serde_json::from_str::<ArcSampling>(r#"{"step": 3}"#);
+        assert!(bad.is_err(), "Δt = 3 must not deserialize");
+        assert_eq!(
+            serde_json::to_string(&Step::DEFAULT).unwrap(),
+            "0.01",
+            "a plain number"
+        );
     }
 
     #[test]
