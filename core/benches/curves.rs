@@ -117,15 +117,17 @@ fn bench_cubic(c: &mut Criterion) {
     group.finish();
 }
 
-/// Median ns per point of `f`, which computes `points` points per call.
-fn ns_per_point(points: usize, mut f: impl FnMut()) -> f64 {
+/// Fastest and median ns per point of `f`, which computes `points` points per
+/// call. The fastest run is what the code costs when it has a core to itself;
+/// the median shows how busy the machine was.
+fn ns_per_point(points: usize, mut f: impl FnMut()) -> (f64, f64) {
     let start = Instant::now();
     let mut calls = 0u32;
     while start.elapsed() < Duration::from_millis(100) || calls < 3 {
         f();
         calls += 1;
     }
-    let reps = calls.clamp(3, 200);
+    let reps = calls.clamp(5, 200);
     let mut times: Vec<f64> = (0..reps)
         .map(|_| {
             let t0 = Instant::now();
@@ -134,46 +136,56 @@ fn ns_per_point(points: usize, mut f: impl FnMut()) -> f64 {
         })
         .collect();
     times.sort_by(f64::total_cmp);
-    times[times.len() / 2] * 1e9 / points as f64
+    let per = |x: f64| x * 1e9 / points as f64;
+    (per(times[0]), per(times[times.len() / 2]))
 }
 
 fn summary() {
     println!();
-    println!("| case | ns/point | per call |");
-    println!("|---|---:|---:|");
+    println!("| case | ns/point (fastest) | ns/point (median) | fastest call |");
+    println!("|---|---:|---:|---:|");
+    let row = |name: &str, points: usize, (best, median): (f64, f64)| {
+        let call = best * points as f64 * 1e-6;
+        println!("| {name} | {best:.1} | {median:.1} | {call:.3} ms |");
+    };
     let ts = ts();
     for n in DEGREES {
         let curve = bezier_curve(n);
         let sampling = [ArcSampling::Ts(ts.clone())];
-        let ns = ns_per_point(ts.len(), || {
+        let m = ns_per_point(ts.len(), || {
             black_box(sample(black_box(&curve), &sampling).expect("sampled"));
         });
-        println!(
-            "| Bézier degree {n}, CurveLab (1001 t) | {ns:.1} | {:.3} ms |",
-            ns * ts.len() as f64 * 1e-6
-        );
+        row(&format!("Bézier degree {n}, CurveLab, 1001 t"), ts.len(), m);
         let pts = polygon(n);
-        let ns = ns_per_point(ts.len(), || {
+        let m = ns_per_point(ts.len(), || {
             for &t in &ts {
                 black_box(textbook(black_box(&pts), t));
             }
         });
-        println!("| Bézier degree {n}, textbook sum | {ns:.1} | |");
+        row(
+            &format!("Bézier degree {n}, textbook sum, 1001 t"),
+            ts.len(),
+            m,
+        );
         let few = &ts[..101];
         let mut scratch = Vec::new();
-        let ns = ns_per_point(few.len(), || {
+        let m = ns_per_point(few.len(), || {
             for &t in few {
                 black_box(de_casteljau(black_box(&pts), t, &mut scratch));
             }
         });
-        println!("| Bézier degree {n}, de Casteljau | {ns:.1} | |");
+        row(
+            &format!("Bézier degree {n}, de Casteljau, 101 t"),
+            few.len(),
+            m,
+        );
     }
     for (name, curve) in cubic_curves() {
         let n = sample(&curve, &[]).expect("sampled").len();
-        let ns = ns_per_point(n, || {
+        let m = ns_per_point(n, || {
             black_box(sample(black_box(&curve), &[]).expect("sampled"));
         });
-        println!("| {name}, 100 arcs, Δt = 0.01 ({n} points) | {ns:.1} | |");
+        row(&format!("{name}, 100 arcs, Δt = 0.01 ({n} points)"), n, m);
     }
 }
 

@@ -9,7 +9,8 @@
 //! Three details make it accurate at degree 2000 and beyond:
 //!
 //! - The binomials never appear: the Horner step is `q ← P_i + s·r_i·q` with
-//!   the ratio `r_i = (n − i)/(i + 1) = C(n,i+1)/C(n,i)`.
+//!   the ratio `r_i = (n − i)/(i + 1) = C(n,i+1)/C(n,i)`. The rounding of
+//!   the ratios is undone once per curve by adjusting the coefficients.
 //! - The partial sums grow like `(1 + s)^n` (2^2000 at `t = 1/2`), so they are
 //!   rescaled by an exact power of two whenever they get large, and the factor
 //!   `(1 − t)^n` is a double-double with its own exponent ([`ScaledDd`]).
@@ -17,12 +18,13 @@
 //!   `s` becomes `n·δ` in `s^n` (and in `(1 − t)^n`), which at degree 2000
 //!   alone would exceed 1e-13. So `s` is formed as a double-double
 //!   `s_hi + s_lo` with error-free transformations, Horner runs in `s_hi` and
-//!   carries the first-order term of `s_lo` alongside (the part of the
-//!   compensated Horner scheme of Graillat, Langlois and Louvet, "Algorithms for
-//!   accurate, validated and fast polynomial evaluation", 2009, that matters
-//!   here), and the factor is `(1/(1 + s_hi + s_lo))^n` in double-double. What
-//!   remains is the rounding of Horner's rule with non-negative weights, a few
-//!   ulps of the largest coordinate, growing like √n rather than n.
+//!   carries the first-order term of `s_lo` alongside (in the spirit of the
+//!   compensated Horner scheme of Graillat, Langlois and Louvet, "Algorithms
+//!   for accurate, validated and fast polynomial evaluation", 2009, keeping
+//!   only the term that matters here), and the factor is
+//!   `(1/(1 + s_hi + s_lo))^n` in double-double. What remains is the rounding
+//!   of Horner's rule with non-negative weights, a few ulps of the largest
+//!   coordinate, growing like √n rather than n.
 
 use crate::dd::{two_prod, ScaledDd};
 
@@ -97,41 +99,54 @@ impl Split {
 /// The relative nudge of the Horner variable, 2^-40.
 const NUDGE: f64 = 1.0 / (1u64 << 40) as f64;
 
-/// The ratios `r_i = (n − i)/(i + 1)` for `i = 0..n` as `[r_i, err]`: the
-/// rounded ratio and its rounding error `(n − i)/(i + 1) − r_i`.
-pub(crate) fn ratios(n: usize) -> Vec<[f64; 2]> {
-    (0..n)
-        .map(|i| {
-            let (num, den) = ((n - i) as f64, (i + 1) as f64);
-            let r = num / den;
-            // num − r·den exactly (num − p is exact: p is within an ulp of num).
-            let (p, e) = two_prod(r, den);
-            let err = ((num - p) - e) / den;
-            [r, err]
-        })
-        .collect()
+/// The ratios `r_i = (n − i)/(i + 1)` for `i = 0..n`, rounded.
+pub(crate) fn ratios(n: usize) -> Vec<f64> {
+    (0..n).map(|i| (n - i) as f64 / (i + 1) as f64).collect()
+}
+
+/// The relative errors `η_i` that the rounded ratios leave in the binomials:
+/// Horner with rounded `r_k` forms `Π_{k<i} r_k = C(n,i)·(1 − η_i)` to first
+/// order, so coefficients multiplied by `1 + η_i` (once per curve) come out
+/// right. Each `r_k`'s error is exact: `(n − k) − r_k·(k + 1)` by Dekker's
+/// product (`n − k − p` is exact, `p` being within an ulp of `n − k`).
+pub(crate) fn binomial_fix(n: usize) -> Vec<f64> {
+    let mut eta = Vec::with_capacity(n + 1);
+    let mut acc = 0.0;
+    eta.push(acc);
+    for (k, r) in ratios(n).into_iter().enumerate() {
+        let (num, den) = ((n - k) as f64, (k + 1) as f64);
+        let (p, e) = two_prod(r, den);
+        let err = ((num - p) - e) / den;
+        acc += err / r;
+        eta.push(acc);
+    }
+    eta
 }
 
 /// Horner sums `Σ C(n,i) s^i (x_i, y_i)` for `LANES` splits at once.
 ///
-/// `xs`, `ys` hold the `n + 1` coefficients in index order and `r` the
-/// ratios of [`ratios`]. Each lane's result is `(x, y) · 2^exp`, including
-/// the first-order corrections for `s_lo` and for the rounding of each `r_i`.
+/// `xs`, `ys` hold the `n + 1` coefficients in index order, already
+/// multiplied by `1 + η_i` of [`binomial_fix`], and `r` the ratios of
+/// [`ratios`]. Each lane's result is `(x, y) · 2^exp`.
+///
+/// The step is `q ← P_j + c·q` with `c = s·r_j`, and alongside it
+/// `d ← c·(d + q)`, which sums `s·dq/ds`; the final `q + (s_lo/s)·d` is the
+/// sum at `s + s_lo` to first order. That costs two flops per coordinate
+/// and step and restores the precision that the nudge of [`Split::new`] and
+/// the rounding of `s` took.
 pub(crate) fn horner_lanes(
     xs: &[f64],
     ys: &[f64],
-    r: &[[f64; 2]],
+    r: &[f64],
     splits: &[Split; LANES],
 ) -> [(f64, f64, i64); LANES] {
     let n = xs.len() - 1;
     debug_assert!(ys.len() == n + 1 && r.len() == n, "horner sizes");
     let s = splits.map(|sp| sp.s);
-    let s_lo = splits.map(|sp| sp.s_lo);
     let mut qx = [xs[n]; LANES];
     let mut qy = [ys[n]; LANES];
-    // The s_lo terms: ex_i = s·r_i·ex_(i+1) + s_lo·r_i·q_(i+1).
-    let mut ex = [0.0; LANES];
-    let mut ey = [0.0; LANES];
+    let mut dx = [0.0; LANES];
+    let mut dy = [0.0; LANES];
     // Scale of the coefficients still to be added, 2^-exp.
     let mut sc = [1.0; LANES];
     let mut exp = [0i64; LANES];
@@ -141,12 +156,11 @@ pub(crate) fn horner_lanes(
     while end > 0 {
         let start = end.saturating_sub(CHUNK);
         for j in (start..end).rev() {
-            let (px, py, [rj, re]) = (xs[j], ys[j], r[j]);
+            let (px, py, rj) = (xs[j], ys[j], r[j]);
             for l in 0..LANES {
                 let c = s[l] * rj;
-                let c_lo = s_lo[l] * rj + s[l] * re;
-                ex[l] = c * ex[l] + c_lo * qx[l];
-                ey[l] = c * ey[l] + c_lo * qy[l];
+                dx[l] = c * (dx[l] + qx[l]);
+                dy[l] = c * (dy[l] + qy[l]);
                 qx[l] = px * sc[l] + c * qx[l];
                 qy[l] = py * sc[l] + c * qy[l];
             }
@@ -156,8 +170,8 @@ pub(crate) fn horner_lanes(
             if qx[l].abs().max(qy[l].abs()) > big {
                 qx[l] *= small;
                 qy[l] *= small;
-                ex[l] *= small;
-                ey[l] *= small;
+                dx[l] *= small;
+                dy[l] *= small;
                 exp[l] += SHIFT;
                 // After two rescales the sums exceed 2^1024 while coordinates
                 // stay below 2^50 (MAX_COORDINATE), and they only grow from
@@ -174,7 +188,12 @@ pub(crate) fn horner_lanes(
     }
     let mut out = [(0.0, 0.0, 0); LANES];
     for l in 0..LANES {
-        out[l] = (qx[l] + ex[l], qy[l] + ey[l], exp[l]);
+        let delta = if s[l] == 0.0 {
+            0.0
+        } else {
+            splits[l].s_lo / s[l]
+        };
+        out[l] = (qx[l] + delta * dx[l], qy[l] + delta * dy[l], exp[l]);
     }
     out
 }
@@ -251,7 +270,7 @@ mod tests {
     #[test]
     fn horner_scales_instead_of_overflowing() {
         let n = 2000;
-        let ones = vec![1.0; n + 1];
+        let ones: Vec<f64> = binomial_fix(n).iter().map(|e| 1.0 + e).collect();
         let r = ratios(n);
         let splits = [0.5, 1.0 / 3.0, 0.0, 1e-310].map(Split::new);
         let out = horner_lanes(&ones, &ones, &r, &splits);

@@ -15,13 +15,16 @@ use crate::{Point, Vec2};
 /// and within a few ulps of the largest coordinate at degree 2000.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Bezier {
-    /// x of `P_0..P_n`, then the same reversed, for the mirrored form.
+    /// The control points.
+    points: Vec<Point>,
+    /// Horner coefficients: x and y of `P_0..P_n` times `1 + η_i`, then of
+    /// the reversed points, for the mirrored form.
     xs: Vec<f64>,
     ys: Vec<f64>,
     rxs: Vec<f64>,
     rys: Vec<f64>,
     /// `r_i = (n − i)/(i + 1)`.
-    ratios: Vec<[f64; 2]>,
+    ratios: Vec<f64>,
     /// For degree ≤ 3, the power form, which is faster at the same accuracy.
     low: Option<PowerCubic>,
 }
@@ -30,11 +33,34 @@ impl Bezier {
     /// The curve with these control points (at least two).
     pub(crate) fn new(points: &[Point]) -> Self {
         debug_assert!(points.len() >= 2, "a Bézier needs two points");
-        let xs: Vec<f64> = points.iter().map(|p| p.x).collect();
-        let ys: Vec<f64> = points.iter().map(|p| p.y).collect();
-        let rxs = xs.iter().rev().copied().collect();
-        let rys = ys.iter().rev().copied().collect();
+        let n = points.len() - 1;
+        let eta = bernstein::binomial_fix(n);
+        // Horner coefficients: P_i · (1 + η_i), in index order and reversed.
+        let fix = |v: f64, i: usize| v + v * eta[i];
+        let xs = points
+            .iter()
+            .enumerate()
+            .map(|(i, p)| fix(p.x, i))
+            .collect();
+        let ys = points
+            .iter()
+            .enumerate()
+            .map(|(i, p)| fix(p.y, i))
+            .collect();
+        let rxs = points
+            .iter()
+            .rev()
+            .enumerate()
+            .map(|(i, p)| fix(p.x, i))
+            .collect();
+        let rys = points
+            .iter()
+            .rev()
+            .enumerate()
+            .map(|(i, p)| fix(p.y, i))
+            .collect();
         Self {
+            points: points.to_vec(),
             low: low_degree(points),
             ratios: bernstein::ratios(points.len() - 1),
             xs,
@@ -46,12 +72,12 @@ impl Bezier {
 
     /// The polynomial degree n (one less than the number of control points).
     pub(crate) fn degree(&self) -> usize {
-        self.xs.len() - 1
+        self.points.len() - 1
     }
 
     /// The control point `P_i`.
     pub(crate) fn point(&self, i: usize) -> Point {
-        Point::new(self.xs[i], self.ys[i])
+        self.points[i]
     }
 
     /// The point at `t` in [0, 1].
