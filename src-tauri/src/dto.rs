@@ -1,28 +1,12 @@
-//! The shapes the web view sends, and their translation into core values.
+//! The shapes the web view sends and receives, and their translation into core values.
 
-use curvelab_core::{ArcSampling, CurveKind, Point, Step};
+use curvelab_core::{ArcSampling, Curve, CurveKind, Point};
 use serde::{Deserialize, Serialize};
 
 use crate::error::CmdResult;
 
 /// A point as the UI sends it: `[x, y]`.
 pub(crate) type Xy = [f64; 2];
-
-/// One arc's sampling: a Δt, or the exact t values to replay.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(untagged)]
-pub(crate) enum ArcSamplingDto {
-    /// Every Δt from 0, ending at 1.
-    Step {
-        /// Δt.
-        step: f64,
-    },
-    /// Exactly these t values.
-    Ts {
-        /// The t values, in order.
-        ts: Vec<f64>,
-    },
-}
 
 /// A curve as the UI holds it: type, placed points, per-arc sampling.
 #[derive(Debug, Clone, Deserialize)]
@@ -32,9 +16,9 @@ pub(crate) struct CurveDto {
     pub(crate) curve: String,
     /// The ordered placed points (Hermite: P0, V0 tip, P1, V1 tip, …).
     pub(crate) points: Vec<Xy>,
-    /// One sampling per arc; the last repeats; empty means the default Δt.
+    /// One sampling per arc (`{"step": Δt}` or `{"ts": [...]}`); the last repeats; empty means Δt 0.01.
     #[serde(default)]
-    pub(crate) arcs: Vec<ArcSamplingDto>,
+    pub(crate) arcs: Vec<ArcSampling>,
 }
 
 impl CurveDto {
@@ -48,15 +32,9 @@ impl CurveDto {
         to_points(&self.points)
     }
 
-    /// The per-arc sampling as core values.
-    pub(crate) fn sampling(&self) -> CmdResult<Vec<ArcSampling>> {
-        self.arcs
-            .iter()
-            .map(|a| match a {
-                ArcSamplingDto::Step { step } => Ok(ArcSampling::Step(Step::new(*step)?)),
-                ArcSamplingDto::Ts { ts } => Ok(ArcSampling::Ts(ts.clone())),
-            })
-            .collect()
+    /// The validated curve.
+    pub(crate) fn curve(&self) -> CmdResult<Curve> {
+        Ok(Curve::new(self.kind()?, &self.placed())?)
     }
 }
 

@@ -46,8 +46,21 @@ impl AppError {
 
 impl From<curvelab_core::Error> for AppError {
     fn from(err: curvelab_core::Error) -> Self {
-        Self::new(ErrorKind::InvalidInput, err.to_string())
+        let kind = match err {
+            curvelab_core::Error::ImageEncoding(_) => ErrorKind::Internal,
+            _ => ErrorKind::InvalidInput,
+        };
+        Self::new(kind, sentence(&err.to_string()))
     }
+}
+
+/// The core's messages start in lower case so they can follow a file name;
+/// shown on their own they start with a capital.
+pub(crate) fn sentence(message: &str) -> String {
+    let mut chars = message.chars();
+    chars.next().map_or_else(String::new, |first| {
+        first.to_uppercase().chain(chars).collect()
+    })
 }
 
 /// The result of every command.

@@ -2,16 +2,117 @@
 //! native dialogs, drag-and-drop of CSV files, and the window.
 
 mod commands;
+mod dto;
 mod error;
+mod save;
+mod session;
+
+use std::path::PathBuf;
+
+use serde::Serialize;
+use tauri::{DragDropEvent, Emitter, Manager, Runtime, Window, WindowEvent};
+use tauri_plugin_dialog::{DialogExt, MessageDialogButtons, MessageDialogKind};
+
+use crate::error::{AppError, ErrorKind};
+use crate::session::Session;
+
+/// The event that carries a project read from a dropped file.
+const OPENED_EVENT: &str = "curvelab://opened";
+/// The event that says why a drop was not opened.
+const OPEN_FAILED_EVENT: &str = "curvelab://open-failed";
 
 /// Builds and runs the app; returns when the last window closes.
 pub fn run() {
     tauri::Builder::default()
         .plugin(tauri_plugin_dialog::init())
+        .manage(Session::default())
+        .on_window_event(on_window_event)
         .invoke_handler(tauri::generate_handler![
             commands::app_version,
-            commands::curve_kinds
+            commands::curve_kinds,
+            commands::sample_curve,
+            commands::step_ts,
+            commands::eval_curve,
+            commands::open_project,
+            commands::open_path,
+            commands::export_project,
+            commands::save_image,
+            commands::set_dirty,
         ])
         .run(tauri::generate_context!())
         .expect("CurveLab could not start its window");
+}
+
+fn on_window_event<R: Runtime>(window: &Window<R>, event: &WindowEvent) {
+    match event {
+        WindowEvent::DragDrop(DragDropEvent::Drop { paths, .. }) => on_drop(window, paths),
+        WindowEvent::CloseRequested { api, .. } if commands::is_dirty(window.app_handle()) => {
+            api.prevent_close();
+            confirm_close(window);
+        }
+        _ => {}
+    }
+}
+
+/// Why a drop was not opened, for the UI to show.
+#[derive(Debug, Clone, Serialize)]
+struct OpenFailed {
+    file: String,
+    error: AppError,
+}
+
+/// Opens one dropped CSV file; anything else is refused with the reason.
+fn on_drop<R: Runtime>(window: &Window<R>, paths: &[PathBuf]) {
+    let refuse = |file: String, message: String| {
+        let error = AppError::new(ErrorKind::InvalidInput, message);
+        let _ = window.emit(OPEN_FAILED_EVENT, OpenFailed { file, error });
+    };
+    let [path] = paths else {
+        refuse(
+            String::new(),
+            format!(
+                "{} files were dropped; drop one CSV file at a time.",
+                paths.len()
+            ),
+        );
+        return;
+    };
+    let shown = path.display().to_string();
+    if path.is_dir() {
+        refuse(shown, "A folder was dropped; drop one CSV file.".into());
+        return;
+    }
+    match commands::read_project(path) {
+        Ok(opened) => {
+            window
+                .app_handle()
+                .state::<Session>()
+                .set_last_path(path.clone());
+            let _ = window.emit(OPENED_EVENT, opened);
+        }
+        Err(error) => {
+            let _ = window.emit(OPEN_FAILED_EVENT, OpenFailed { file: shown, error });
+        }
+    }
+}
+
+/// Asks before a window with unsaved changes closes.
+fn confirm_close<R: Runtime>(window: &Window<R>) {
+    let window = window.clone();
+    window
+        .app_handle()
+        .dialog()
+        .message("Your curve has changes that are not exported yet. Close CurveLab anyway?")
+        .title("Unsaved changes")
+        .kind(MessageDialogKind::Warning)
+        .buttons(MessageDialogButtons::OkCancelCustom(
+            "Close without saving".into(),
+            "Keep working".into(),
+        ))
+        .show(move |close| {
+            if close {
+                window.app_handle().state::<Session>().set_dirty(false);
+                let _ = window.destroy();
+            }
+        });
 }

@@ -26,7 +26,10 @@ fn write_and_sync(path: &Path, bytes: &[u8]) -> io::Result<()> {
 }
 
 fn temp_path(target: &Path) -> PathBuf {
-    let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let name = target
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
     target.with_file_name(format!(".{name}.{}.tmp", std::process::id()))
 }
 
@@ -37,12 +40,16 @@ pub(crate) fn io_error(verb: &str, path: &Path, err: &io::Error) -> AppError {
         format!("Could not {verb} {shown}: it is open in another program. Close it in the other program and try again.")
     } else {
         match err.kind() {
-            io::ErrorKind::NotFound => format!("Could not {verb} {shown}: there is no such file or folder."),
+            io::ErrorKind::NotFound => {
+                format!("Could not {verb} {shown}: there is no such file or folder.")
+            }
             io::ErrorKind::PermissionDenied => {
                 format!("Could not {verb} {shown}: permission denied. Choose another folder.")
             }
             io::ErrorKind::StorageFull => {
-                format!("Could not {verb} {shown}: the disk is full. Free some space and try again.")
+                format!(
+                    "Could not {verb} {shown}: the disk is full. Free some space and try again."
+                )
             }
             _ => format!("Could not {verb} {shown}: {err}."),
         }
@@ -55,7 +62,10 @@ fn is_locked_by_other_program(err: &io::Error) -> bool {
     const ERROR_SHARING_VIOLATION: i32 = 32;
     const ERROR_LOCK_VIOLATION: i32 = 33;
     cfg!(windows)
-        && matches!(err.raw_os_error(), Some(ERROR_SHARING_VIOLATION | ERROR_LOCK_VIOLATION))
+        && matches!(
+            err.raw_os_error(),
+            Some(ERROR_SHARING_VIOLATION | ERROR_LOCK_VIOLATION)
+        )
 }
 
 #[cfg(test)]
@@ -75,8 +85,15 @@ mod tests {
         let target = dir.join("curve.csv");
         fs::write(&target, "old").expect("seed file");
         write_atomically(&target, b"new").expect("save");
-        assert_eq!(fs::read_to_string(&target).expect("read back"), "new", "target content");
-        let names: Vec<_> = fs::read_dir(&dir).expect("list").map(|e| e.expect("entry").file_name()).collect();
+        assert_eq!(
+            fs::read_to_string(&target).expect("read back"),
+            "new",
+            "target content"
+        );
+        let names: Vec<_> = fs::read_dir(&dir)
+            .expect("list")
+            .map(|e| e.expect("entry").file_name())
+            .collect();
         assert_eq!(names.len(), 1, "only the target remains: {names:?}");
     }
 
@@ -86,6 +103,10 @@ mod tests {
         let target = dir.join("no-such-folder").join("curve.csv");
         let err = write_atomically(&target, b"x").expect_err("cannot save into a missing folder");
         assert_eq!(err.kind, ErrorKind::Io, "{err:?}");
-        assert!(err.message.contains("curve.csv"), "message names the file: {}", err.message);
+        assert!(
+            err.message.contains("curve.csv"),
+            "message names the file: {}",
+            err.message
+        );
     }
 }

@@ -1,8 +1,8 @@
 //! What the shell remembers about the open project: where it was saved, and whether it has unsaved changes.
 
 use std::path::PathBuf;
-use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Mutex;
 
 /// Per-app state shared by the commands and the window events.
 #[derive(Debug, Default)]

@@ -51,25 +51,26 @@ export async function invokeInPage(
   command: string,
   args: Record<string, unknown> = {},
 ): Promise<InvokeOutcome> {
-  // WebKitWebDriver reports some rejections as a script error rather than passing them on.
-  return browser
-    .executeAsync<InvokeOutcome, [string, Record<string, unknown>]>(
-      (cmd: string, a: Record<string, unknown>, done: (o: InvokeOutcome) => void) => {
+  // The outcome travels as JSON text: WebKitWebDriver turns a returned object with an
+  // `error` member into a script error of its own.
+  const json = await browser
+    .executeAsync<string, [string, Record<string, unknown>]>(
+      (cmd: string, a: Record<string, unknown>, done: (json: string) => void) => {
         const internals = (
           window as unknown as {
             __TAURI_INTERNALS__: { invoke: (c: string, a: unknown) => Promise<unknown> };
           }
         ).__TAURI_INTERNALS__;
         internals.invoke(cmd, a).then(
-          (value) => done({ ok: true, value }),
-          (error) => done({ ok: false, error }),
+          (value) => done(JSON.stringify({ ok: true, value })),
+          (error) => done(JSON.stringify({ ok: false, error })),
         );
       },
       command,
       args,
     )
-    .catch((error: unknown) => ({
-      ok: false as const,
-      error: error instanceof Error ? error.message : error,
-    }));
+    .catch((error: unknown) =>
+      JSON.stringify({ ok: false, error: error instanceof Error ? error.message : String(error) }),
+    );
+  return JSON.parse(json) as InvokeOutcome;
 }

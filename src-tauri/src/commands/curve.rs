@@ -1,7 +1,11 @@
 //! Curve commands: the kinds, sampling and evaluation.
 
-use curvelab_core::{CurveFamily, CurveKind};
-use serde::Serialize;
+use curvelab_core::{step_ts_from, Construction, CurveFamily, CurveKind, Step};
+use serde::{Deserialize, Serialize};
+use tauri::ipc::Response;
+
+use crate::dto::{xy, CurveDto, Xy};
+use crate::error::CmdResult;
 
 /// What the UI needs to know about a curve type to let the user place its points.
 #[derive(Debug, Clone, Serialize)]
@@ -35,4 +39,103 @@ pub(crate) fn curve_kinds() -> Vec<KindInfo> {
             min_points: k.min_points(),
         })
         .collect()
+}
+
+/// Every sample of the curve as raw little-endian f64 quadruples `[arc, t, x, y]`.
+#[tauri::command]
+pub(crate) fn sample_curve(request: CurveDto) -> CmdResult<Response> {
+    let curve = request.curve()?;
+    let mut flat = Vec::new();
+    curvelab_core::sample_into(&curve, &request.arcs, &mut flat)?;
+    let bytes: Vec<u8> = flat.iter().flat_map(|v| v.to_le_bytes()).collect();
+    Ok(Response::new(bytes))
+}
+
+/// A change of Δt in the middle of an arc.
+#[derive(Debug, Clone, Copy, Deserialize)]
+pub(crate) struct StepFrom {
+    from: f64,
+    step: f64,
+}
+
+/// `from, from + Δt, from + 2Δt, …` ending at exactly 1.
+#[tauri::command]
+pub(crate) fn step_ts(request: StepFrom) -> CmdResult<Vec<f64>> {
+    Ok(step_ts_from(request.from, Step::new(request.step)?)?)
+}
+
+/// One arc at one t, as the UI asks for it.
+#[derive(Debug, Clone, Deserialize)]
+pub(crate) struct EvalRequest {
+    curve: String,
+    points: Vec<Xy>,
+    arc: usize,
+    t: f64,
+}
+
+/// Everything about one point of the curve: where, which way, who pulls how much, how it is built.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub(crate) struct Evaluation {
+    point: Xy,
+    derivative: Xy,
+    weights: Vec<f64>,
+    weighted: Vec<usize>,
+    basis: Vec<f64>,
+    construction: ConstructionDto,
+    r_points: Vec<Xy>,
+}
+
+/// The point, derivative, basis weights and construction of one arc at t.
+#[tauri::command]
+pub(crate) fn eval_curve(request: EvalRequest) -> CmdResult<Evaluation> {
+    let dto = CurveDto {
+        curve: request.curve,
+        points: request.points,
+        arcs: Vec::new(),
+    };
+    let curve = dto.curve()?;
+    let eval = curve.eval(request.arc, request.t)?;
+    Ok(Evaluation {
+        point: xy(eval.point),
+        derivative: [eval.derivative.x, eval.derivative.y],
+        weights: eval.weights,
+        weighted: eval.weighted,
+        basis: eval.basis,
+        construction: curve.construction(request.arc, request.t)?.into(),
+        r_points: curve.r_points().into_iter().map(xy).collect(),
+    })
+}
+
+/// [`Construction`] with every point and vector as `[x, y]`, as the UI draws it.
+#[derive(Debug, Clone, Serialize)]
+#[serde(tag = "type", rename_all = "lowercase")]
+pub(crate) enum ConstructionDto {
+    Bezier { levels: Vec<Vec<Xy>> },
+    Hermite { p0: Xy, p1: Xy, v0: Xy, v1: Xy },
+    Coons { controls: Vec<Xy>, r0: Xy, r1: Xy },
+}
+
+impl From<Construction> for ConstructionDto {
+    fn from(c: Construction) -> Self {
+        match c {
+            Construction::Bezier { levels } => Self::Bezier {
+                levels: levels
+                    .into_iter()
+                    .map(|l| l.into_iter().map(xy).collect())
+                    .collect(),
+            },
+            Construction::Hermite { p0, p1, v0, v1 } => Self::Hermite {
+                p0: xy(p0),
+                p1: xy(p1),
+                v0: [v0.x, v0.y],
+                v1: [v1.x, v1.y],
+            },
+            Construction::Coons { controls, r0, r1 } => Self::Coons {
+                controls: controls.into_iter().map(xy).collect(),
+                r0: xy(r0),
+                r1: xy(r1),
+            },
+        }
+    }
 }

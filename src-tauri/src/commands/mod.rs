@@ -1,5 +1,7 @@
 //! The commands the web view may call; each is a few lines over `curvelab-core`.
 
 mod curve;
+mod files;
 
 pub(crate) use curve::*;
+pub(crate) use files::*;

@@ -1,0 +1,223 @@
+//! File commands: open (dialog, path, drop), export CSV, save PNG. Only these touch the disk.
+
+use std::fs::File;
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+use curvelab_core::{CsvPreset, RenderOptions, Scene, MAX_CSV_BYTES};
+use serde::Deserialize;
+use tauri::{AppHandle, Manager, Runtime, State};
+use tauri_plugin_dialog::DialogExt;
+
+use crate::dto::{xy, CurveDto, OpenedProject};
+use crate::error::{AppError, CmdResult, ErrorKind};
+use crate::save::{io_error, write_atomically};
+use crate::session::Session;
+
+/// Reads the CSV project at `path`; the core decides whether it is one.
+pub(crate) fn read_project(path: &Path) -> CmdResult<OpenedProject> {
+    let bytes = read_bounded(path)?;
+    let project = curvelab_core::read_csv(&bytes).map_err(|err| AppError::from_file(path, &err))?;
+    Ok(OpenedProject {
+        path: path.display().to_string(),
+        name: file_name(path),
+        curve: project.curve.map(|k| k.id()),
+        points: project.placed().into_iter().map(xy).collect(),
+        replay: project.recorded_ts,
+    })
+}
+
+/// Reads at most one byte more than a project file may have, so a huge file costs no memory.
+fn read_bounded(path: &Path) -> CmdResult<Vec<u8>> {
+    let file = File::open(path).map_err(|e| io_error("open", path, &e))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_CSV_BYTES as u64 + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| io_error("read", path, &e))?;
+    Ok(bytes)
+}
+
+fn file_name(path: &Path) -> String {
+    path.file_name().map_or_else(
+        || path.display().to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    )
+}
+
+/// Shows the native open dialog and reads the chosen CSV; `None` when cancelled.
+#[tauri::command]
+pub(crate) async fn open_project<R: Runtime>(
+    app: AppHandle<R>,
+    session: State<'_, Session>,
+) -> CmdResult<Option<OpenedProject>> {
+    let picked = app
+        .dialog()
+        .file()
+        .set_title("Open a CurveLab CSV file")
+        .add_filter("CSV files", &["csv", "txt"])
+        .blocking_pick_file();
+    let Some(path) = picked.and_then(|p| p.into_path().ok()) else {
+        return Ok(None);
+    };
+    let opened = read_project(&path)?;
+    session.set_last_path(path);
+    Ok(Some(opened))
+}
+
+/// The request of `open_path`.
+#[derive(Debug, Clone, Deserialize)]
+pub(crate) struct OpenPath {
+    path: PathBuf,
+}
+
+/// Reads the CSV at a path: what a drop on the window does.
+#[tauri::command]
+pub(crate) async fn open_path(
+    request: OpenPath,
+    session: State<'_, Session>,
+) -> CmdResult<OpenedProject> {
+    let opened = read_project(&request.path)?;
+    session.set_last_path(request.path);
+    Ok(opened)
+}
+
+/// The request of `export_project`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub(crate) struct ExportRequest {
+    project: CurveDto,
+    preset: Preset,
+    save_as: bool,
+}
+
+/// The CSV dialects the UI offers.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub(crate) enum Preset {
+    Canonical,
+    Spreadsheet,
+}
+
+/// Writes the project as CSV: to its file, or where the user chooses. `None` when cancelled.
+#[tauri::command]
+pub(crate) async fn export_project<R: Runtime>(
+    app: AppHandle<R>,
+    request: ExportRequest,
+    session: State<'_, Session>,
+) -> CmdResult<Option<String>> {
+    let curve = request.project.curve()?;
+    let preset = match request.preset {
+        Preset::Canonical => CsvPreset::Canonical,
+        Preset::Spreadsheet => CsvPreset::Spreadsheet,
+    };
+    let text = curvelab_core::export_csv(&curve, &request.project.arcs, preset)?;
+    let target = match session.last_path().filter(|_| !request.save_as) {
+        Some(path) => path,
+        None => match ask_save_path(
+            &app,
+            "Export the project as CSV",
+            "curve.csv",
+            "CSV files",
+            "csv",
+        ) {
+            Some(path) => path,
+            None => return Ok(None),
+        },
+    };
+    write_atomically(&target, text.as_bytes())?;
+    session.set_last_path(target.clone());
+    session.set_dirty(false);
+    Ok(Some(target.display().to_string()))
+}
+
+/// The request of `save_image`.
+#[derive(Debug, Clone, Deserialize)]
+pub(crate) struct ImageRequest {
+    project: CurveDto,
+    scale: f32,
+    grid: bool,
+    indices: bool,
+}
+
+/// Renders the project as PNG (in Rust, not a screenshot) and saves it where the user chooses.
+#[tauri::command]
+pub(crate) async fn save_image<R: Runtime>(
+    app: AppHandle<R>,
+    request: ImageRequest,
+) -> CmdResult<Option<String>> {
+    let curve = request.project.curve()?;
+    let scene = Scene::from_curve(&curve, &request.project.arcs)?;
+    let options = RenderOptions {
+        scale: request.scale,
+        grid: request.grid,
+        indices: request.indices,
+        ..RenderOptions::default()
+    };
+    let png = curvelab_core::render_png(&scene, &options)?;
+    let Some(target) = ask_save_path(
+        &app,
+        "Save the picture as PNG",
+        "curve.png",
+        "PNG images",
+        "png",
+    ) else {
+        return Ok(None);
+    };
+    write_atomically(&target, &png)?;
+    Ok(Some(target.display().to_string()))
+}
+
+fn ask_save_path<R: Runtime>(
+    app: &AppHandle<R>,
+    title: &str,
+    default_name: &str,
+    filter: &str,
+    ext: &'static str,
+) -> Option<PathBuf> {
+    let mut path = app
+        .dialog()
+        .file()
+        .set_title(title)
+        .set_file_name(default_name)
+        .add_filter(filter, &[ext])
+        .blocking_save_file()?
+        .into_path()
+        .ok()?;
+    if path.extension().is_none() {
+        path.set_extension(ext);
+    }
+    Some(path)
+}
+
+/// The request of `set_dirty`.
+#[derive(Debug, Clone, Copy, Deserialize)]
+pub(crate) struct Dirty {
+    dirty: bool,
+}
+
+/// The UI says whether the project has unsaved changes; closing the window then asks first.
+#[tauri::command]
+pub(crate) fn set_dirty(request: Dirty, session: State<'_, Session>) {
+    session.set_dirty(request.dirty);
+}
+
+/// Whether `app`'s session has unsaved changes.
+pub(crate) fn is_dirty<R: Runtime>(app: &AppHandle<R>) -> bool {
+    app.state::<Session>().is_dirty()
+}
+
+impl AppError {
+    /// A core error about the file at `path`, with the file's line and column when there are.
+    fn from_file(path: &Path, err: &curvelab_core::Error) -> Self {
+        let kind = match err {
+            curvelab_core::Error::FileTooLarge { .. } => ErrorKind::Io,
+            _ => ErrorKind::Csv,
+        };
+        Self {
+            kind,
+            message: format!("{}: {err}", file_name(path)),
+            line: err.line(),
+            column: err.column(),
+        }
+    }
+}
