@@ -24,7 +24,7 @@ pub const MIN_SCALE: f32 = 0.25;
 pub const MAX_SCALE: f32 = 8.0;
 /// Coordinates farther than this from the origin are refused: no picture of
 /// them could show anything, and their arithmetic would lose all precision.
-pub const MAX_COORDINATE: f64 = 1e9;
+pub const MAX_RENDER_COORDINATE: f64 = 1e9;
 
 /// What a picture shows: the data of one curve, as the app holds it.
 ///
@@ -86,7 +86,7 @@ impl Default for RenderOptions {
 /// # Errors
 /// [`Error::BadScale`] when the scale is not a finite number in 0.25 ..= 8;
 /// [`Error::Undrawable`] when a point, sample or R point has a coordinate that
-/// is not finite or lies beyond [`MAX_COORDINATE`]; [`Error::ImageEncoding`]
+/// is not finite or lies beyond [`MAX_RENDER_COORDINATE`]; [`Error::ImageEncoding`]
 /// if the PNG encoder fails.
 pub fn render_png(scene: &Scene, options: &RenderOptions) -> Result<Vec<u8>> {
     let pixmap = render_pixmap(scene, options)?;
@@ -158,7 +158,7 @@ fn check_scene(scene: &Scene) -> Result<()> {
     for ((what, index), p) in placed.chain(samples).chain(r_points) {
         let reason = if !p.is_finite() {
             "a coordinate is not a finite number"
-        } else if p.x.abs() > MAX_COORDINATE || p.y.abs() > MAX_COORDINATE {
+        } else if p.x.abs() > MAX_RENDER_COORDINATE || p.y.abs() > MAX_RENDER_COORDINATE {
             "it lies more than 1 000 000 000 units from the origin"
         } else {
             continue;
