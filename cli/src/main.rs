@@ -1,6 +1,8 @@
 //! The `curvelab` command: sample and render CurveLab CSV files without opening the app.
 
 mod input;
+mod progress;
+mod render;
 mod sample;
 
 use std::process::ExitCode;
@@ -14,7 +16,7 @@ use crate::input::Failure;
 #[command(
     name = "curvelab",
     version,
-    after_help = "Examples:\n  curvelab sample task1.csv\n  curvelab sample points.csv --curve bezier --step 0.05 > samples.csv\n\nExit status: 0 on success, 2 when an input could not be used (one line on stderr:\nFILE:LINE: message)."
+    after_help = "Examples:\n  curvelab sample task1.csv\n  curvelab sample points.csv --curve bezier --step 0.05 > samples.csv\n  curvelab render submissions/*.csv --out-dir pictures\n\nExit status: 0 on success, 2 when an input could not be used (one line on stderr:\nFILE:LINE: message)."
 )]
 struct Cli {
     #[command(subcommand)]
@@ -24,12 +26,14 @@ struct Cli {
 #[derive(Debug, Subcommand)]
 enum Command {
     Sample(sample::SampleArgs),
+    Render(render::RenderArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Sample(args) => sample::run(&args),
+        Command::Render(args) => render::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
