@@ -110,6 +110,40 @@ describe("the commands behind the UI", () => {
     });
   });
 
+  it("reads CSV text (the built-in examples) without touching the disk", async () => {
+    const text =
+      "# curvelab 1\n# curve: bezier-2\nkind,index,x,y,arc,t\nP,0,0,0,,\nP,1,50,100,,\nP,2,100,0,,\n";
+    const outcome = await invokeInPage(browser as Browser, "import_text", {
+      request: { name: "arch.csv", text },
+    });
+    expect(outcome.ok, JSON.stringify(outcome)).toBe(true);
+    expect((outcome as { value: Opened }).value).toMatchObject({
+      name: "arch.csv",
+      curve: "bezier-2",
+      points: [
+        [0, 0],
+        [50, 100],
+        [100, 0],
+      ],
+      replay: [],
+    });
+  });
+
+  it("tabulates the Bernstein basis for the formula panel", async () => {
+    const outcome = await invokeInPage(browser as Browser, "basis_table", {
+      request: { curve: "bezier-n", degree: 2, samples: 3 },
+    });
+    expect(outcome.ok, JSON.stringify(outcome)).toBe(true);
+    expect((outcome as { value: unknown }).value).toEqual({
+      ts: [0, 0.5, 1],
+      values: [
+        [1, 0.25, 0],
+        [0, 0.5, 0],
+        [0, 0.25, 1],
+      ],
+    });
+  });
+
   it("names the line and column of a bad file", async () => {
     const outcome = await invokeInPage(browser as Browser, "open_path", {
       request: { path: join(FIXTURES, "bad", "arc-ends-before-1.csv") },

@@ -1,6 +1,6 @@
 //! Curve commands: the kinds, sampling and evaluation.
 
-use curvelab_core::{step_ts_from, Construction, CurveFamily, CurveKind, Step};
+use curvelab_core::{basis, step_ts_from, Construction, CurveFamily, CurveKind, Step};
 use serde::{Deserialize, Serialize};
 use tauri::ipc::Response;
 
@@ -138,4 +138,39 @@ impl From<Construction> for ConstructionDto {
             },
         }
     }
+}
+
+/// Which basis functions to tabulate: the curve type and, for Bézier, its degree.
+#[derive(Debug, Clone, Copy, Deserialize)]
+pub(crate) struct BasisRequest {
+    curve: CurveKind,
+    degree: usize,
+    samples: usize,
+}
+
+/// The basis functions over t in [0, 1], for the formula panel's plot.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct BasisTable {
+    ts: Vec<f64>,
+    /// `values[i][k]`: function i at `ts[k]`.
+    values: Vec<Vec<f64>>,
+}
+
+/// Tabulates the basis functions of a curve type at `samples` evenly spaced t (2 ..= 1001).
+#[tauri::command]
+pub(crate) fn basis_table(request: BasisRequest) -> CmdResult<BasisTable> {
+    let samples = request.samples.clamp(2, 1001);
+    let step = Step::new(1.0 / (samples - 1) as f64)?;
+    let ts = curvelab_core::step_ts(step);
+    let family = request.curve.family();
+    let mut values: Vec<Vec<f64>> = Vec::new();
+    for &t in &ts {
+        for (i, v) in basis(family, request.degree, t)?.into_iter().enumerate() {
+            if values.len() <= i {
+                values.push(Vec::with_capacity(ts.len()));
+            }
+            values[i].push(v);
+        }
+    }
+    Ok(BasisTable { ts, values })
 }

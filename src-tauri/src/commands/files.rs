@@ -17,14 +17,37 @@ use crate::session::Session;
 /// Reads the CSV project at `path`; the core decides whether it is one.
 pub(crate) fn read_project(path: &Path) -> CmdResult<OpenedProject> {
     let bytes = read_bounded(path)?;
-    let project = curvelab_core::read_csv(&bytes).map_err(|err| AppError::from_file(path, &err))?;
+    parse_project(&bytes, &file_name(path), path.display().to_string())
+}
+
+fn parse_project(bytes: &[u8], name: &str, path: String) -> CmdResult<OpenedProject> {
+    let project = curvelab_core::read_csv(bytes).map_err(|err| AppError::from_file(name, &err))?;
     Ok(OpenedProject {
-        path: path.display().to_string(),
-        name: file_name(path),
+        path,
+        name: name.to_owned(),
         curve: project.curve.map(|k| k.id()),
         points: project.placed().into_iter().map(xy).collect(),
         replay: project.recorded_ts,
     })
+}
+
+/// The request of `import_text`.
+#[derive(Debug, Clone, Deserialize)]
+pub(crate) struct ImportText {
+    name: String,
+    text: String,
+}
+
+/// Reads a CSV project given as text (the built-in examples); nothing is read from disk.
+#[tauri::command]
+pub(crate) fn import_text(request: ImportText) -> CmdResult<OpenedProject> {
+    if request.text.len() > MAX_CSV_BYTES {
+        return Err(AppError::new(
+            ErrorKind::InvalidInput,
+            format!("{} is too large to import.", request.name),
+        ));
+    }
+    parse_project(request.text.as_bytes(), &request.name, String::new())
 }
 
 /// Reads at most one byte more than a project file may have, so a huge file costs no memory.
@@ -207,15 +230,15 @@ pub(crate) fn is_dirty<R: Runtime>(app: &AppHandle<R>) -> bool {
 }
 
 impl AppError {
-    /// A core error about the file at `path`, with the file's line and column when there are.
-    fn from_file(path: &Path, err: &curvelab_core::Error) -> Self {
+    /// A core error about the file `name`, with the file's line and column when there are.
+    fn from_file(name: &str, err: &curvelab_core::Error) -> Self {
         let kind = match err {
             curvelab_core::Error::FileTooLarge { .. } => ErrorKind::Io,
             _ => ErrorKind::Csv,
         };
         Self {
             kind,
-            message: format!("{}: {err}", file_name(path)),
+            message: format!("{name}: {err}"),
             line: err.line(),
             column: err.column(),
         }
