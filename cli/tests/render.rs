@@ -1,24 +1,15 @@
 //! `curvelab render` as a teacher runs it on a folder of submissions.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn fixtures() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures")
-}
+use std::path::PathBuf;
+
+use common::curvelab;
 
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("curvelab-render-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     dir
-}
-
-fn curvelab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_curvelab"))
-        .args(args)
-        .current_dir(fixtures())
-        .output()
-        .expect("the curvelab binary runs")
 }
 
 /// Width and height from a PNG's IHDR chunk.

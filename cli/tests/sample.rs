@@ -1,19 +1,9 @@
 //! `curvelab sample` as a user runs it: on the shared fixtures, good and bad.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn fixtures() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures")
-}
 
-fn curvelab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_curvelab"))
-        .args(args)
-        .current_dir(fixtures())
-        .output()
-        .expect("the curvelab binary runs")
-}
+use common::{curvelab, fixtures};
 
 fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()

@@ -2,7 +2,7 @@
 import { mkdirSync } from "node:fs";
 import { join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
-import { afterEach, onTestFailed } from "vitest";
+import { afterAll, afterEach, beforeAll, onTestFailed } from "vitest";
 import { remote } from "webdriverio";
 
 const repo = resolve(fileURLToPath(new URL("../..", import.meta.url)));
@@ -25,6 +25,25 @@ export async function openApp(): Promise<Browser> {
   });
   await browser.$("#app").waitForExist({ timeout: 30_000 });
   return browser;
+}
+
+/**
+ * Opens the app once for the enclosing `describe` and closes it after; a failed test leaves a
+ * screenshot. Returns the way to reach the app from the tests.
+ */
+export function useApp(): () => Browser {
+  let browser: Browser | undefined;
+  beforeAll(async () => {
+    browser = await openApp();
+  });
+  afterAll(async () => {
+    await browser?.deleteSession();
+  });
+  screenshotOnFailure(() => browser);
+  return () => {
+    if (!browser) throw new Error("the app did not start");
+    return browser;
+  };
 }
 
 /** Saves a screenshot of the window into SCREENSHOT_DIR when the current test fails. */

@@ -2,8 +2,8 @@
 import { copyFileSync, mkdtempSync, readFileSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { type Browser, FIXTURES, invokeInPage, openApp, screenshotOnFailure } from "./app";
+import { describe, expect, it } from "vitest";
+import { FIXTURES, invokeInPage, useApp } from "./app";
 
 type Opened = {
   path: string;
@@ -14,19 +14,11 @@ type Opened = {
 };
 
 describe("the commands behind the UI", () => {
-  let browser: Browser | undefined;
-  beforeAll(async () => {
-    browser = await openApp();
-  });
-  afterAll(async () => {
-    await browser?.deleteSession();
-  });
-  screenshotOnFailure(() => browser);
+  const b = useApp();
 
   it("samples a curve into raw f64 bytes", async () => {
-    const b = browser as Browser;
-    const result = await b.executeAsync(
-      (done: (r: { ok: boolean; values?: number[]; error?: unknown }) => void) => {
+    const result = await b().executeAsync(
+      (done: (r: { ok: boolean; values?: number[]; failure?: string }) => void) => {
         const internals = (
           window as unknown as {
             __TAURI_INTERNALS__: { invoke: (c: string, a: unknown) => Promise<unknown> };
@@ -42,7 +34,7 @@ describe("the commands behind the UI", () => {
         };
         internals.invoke("sample_curve", { request }).then(
           (buf) => done({ ok: true, values: Array.from(new Float64Array(buf as ArrayBuffer)) }),
-          (error) => done({ ok: false, error }),
+          (error) => done({ ok: false, failure: JSON.stringify(error) }),
         );
       },
     );
@@ -51,7 +43,7 @@ describe("the commands behind the UI", () => {
   });
 
   it("refuses too few points with a sentence", async () => {
-    const outcome = await invokeInPage(browser as Browser, "sample_curve", {
+    const outcome = await invokeInPage(b(), "sample_curve", {
       request: {
         curve: "coons-n",
         points: [
@@ -72,14 +64,14 @@ describe("the commands behind the UI", () => {
     const dir = mkdtempSync(join(tmpdir(), "curvelab-e2e-"));
     const file = join(dir, "figure8.csv");
     copyFileSync(join(FIXTURES, "figure8-hermite-n.csv"), file);
-    const opened = await invokeInPage(browser as Browser, "open_path", { request: { path: file } });
+    const opened = await invokeInPage(b(), "open_path", { request: { path: file } });
     expect(opened.ok, JSON.stringify(opened)).toBe(true);
     const project = (opened as { value: Opened }).value;
     expect(project.curve).toBe("hermite-n");
     expect(project.points).toHaveLength(12);
     expect(project.replay.map((ts) => ts.length)).toEqual([101, 51, 35, 26, 21]);
 
-    const exported = await invokeInPage(browser as Browser, "export_project", {
+    const exported = await invokeInPage(b(), "export_project", {
       request: {
         project: {
           curve: project.curve,
@@ -113,7 +105,7 @@ describe("the commands behind the UI", () => {
   it("reads CSV text (the built-in examples) without touching the disk", async () => {
     const text =
       "# curvelab 1\n# curve: bezier-2\nkind,index,x,y,arc,t\nP,0,0,0,,\nP,1,50,100,,\nP,2,100,0,,\n";
-    const outcome = await invokeInPage(browser as Browser, "import_text", {
+    const outcome = await invokeInPage(b(), "import_text", {
       request: { name: "arch.csv", text },
     });
     expect(outcome.ok, JSON.stringify(outcome)).toBe(true);
@@ -130,7 +122,7 @@ describe("the commands behind the UI", () => {
   });
 
   it("tabulates the Bernstein basis for the formula panel", async () => {
-    const outcome = await invokeInPage(browser as Browser, "basis_table", {
+    const outcome = await invokeInPage(b(), "basis_table", {
       request: { curve: "bezier-n", degree: 2, samples: 3 },
     });
     expect(outcome.ok, JSON.stringify(outcome)).toBe(true);
@@ -145,7 +137,7 @@ describe("the commands behind the UI", () => {
   });
 
   it("names the line and column of a bad file", async () => {
-    const outcome = await invokeInPage(browser as Browser, "open_path", {
+    const outcome = await invokeInPage(b(), "open_path", {
       request: { path: join(FIXTURES, "bad", "arc-ends-before-1.csv") },
     });
     expect(outcome.ok).toBe(false);

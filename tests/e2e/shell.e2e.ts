@@ -1,25 +1,17 @@
 // The shell: the app starts, shows its main screen, talks to Rust, and refuses what it was not granted.
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { type Browser, invokeInPage, openApp, screenshotOnFailure } from "./app";
+import { describe, expect, it } from "vitest";
+import { invokeInPage, useApp } from "./app";
 
 describe("the CurveLab window", () => {
-  let browser: Browser | undefined;
-  beforeAll(async () => {
-    browser = await openApp();
-  });
-  afterAll(async () => {
-    await browser?.deleteSession();
-  });
-  screenshotOnFailure(() => browser);
+  const b = useApp();
 
   it("is titled CurveLab and shows its main screen", async () => {
-    const b = browser as Browser;
-    expect(await b.getTitle()).toBe("CurveLab");
-    expect(await b.$("#app").isDisplayed()).toBe(true);
+    expect(await b().getTitle()).toBe("CurveLab");
+    expect(await b().$("#app").isDisplayed()).toBe(true);
   });
 
   it("round-trips a command to Rust and back", async () => {
-    const outcome = await invokeInPage(browser as Browser, "curve_kinds");
+    const outcome = await invokeInPage(b(), "curve_kinds");
     expect(outcome.ok, JSON.stringify(outcome)).toBe(true);
     const kinds = (outcome as { value: { id: string; minPoints: number }[] }).value;
     expect(kinds.map((k) => k.id)).toEqual([
@@ -39,7 +31,7 @@ describe("the CurveLab window", () => {
 
   it("refuses a command the window was not granted", async () => {
     // The dialog plugin's own commands are not in the capability: dialogs are opened from Rust only.
-    const outcome = await invokeInPage(browser as Browser, "plugin:dialog|open", { options: {} });
+    const outcome = await invokeInPage(b(), "plugin:dialog|open", { options: {} });
     expect(outcome.ok, JSON.stringify(outcome)).toBe(false);
     expect(String((outcome as { error: unknown }).error)).toMatch(/not allowed/i);
   });
