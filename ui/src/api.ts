@@ -1,7 +1,209 @@
-// The only module that talks to Rust.
+// The only module that talks to Rust: one typed async wrapper per command, plus the two events.
 import { invoke } from "@tauri-apps/api/core";
+import { listen, type UnlistenFn } from "@tauri-apps/api/event";
+
+/** A point of the logical plane: x to the right, y up, default view 0..1000 × 0..700. */
+export type Xy = [number, number];
+
+/** The ten curve types. */
+export type CurveId =
+  | "hermite-1"
+  | "hermite-2"
+  | "hermite-3"
+  | "hermite-n"
+  | "bezier-1"
+  | "bezier-2"
+  | "bezier-3"
+  | "bezier-n"
+  | "coons-4"
+  | "coons-n";
+
+/** The three curve families. */
+export type CurveFamily = "hermite" | "bezier" | "coons";
+
+/** How one arc is sampled: a uniform Δt, or explicit t values (a replay). */
+export type ArcSampling = { step: number } | { ts: number[] };
+
+/** What the core says about one curve type. */
+export interface KindInfo {
+  id: CurveId;
+  label: string;
+  family: CurveFamily;
+  hasVectors: boolean;
+  /** Control points P for fixed kinds; null for the n-point kinds. */
+  fixedPoints: number | null;
+  /** The least number of control points P. */
+  minPoints: number;
+}
+
+/** What went wrong, in a sentence a student can read. */
+export type ErrorKind = "invalid-input" | "csv" | "io" | "internal";
+
+/** The error every command rejects with. */
+export interface ApiError {
+  kind: ErrorKind;
+  message: string;
+  line?: number;
+  column?: number;
+}
+
+/** The construction behind one evaluated point. */
+export type Construction =
+  | { type: "bezier"; levels: Xy[][] }
+  | { type: "hermite"; p0: Xy; p1: Xy; v0: Xy; v1: Xy }
+  | { type: "coons"; controls: Xy[]; r0: Xy; r1: Xy };
+
+/** One point of a curve with its basis weights and construction. */
+export interface Evaluation {
+  point: Xy;
+  derivative: Xy;
+  /** weights[i] multiplies points[weighted[i]]. */
+  weights: number[];
+  weighted: number[];
+  construction: Construction;
+  rPoints: Xy[];
+}
+
+/** A project read from a CSV file. */
+export interface OpenedProject {
+  path: string;
+  name: string;
+  curve: CurveId | null;
+  points: Xy[];
+  /** Per arc t values, [] when the file had no C rows. */
+  replay: number[][];
+}
+
+/** The project as the core needs it for export and images. */
+export interface ProjectDto {
+  curve: CurveId;
+  points: Xy[];
+  arcs: ArcSampling[];
+}
+
+/** Which CSV dialect to write. */
+export type CsvPreset = "canonical" | "spreadsheet";
+
+/** The payload of "curvelab://open-failed". */
+export interface OpenFailed {
+  file: string;
+  error: ApiError;
+}
+
+/** True when a value has the shape of an ApiError. */
+export function isApiError(e: unknown): e is ApiError {
+  return (
+    typeof e === "object" &&
+    e !== null &&
+    typeof (e as { message?: unknown }).message === "string" &&
+    typeof (e as { kind?: unknown }).kind === "string"
+  );
+}
+
+/** Turns anything a command rejected with into an ApiError. */
+export function toApiError(e: unknown): ApiError {
+  if (isApiError(e)) return e;
+  if (e instanceof Error) return { kind: "internal", message: e.message };
+  return { kind: "internal", message: String(e) };
+}
+
+async function call<T>(cmd: string, args?: Record<string, unknown>): Promise<T> {
+  try {
+    return await invoke<T>(cmd, args);
+  } catch (e) {
+    throw toApiError(e);
+  }
+}
 
 /** The app's version, as the Rust shell reports it. */
 export function appVersion(): Promise<string> {
-  return invoke<string>("app_version");
+  return call<string>("app_version");
+}
+
+/** The ten curve types with their placement rules. */
+export function curveKinds(): Promise<KindInfo[]> {
+  return call<KindInfo[]>("curve_kinds");
+}
+
+/** Samples a curve: flat little-endian f64 quadruples [arc, t, x, y]. */
+export async function sampleCurve(
+  curve: CurveId,
+  points: Xy[],
+  arcs: ArcSampling[],
+): Promise<Float64Array> {
+  const raw = await call<ArrayBuffer | number[] | Uint8Array>("sample_curve", {
+    request: { curve, points, arcs },
+  });
+  return toFloat64(raw);
+}
+
+function toFloat64(raw: ArrayBuffer | number[] | Uint8Array): Float64Array {
+  if (raw instanceof ArrayBuffer)
+    return new Float64Array(raw.slice(0, raw.byteLength - (raw.byteLength % 8)));
+  if (raw instanceof Uint8Array) {
+    const copy = raw.slice(0, raw.byteLength - (raw.byteLength % 8));
+    return new Float64Array(copy.buffer, copy.byteOffset, copy.byteLength / 8);
+  }
+  // A plain array of bytes (how some IPC paths deliver raw responses).
+  const bytes = Uint8Array.from(raw);
+  return new Float64Array(bytes.buffer, 0, Math.floor(bytes.byteLength / 8));
+}
+
+/** from, from+step, … ending at exactly 1 (k·step computed, not accumulated). */
+export function stepTs(from: number, step: number): Promise<number[]> {
+  return call<number[]>("step_ts", { request: { from, step } });
+}
+
+/** Evaluates one arc at t with its basis weights and construction. */
+export function evalCurve(
+  curve: CurveId,
+  points: Xy[],
+  arc: number,
+  t: number,
+): Promise<Evaluation> {
+  return call<Evaluation>("eval_curve", { request: { curve, points, arc, t } });
+}
+
+/** Shows the native open dialog; null when cancelled. */
+export function openProject(): Promise<OpenedProject | null> {
+  return call<OpenedProject | null>("open_project");
+}
+
+/** Opens a CSV project by path. */
+export function openPath(path: string): Promise<OpenedProject> {
+  return call<OpenedProject>("open_path", { request: { path } });
+}
+
+/** Writes the project as CSV; the path written, or null when cancelled. */
+export function exportProject(
+  project: ProjectDto,
+  preset: CsvPreset,
+  saveAs: boolean,
+): Promise<string | null> {
+  return call<string | null>("export_project", { request: { project, preset, saveAs } });
+}
+
+/** Saves a PNG of the project; the path written, or null when cancelled. */
+export function saveImage(
+  project: ProjectDto,
+  scale: number,
+  grid: boolean,
+  indices: boolean,
+): Promise<string | null> {
+  return call<string | null>("save_image", { request: { project, scale, grid, indices } });
+}
+
+/** Tells the shell whether there are unsaved changes (closing then asks first). */
+export async function setDirty(dirty: boolean): Promise<void> {
+  await call<null>("set_dirty", { request: { dirty } });
+}
+
+/** Calls back when a CSV dropped on the window was read. */
+export function onOpened(cb: (p: OpenedProject) => void): Promise<UnlistenFn> {
+  return listen<OpenedProject>("curvelab://opened", (e) => cb(e.payload));
+}
+
+/** Calls back when a dropped file could not be opened. */
+export function onOpenFailed(cb: (p: OpenFailed) => void): Promise<UnlistenFn> {
+  return listen<OpenFailed>("curvelab://open-failed", (e) => cb(e.payload));
 }

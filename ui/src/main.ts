@@ -1,9 +1,3 @@
-import { appVersion } from "./api";
+import { start } from "./app";
 
-const app = document.getElementById("app");
-if (app) {
-  app.textContent = "CurveLab";
-  appVersion().then((v) => {
-    app.dataset.version = v;
-  });
-}
+void start(document);

@@ -1,0 +1,480 @@
+// Puts the pieces together: model, scene, list, panels, input and the animation loop.
+
+import type { Evaluation, Xy } from "./api";
+import * as api from "./api";
+import { mountCanvasKeys, mountShortcuts, parseNumber } from "./input/keyboard";
+import { mountPointer } from "./input/pointer";
+import { isVariable } from "./model/kinds";
+import { errorText, Model } from "./model/project";
+import { sampleAt } from "./model/sampling";
+import { mountChooser, req } from "./panels/chooser";
+import { fmtT, ListView } from "./panels/list";
+import { mountToolbar } from "./panels/toolbar";
+import { Scene } from "./render/scene";
+import { clampToPlane } from "./render/view";
+import { type FrameSink, Loop } from "./sim/loop";
+import { pointsPerSecond, speedText } from "./sim/speed";
+
+/** Starts the app in `doc`. */
+export async function start(doc: Document): Promise<void> {
+  const win = doc.defaultView ?? window;
+  let kinds: api.KindInfo[];
+  try {
+    kinds = await api.curveKinds();
+  } catch (e) {
+    req(doc, "message").textContent = `The curve types could not be loaded: ${errorText(e)}`;
+    return;
+  }
+  const model = new Model(
+    { sampleCurve: api.sampleCurve, stepTs: api.stepTs, evalCurve: api.evalCurve },
+    kinds,
+    kinds.some((k) => k.id === "hermite-1") ? "hermite-1" : undefined,
+  );
+  const ui = new Ui(doc, win, model);
+  ui.mount();
+}
+
+/** The view-side state (toggles, cursor, construction) and the wiring. */
+class Ui {
+  private readonly canvas: HTMLCanvasElement;
+  private readonly scene: Scene;
+  private readonly list: ListView;
+  private readonly loop: Loop;
+  private indices = true;
+  private construction = false;
+  private snapGrid = false;
+  private hovered: number | null = null;
+  private evaluation: Evaluation | null = null;
+  private evalKey = "";
+  private evalBusy = false;
+  private refusedUntil = 0;
+  private refusedText = "";
+  private messageTimer: number | undefined;
+  private readoutKey = "";
+
+  constructor(
+    private readonly doc: Document,
+    private readonly win: Window,
+    private readonly model: Model,
+  ) {
+    this.canvas = req(doc, "canvas") as HTMLCanvasElement;
+    const m = model;
+    this.scene = new Scene(this.canvas, {
+      points: () => ({
+        kind: m.kind,
+        points: m.points,
+        used: m.required,
+        selected: m.selected,
+        hovered: this.hovered,
+        indices: this.indices,
+        label: (i) => m.label(i),
+        rPoints: m.kind.family === "coons" ? this.rPoints() : [],
+      }),
+      samples: () => ({ samples: m.samples, plotted: m.plotted }),
+      overlay: () => {
+        const c = m.current();
+        return {
+          current: c && m.simState !== "done" ? c : c && this.construction ? c : null,
+          construction: this.construction ? this.evaluation : null,
+        };
+      },
+    });
+    this.list = new ListView(doc, model);
+    const scene = this.scene;
+    const list = this.list;
+    const sink: FrameSink = {
+      frame: () => {
+        scene.frame();
+        list.frame();
+        this.readouts();
+      },
+      get needsFrame() {
+        return scene.needsFrame || list.needsFrame;
+      },
+    };
+    this.loop = new Loop(model, sink);
+  }
+
+  /** Coons R(j): the start of every arc and the end of the last, read from the samples. */
+  private rPoints(): Xy[] {
+    const s = this.model.samples;
+    const n = this.model.total;
+    const out: Xy[] = [];
+    for (let i = 0; i < n; i++) {
+      const row = sampleAt(s, i);
+      if (row.t === 0) out.push([row.x, row.y]);
+      if (i === n - 1 && row.t === 1) out.push([row.x, row.y]);
+    }
+    return out;
+  }
+
+  mount(): void {
+    const { doc, model } = this;
+    mountChooser(doc, model);
+    const files = mountToolbar(doc, model);
+    mountPointer(this.canvas, model, {
+      view: this.scene.view,
+      snapUnit: () => (this.snapGrid ? 10 : 1),
+      cursor: (p, px, py) => this.cursor(p, px, py),
+      hover: (i) => {
+        if (i === this.hovered) return;
+        this.hovered = i;
+        this.scene.invalidatePoints();
+        this.loop.wake();
+      },
+      refused: (text) => this.refused(text),
+    });
+    const actions = {
+      open: files.open,
+      exportCsv: files.exportCsv,
+      saveImage: files.saveImage,
+      editCoordinates: (i: number) => this.editCoordinates(i),
+    };
+    mountShortcuts(this.win, model, actions);
+    mountCanvasKeys(this.canvas, model, actions);
+    this.mountControls();
+    this.mountCoordEditor();
+
+    const redrawPoints = () => {
+      this.scene.invalidatePoints();
+      this.loop.wake();
+    };
+    model.events.on("project", () => {
+      this.refusedUntil = 0;
+      redrawPoints();
+      this.updateHint();
+      this.updateControls();
+    });
+    model.events.on("selection", () => {
+      redrawPoints();
+      this.updateControls();
+    });
+    model.events.on("samples", () => {
+      this.scene.invalidateCurve();
+      this.scene.invalidatePoints();
+      this.scene.invalidateOverlay();
+      this.evaluation = null;
+      this.evalKey = "";
+      this.requestEval();
+      this.loop.wake();
+    });
+    model.events.on("plotted", () => {
+      this.scene.invalidateCurve();
+      this.scene.invalidateOverlay();
+      this.requestEval();
+      this.loop.wake();
+    });
+    model.events.on("sim", (s) => {
+      this.doc.body.dataset.simState = s;
+      this.scene.invalidateOverlay();
+      this.updateControls();
+      this.updateHint();
+      this.loop.wake();
+    });
+    model.events.on("message", (msg) => this.message(msg.text, msg.level));
+    model.events.on("refused", (text) => this.refused(text));
+    model.events.on("dirty", (d) => {
+      api.setDirty(d).catch(() => undefined);
+    });
+
+    const wrap = req(doc, "canvas-wrap");
+    const fitCanvas = () => {
+      const r = wrap.getBoundingClientRect();
+      this.canvas.style.width = `${r.width}px`;
+      this.canvas.style.height = `${r.height}px`;
+      this.scene.resize(r.width, r.height, this.win.devicePixelRatio || 1);
+      this.loop.wake();
+    };
+    new ResizeObserver(fitCanvas).observe(wrap);
+    this.win.addEventListener("resize", fitCanvas);
+    this.win.matchMedia("(prefers-color-scheme: dark)").addEventListener("change", () => {
+      this.scene.themeChanged();
+      this.loop.wake();
+    });
+    fitCanvas();
+    this.doc.body.dataset.simState = model.simState;
+    this.updateHint();
+    this.updateControls();
+    this.cursor(null, 0, 0);
+  }
+
+  // ---- hint and cursor -----------------------------------------------------------------------
+
+  private cursor(p: Xy | null, px: number, py: number): void {
+    const coords = req(this.doc, "coords");
+    const hint = req(this.doc, "hint");
+    const wrap = req(this.doc, "canvas-wrap");
+    const w = wrap.clientWidth;
+    const h = wrap.clientHeight;
+    if (p === null) {
+      coords.hidden = true;
+      const v = this.scene.view;
+      place(hint, v.sx(0) + 12, v.sy(700) + 12, w, h);
+      return;
+    }
+    coords.hidden = false;
+    coords.textContent = `x ${p[0]}   y ${p[1]}`;
+    place(coords, px + 16, py + 16, w, h, px, py);
+    place(hint, px + 16, py - 16 - hint.offsetHeight, w, h, px, py);
+  }
+
+  private refused(text: string): void {
+    this.refusedText = text;
+    this.refusedUntil = performance.now() + 2500;
+    this.updateHint();
+    this.win.setTimeout(() => this.updateHint(), 2600);
+  }
+
+  private updateHint(): void {
+    const hint = req(this.doc, "hint");
+    const refused = performance.now() < this.refusedUntil;
+    const text = refused ? this.refusedText : this.model.hint();
+    hint.textContent = text;
+    hint.classList.toggle("refused", refused);
+    hint.classList.toggle("empty", text === "");
+  }
+
+  // ---- messages ------------------------------------------------------------------------------
+
+  private message(text: string, level: "info" | "error"): void {
+    const el = req(this.doc, "message");
+    el.textContent = text;
+    el.className = level === "error" ? "error" : "info";
+    if (this.messageTimer !== undefined) this.win.clearTimeout(this.messageTimer);
+    this.messageTimer = this.win.setTimeout(
+      () => {
+        el.textContent = "";
+        el.className = "";
+      },
+      level === "error" ? 12000 : 6000,
+    );
+  }
+
+  // ---- controls ------------------------------------------------------------------------------
+
+  private mountControls(): void {
+    const { doc, model } = this;
+    const on = (id: string, fn: () => void) => req(doc, id).addEventListener("click", fn);
+    on("reset", () => model.reset());
+    on("play", () => model.togglePlay());
+    on("step-back", () => model.stepBack());
+    on("step-forward", () => model.stepForward());
+    on("undo", () => void model.undo());
+    on("redo", () => void model.redo());
+    on("delete-point", () => {
+      if (model.selected !== null) void model.deleteEntry(model.selected);
+    });
+    on("insert-point", async () => {
+      if (model.selected === null) return;
+      const err = await model.insertAfter(model.selected);
+      if (err) this.message(err, "error");
+    });
+
+    const check = (id: string, fn: (v: boolean) => void) => {
+      const el = req(doc, id) as HTMLInputElement;
+      el.addEventListener("change", () => fn(el.checked));
+      fn(el.checked);
+    };
+    check("indices", (v) => {
+      this.indices = v;
+      this.scene.invalidatePoints();
+      this.loop.wake();
+    });
+    check("construction", (v) => {
+      this.construction = v;
+      this.evaluation = null;
+      this.evalKey = "";
+      this.requestEval();
+      this.scene.invalidateOverlay();
+      this.updateWeights();
+      this.loop.wake();
+    });
+    check("snap-grid", (v) => {
+      this.snapGrid = v;
+    });
+
+    const speed = req(doc, "speed") as HTMLInputElement;
+    const speedOut = req(doc, "speed-readout");
+    const applySpeed = () => {
+      const v = Number(speed.value);
+      this.loop.speed = pointsPerSecond(v);
+      speedOut.textContent = speedText(v);
+      speed.setAttribute("aria-valuetext", speedText(v));
+    };
+    speed.addEventListener("input", applySpeed);
+    applySpeed();
+
+    const dt = req(doc, "dt") as HTMLInputElement;
+    const dtOut = req(doc, "dt-readout");
+    const showDt = () => {
+      const text = (Number(dt.value) / 1000).toFixed(3);
+      dtOut.textContent = text;
+      dt.setAttribute("aria-valuetext", `Δt ${text}`);
+    };
+    dt.addEventListener("input", () => {
+      showDt();
+      void model.setStep(Number(dt.value) / 1000);
+    });
+    dt.value = String(Math.round(model.step * 1000));
+    showDt();
+
+    const scrub = req(doc, "t-scrub") as HTMLInputElement;
+    scrub.addEventListener("input", () => model.scrub(Number(scrub.value)));
+  }
+
+  private updateControls(): void {
+    const { doc, model } = this;
+    const s = model.simState;
+    const dis = (id: string, v: boolean) => {
+      (req(doc, id) as HTMLButtonElement | HTMLInputElement).disabled = v;
+    };
+    const idle = s === "idle";
+    dis("reset", model.points.length === 0 && idle);
+    dis("play", idle);
+    dis("step-back", idle);
+    dis("step-forward", idle);
+    dis("t-scrub", idle);
+    dis("export", !model.complete);
+    dis("export-list", !model.complete);
+    dis("save-image", !model.complete);
+    dis("undo", !model.canUndo);
+    dis("redo", !model.canRedo);
+    dis("delete-point", model.selected === null);
+    dis("insert-point", model.selected === null || !isVariable(model.kind));
+    const play = req(doc, "play");
+    const label = s === "running" ? "Pause" : s === "done" ? "Replay" : "Play";
+    play.textContent = label;
+    play.setAttribute("aria-label", `${label} the simulation`);
+  }
+
+  /** t, arc and scrubber readouts; cheap, runs each frame but touches the DOM only on change. */
+  private readouts(): void {
+    const m = this.model;
+    const c = m.current();
+    const key = c ? `${c.index}:${m.total}:${m.arcTotal}` : `none:${m.arcTotal}`;
+    if (key === this.readoutKey) return;
+    this.readoutKey = key;
+    req(this.doc, "t-readout").textContent = c ? `t = ${fmtT(c.t)}` : "t = –";
+    req(this.doc, "arc-readout").textContent = c ? `arc ${c.arc + 1}/${m.arcTotal}` : "arc –";
+    const scrub = req(this.doc, "t-scrub") as HTMLInputElement;
+    if (c && this.doc.activeElement !== scrub) scrub.value = String(c.t);
+  }
+
+  // ---- construction --------------------------------------------------------------------------
+
+  private requestEval(): void {
+    if (!this.construction || this.evalBusy) return;
+    const m = this.model;
+    const c = m.current();
+    if (!c || !m.complete) return;
+    const key = `${m.curve}:${c.arc}:${c.t}:${m.samples.length}:${m.samples[2]}`;
+    if (key === this.evalKey) return;
+    this.evalBusy = true;
+    this.evalKey = key;
+    api
+      .evalCurve(m.curve, m.curvePoints, c.arc, c.t)
+      .then((ev) => {
+        if (this.evalKey === key) {
+          this.evaluation = ev;
+          this.scene.invalidateOverlay();
+          this.updateWeights();
+          this.loop.wake();
+        }
+      })
+      .catch((e) => this.message(errorText(e), "error"))
+      .finally(() => {
+        this.evalBusy = false;
+        this.requestEval(); // finish with the latest
+      });
+  }
+
+  private updateWeights(): void {
+    const el = req(this.doc, "weights");
+    const ev = this.evaluation;
+    if (!this.construction || !ev) {
+      el.textContent = "";
+      el.hidden = true;
+      return;
+    }
+    el.hidden = false;
+    const c = this.model.current();
+    const title = this.doc.createElement("span");
+    title.className = "weights-title";
+    title.textContent = c
+      ? `Basis weights at t = ${fmtT(c.t)}, arc ${c.arc + 1}:`
+      : "Basis weights:";
+    const parts = ev.weights.map((w, i) => {
+      const idx = ev.weighted[i] ?? i;
+      const span = this.doc.createElement("span");
+      const label = this.model.label(idx);
+      span.className = label.startsWith("V") ? "w-v" : "w-p";
+      span.textContent = `${label} × ${w.toFixed(3)}`;
+      return span;
+    });
+    el.replaceChildren(title, ...parts);
+  }
+
+  // ---- exact coordinates ---------------------------------------------------------------------
+
+  private editing: number | null = null;
+
+  private editCoordinates(i: number): void {
+    const p = this.model.points[i];
+    if (!p) return;
+    this.editing = i;
+    const form = req(this.doc, "coord-editor") as HTMLFormElement;
+    req(this.doc, "coord-editor-title").textContent = this.model.label(i);
+    (req(this.doc, "edit-x") as HTMLInputElement).value = String(p[0]);
+    (req(this.doc, "edit-y") as HTMLInputElement).value = String(p[1]);
+    form.hidden = false;
+    (req(this.doc, "edit-x") as HTMLInputElement).select();
+    (req(this.doc, "edit-x") as HTMLInputElement).focus();
+  }
+
+  private mountCoordEditor(): void {
+    const form = req(this.doc, "coord-editor") as HTMLFormElement;
+    const close = () => {
+      form.hidden = true;
+      this.editing = null;
+      this.canvas.focus();
+    };
+    form.addEventListener("submit", (e) => {
+      e.preventDefault();
+      const x = parseNumber((req(this.doc, "edit-x") as HTMLInputElement).value);
+      const y = parseNumber((req(this.doc, "edit-y") as HTMLInputElement).value);
+      if (x === null || y === null) {
+        this.message("Type two numbers, for example 120 or 120,5", "error");
+        return;
+      }
+      if (this.editing !== null) void this.model.moveTo(this.editing, clampToPlane([x, y]));
+      close();
+    });
+    req(this.doc, "edit-cancel").addEventListener("click", close);
+    form.addEventListener("keydown", (e) => {
+      if (e.key === "Escape") close();
+    });
+  }
+}
+
+/** Positions a floating label near (x, y), flipped and clamped so it stays inside w × h. */
+function place(
+  el: HTMLElement,
+  x: number,
+  y: number,
+  w: number,
+  h: number,
+  cx?: number,
+  cy?: number,
+): void {
+  const ew = el.offsetWidth;
+  const eh = el.offsetHeight;
+  let left = x;
+  let top = y;
+  if (cx !== undefined && left + ew > w - 4) left = cx - 16 - ew;
+  if (cy !== undefined && top < 4) top = cy + 16 + eh + 4;
+  if (cy !== undefined && top + eh > h - 4) top = cy - 16 - eh;
+  left = Math.max(4, Math.min(w - ew - 4, left));
+  top = Math.max(4, Math.min(h - eh - 4, top));
+  el.style.left = `${left}px`;
+  el.style.top = `${top}px`;
+}

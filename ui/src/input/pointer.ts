@@ -1,0 +1,108 @@
+// Mouse/pen on the canvas: place P (left) and V (right), drag entries, follow the cursor.
+import type { Xy } from "../api";
+import type { Model } from "../model/project";
+import { POINT_R } from "../render/points";
+import { clampToPlane, snap, type View } from "../render/view";
+
+/** What the pointer handler needs besides the model. */
+export interface PointerHost {
+  view: View;
+  /** 1 = whole units, 10 = the grid. */
+  snapUnit(): number;
+  /** The cursor moved to plane point `p` at CSS position (px, py) inside the canvas; null = left. */
+  cursor(p: Xy | null, px: number, py: number): void;
+  /** The hovered entry changed. */
+  hover(i: number | null): void;
+  /** A click was refused; show why at the cursor. */
+  refused(text: string): void;
+}
+
+/** The entry nearest to CSS position (px, py) within reach, preferring the topmost. */
+export function hitTest(
+  model: Model,
+  v: View,
+  px: number,
+  py: number,
+  reach = POINT_R + 5,
+): number | null {
+  let best: number | null = null;
+  let bestD = reach * reach;
+  for (let i = model.points.length - 1; i >= 0; i--) {
+    const p = model.points[i] as Xy;
+    const dx = v.sx(p[0]) - px;
+    const dy = v.sy(p[1]) - py;
+    const d = dx * dx + dy * dy;
+    if (d < bestD) {
+      bestD = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
+/** Wires pointer events of `canvas` to the model. */
+export function mountPointer(canvas: HTMLCanvasElement, model: Model, host: PointerHost): void {
+  let dragging: number | null = null;
+  let grab: Xy = [0, 0];
+
+  const local = (e: PointerEvent | MouseEvent): [number, number] => {
+    const r = canvas.getBoundingClientRect();
+    return [e.clientX - r.left, e.clientY - r.top];
+  };
+  const planeAt = (px: number, py: number): Xy =>
+    snap(clampToPlane(host.view.toPlane(px, py)), host.snapUnit());
+
+  canvas.addEventListener("contextmenu", (e) => e.preventDefault());
+
+  canvas.addEventListener("pointerdown", (e) => {
+    const [px, py] = local(e);
+    if (e.button === 0) {
+      const hit = hitTest(model, host.view, px, py);
+      if (hit !== null) {
+        const p = model.points[hit] as Xy;
+        grab = [host.view.sx(p[0]) - px, host.view.sy(p[1]) - py];
+        dragging = hit;
+        model.beginMove(hit);
+        canvas.setPointerCapture(e.pointerId);
+        canvas.classList.add("dragging");
+        return;
+      }
+      model.select(null);
+      const why = model.place("P", planeAt(px, py));
+      if (why) host.refused(why);
+    } else if (e.button === 2) {
+      e.preventDefault();
+      const why = model.place("V", planeAt(px, py));
+      if (why) host.refused(why);
+    }
+  });
+
+  canvas.addEventListener("pointermove", (e) => {
+    const [px, py] = local(e);
+    if (dragging !== null) {
+      const p = planeAt(px + grab[0], py + grab[1]);
+      model.moveLive(dragging, p);
+      host.cursor(p, px, py);
+      return;
+    }
+    host.cursor(planeAt(px, py), px, py);
+    const hit = hitTest(model, host.view, px, py);
+    host.hover(hit);
+    canvas.classList.toggle("can-grab", hit !== null);
+  });
+
+  const end = (e: PointerEvent) => {
+    if (dragging === null) return;
+    dragging = null;
+    canvas.classList.remove("dragging");
+    if (canvas.hasPointerCapture(e.pointerId)) canvas.releasePointerCapture(e.pointerId);
+    void model.endMove();
+  };
+  canvas.addEventListener("pointerup", end);
+  canvas.addEventListener("pointercancel", end);
+  canvas.addEventListener("pointerleave", () => {
+    if (dragging !== null) return;
+    host.cursor(null, 0, 0);
+    host.hover(null);
+  });
+}

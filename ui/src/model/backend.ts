@@ -1,0 +1,12 @@
+// What the model needs from the core: api.ts satisfies it, tests pass a fake.
+import type { ArcSampling, CurveId, Evaluation, Xy } from "../api";
+
+/** The core's curve services, as the model uses them. */
+export interface Backend {
+  /** Flat [arc, t, x, y] quadruples of every sample, arcs in order. */
+  sampleCurve(curve: CurveId, points: Xy[], arcs: ArcSampling[]): Promise<Float64Array>;
+  /** from, from+step, … ending at exactly 1. */
+  stepTs(from: number, step: number): Promise<number[]>;
+  /** One arc evaluated at t with its construction. */
+  evalCurve(curve: CurveId, points: Xy[], arc: number, t: number): Promise<Evaluation>;
+}

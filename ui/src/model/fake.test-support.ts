@@ -1,0 +1,145 @@
+// A fake core for the model's tests: the same KindInfo as the real one, straight-line "curves".
+import type { ArcSampling, CurveId, Evaluation, KindInfo, Xy } from "../api";
+import type { Backend } from "./backend";
+import { arcCount, kindById } from "./kinds";
+
+/** The ten kinds as the core describes them. */
+export const KINDS: KindInfo[] = [
+  {
+    id: "hermite-1",
+    label: "Hermite, first degree",
+    family: "hermite",
+    hasVectors: true,
+    fixedPoints: 2,
+    minPoints: 2,
+  },
+  {
+    id: "hermite-2",
+    label: "Hermite, second degree",
+    family: "hermite",
+    hasVectors: true,
+    fixedPoints: 3,
+    minPoints: 3,
+  },
+  {
+    id: "hermite-3",
+    label: "Hermite, third degree",
+    family: "hermite",
+    hasVectors: true,
+    fixedPoints: 4,
+    minPoints: 4,
+  },
+  {
+    id: "hermite-n",
+    label: "Hermite, n-th degree",
+    family: "hermite",
+    hasVectors: true,
+    fixedPoints: null,
+    minPoints: 2,
+  },
+  {
+    id: "bezier-1",
+    label: "Bézier, first degree",
+    family: "bezier",
+    hasVectors: false,
+    fixedPoints: 2,
+    minPoints: 2,
+  },
+  {
+    id: "bezier-2",
+    label: "Bézier, second degree",
+    family: "bezier",
+    hasVectors: false,
+    fixedPoints: 3,
+    minPoints: 3,
+  },
+  {
+    id: "bezier-3",
+    label: "Bézier, third degree",
+    family: "bezier",
+    hasVectors: false,
+    fixedPoints: 4,
+    minPoints: 4,
+  },
+  {
+    id: "bezier-n",
+    label: "Bézier, n-th degree",
+    family: "bezier",
+    hasVectors: false,
+    fixedPoints: null,
+    minPoints: 2,
+  },
+  {
+    id: "coons-4",
+    label: "Coons cubic, 4 points",
+    family: "coons",
+    hasVectors: false,
+    fixedPoints: 4,
+    minPoints: 4,
+  },
+  {
+    id: "coons-n",
+    label: "Coons cubic, n points",
+    family: "coons",
+    hasVectors: false,
+    fixedPoints: null,
+    minPoints: 4,
+  },
+];
+
+/** The t values of one arc, as the core makes them. */
+export function tsOf(a: ArcSampling): number[] {
+  if ("ts" in a) return a.ts;
+  const out: number[] = [];
+  for (let k = 0; k * a.step < 1 - 1e-12; k++) out.push(k * a.step);
+  out.push(1);
+  return out;
+}
+
+/** A backend that records its calls; arc j runs straight from entry j to entry j+1. */
+export class FakeBackend implements Backend {
+  calls: { curve: CurveId; points: Xy[]; arcs: ArcSampling[] }[] = [];
+  stepCalls: [number, number][] = [];
+  fail: string | null = null;
+
+  async sampleCurve(curve: CurveId, points: Xy[], arcs: ArcSampling[]): Promise<Float64Array> {
+    this.calls.push({ curve, points, arcs });
+    if (this.fail) throw { kind: "invalid-input", message: this.fail };
+    const kind = kindById(KINDS, curve);
+    const per = kind.hasVectors ? 2 : 1;
+    const n = arcCount(kind, points.length / per);
+    const out: number[] = [];
+    for (let j = 0; j < n; j++) {
+      const a = arcs[Math.min(j, arcs.length - 1)] ?? { step: 0.01 };
+      const p = points[j] ?? [0, 0];
+      const q = points[j + 1] ?? p;
+      for (const t of tsOf(a)) out.push(j, t, p[0] + (q[0] - p[0]) * t, p[1] + (q[1] - p[1]) * t);
+    }
+    return new Float64Array(out);
+  }
+
+  async stepTs(from: number, step: number): Promise<number[]> {
+    this.stepCalls.push([from, step]);
+    const out: number[] = [];
+    for (let k = 0; from + k * step < 1 - 1e-12; k++) out.push(from + k * step);
+    out.push(1);
+    return out;
+  }
+
+  async evalCurve(_curve: CurveId, points: Xy[], _arc: number, t: number): Promise<Evaluation> {
+    const p = points[0] ?? [0, 0];
+    return {
+      point: [p[0] * t, p[1] * t],
+      derivative: [0, 0],
+      weights: [1 - t, t],
+      weighted: [0, 1],
+      construction: { type: "bezier", levels: [points] },
+      rPoints: [],
+    };
+  }
+}
+
+/** Lets pending promise callbacks run. */
+export async function flush(): Promise<void> {
+  for (let i = 0; i < 10; i++) await Promise.resolve();
+}

@@ -1,0 +1,671 @@
+// The project a student works on (curve type, placed points, per-arc sampling) and its simulation.
+import type { ArcSampling, CurveId, KindInfo, OpenedProject, ProjectDto, Xy } from "../api";
+import type { Backend } from "./backend";
+import { Emitter } from "./emitter";
+import { History } from "./history";
+import {
+  arcCount,
+  type EntryKind,
+  entriesPerPoint,
+  entryKind,
+  entryLabel,
+  isVariable,
+  kindById,
+  requiredEntries,
+  requiredPoints,
+  targetFor,
+} from "./kinds";
+import {
+  arcsAfterStepChange,
+  continueFrom,
+  copyArc,
+  fitArcs,
+  sampleAt,
+  sampleCount,
+} from "./sampling";
+
+/** Where the simulation is. */
+export type SimState = "idle" | "running" | "paused" | "done";
+
+/** The part of the project that undo/redo restores. */
+export interface Snapshot {
+  curve: CurveId;
+  target: number;
+  points: Xy[];
+  arcs: ArcSampling[];
+}
+
+/** A message for the user; `level` picks its colour. */
+export interface Message {
+  text: string;
+  level: "info" | "error";
+}
+
+/** The events views listen to. */
+export interface ModelEvents {
+  /** Curve type, points or count changed. */
+  project: undefined;
+  /** A new sample buffer replaced the old one (redraw the curve). */
+  samples: undefined;
+  /** The number of plotted samples changed. */
+  plotted: undefined;
+  /** The simulation state changed. */
+  sim: SimState;
+  /** Something to tell the user. */
+  message: Message;
+  /** The selected entry changed. */
+  selection: number | null;
+  /** Unsaved changes appeared or were saved. */
+  dirty: boolean;
+  /** A placement was refused; the payload says why. */
+  refused: string;
+}
+
+/** The default Δt of a new simulation. */
+export const DEFAULT_STEP = 0.01;
+/** The smallest and largest Δt the slider offers. */
+export const MIN_STEP = 0.001;
+export const MAX_STEP = 0.1;
+/** The most control points a project may have. */
+export const MAX_POINTS = 100_000;
+
+/** The project and its simulation; independent of how the core is reached. */
+export class Model {
+  readonly events = new Emitter<ModelEvents>();
+  readonly kinds: readonly KindInfo[];
+
+  curve: CurveId;
+  /** The chosen number of control points for the n-point kinds. */
+  target = 5;
+  /** The ordered placed list (Hermite: P0, V0 tip, P1, V1 tip, …). */
+  points: Xy[] = [];
+  /** The sampling of each arc, as plotted (exported with the project). */
+  arcs: ArcSampling[] = [];
+  /** The Δt the slider is at. */
+  step = DEFAULT_STEP;
+
+  /** Flat [arc, t, x, y] samples of the current curve. */
+  samples: Float64Array = new Float64Array(0);
+  /** How many of `samples` are plotted. */
+  plotted = 0;
+  simState: SimState = "idle";
+  selected: number | null = null;
+  dirty = false;
+
+  private readonly history = new History<Snapshot>();
+  /** Bumped whenever an in-flight sample request becomes stale. */
+  private generation = 0;
+  /** True while a Δt change is re-sampling: the simulation waits for it. */
+  private resampling = false;
+  private dragBefore: Snapshot | null = null;
+  private livePending = false;
+  private liveInFlight: Promise<void> | null = null;
+  private stepChain: Promise<void> = Promise.resolve();
+
+  constructor(
+    private readonly backend: Backend,
+    kinds: readonly KindInfo[],
+    curve?: CurveId,
+  ) {
+    if (kinds.length === 0) throw new Error("The core reported no curve types.");
+    this.kinds = kinds;
+    this.curve = curve ?? (kinds[0] as KindInfo).id;
+  }
+
+  // ---- derived state -------------------------------------------------------------------------
+
+  /** The current curve type's rules. */
+  get kind(): KindInfo {
+    return kindById(this.kinds, this.curve);
+  }
+
+  /** How many entries the curve needs. */
+  get required(): number {
+    return requiredEntries(this.kind, this.target);
+  }
+
+  /** True when every entry the curve needs is placed. */
+  get complete(): boolean {
+    return this.points.length >= this.required;
+  }
+
+  /** The entries the curve is made from (extra ones stay in the list, unused). */
+  get curvePoints(): Xy[] {
+    return this.points.slice(0, this.required);
+  }
+
+  /** The number of arcs of the current curve. */
+  get arcTotal(): number {
+    return arcCount(this.kind, requiredPoints(this.kind, this.target));
+  }
+
+  /** What the next click must place, or null when all is placed. */
+  get next(): EntryKind | null {
+    return this.complete ? null : entryKind(this.kind, this.points.length);
+  }
+
+  /** The number of samples of the current curve. */
+  get total(): number {
+    return sampleCount(this.samples);
+  }
+
+  /** The label of entry `i` (P0, V0, …). */
+  label(i: number): string {
+    return entryLabel(this.kind, i);
+  }
+
+  /** The sentence at the cursor: what to place next. */
+  hint(): string {
+    const k = this.kind;
+    const n = this.points.length;
+    if (this.complete) return "";
+    const per = entriesPerPoint(k);
+    const idx = Math.floor(n / per);
+    const need = requiredPoints(k, this.target);
+    if (entryKind(k, n) === "V") return `Now place the vector of P${idx} with a right click`;
+    return `Place P${idx} with a left click (${idx + 1} of ${need})`;
+  }
+
+  /** The project as the core needs it for export and images. */
+  dto(): ProjectDto {
+    return { curve: this.curve, points: this.curvePoints, arcs: this.arcs.map(copyArc) };
+  }
+
+  // ---- placing -------------------------------------------------------------------------------
+
+  /** Places the next entry; returns null, or the sentence saying why the click was refused. */
+  place(what: EntryKind, xy: Xy): string | null {
+    const refusal = this.placementRefusal(what);
+    if (refusal !== null) {
+      this.events.emit("refused", refusal);
+      return refusal;
+    }
+    this.checkpoint();
+    this.points.push([xy[0], xy[1]]);
+    this.changed();
+    if (this.complete) this.startFresh();
+    return null;
+  }
+
+  private placementRefusal(what: EntryKind): string | null {
+    const k = this.kind;
+    if (this.complete) {
+      return "All points are placed: drag a point to move it, or press Reset to start again";
+    }
+    if (this.points.length >= MAX_POINTS) return `A project holds at most ${MAX_POINTS} points`;
+    const next = entryKind(k, this.points.length);
+    if (what === next) return null;
+    const idx = Math.floor(this.points.length / entriesPerPoint(k));
+    if (what === "V" && !k.hasVectors) {
+      return `${k.label} has no vectors: place points with a left click`;
+    }
+    if (what === "V") return `Place P${idx} with a left click first`;
+    return `Now place the vector of P${idx} with a right click`;
+  }
+
+  // ---- curve type and count ------------------------------------------------------------------
+
+  /** Switches the curve type, keeping the placed points; re-plots when enough are placed. */
+  setCurve(id: CurveId): void {
+    if (id === this.curve) return;
+    const k = kindById(this.kinds, id);
+    this.checkpoint();
+    this.curve = id;
+    if (isVariable(k)) this.target = targetFor(k, this.points.length, this.target);
+    this.selected = null;
+    this.changed();
+    this.afterStructureChange(true);
+  }
+
+  /** Sets how many points an n-point curve has; returns an error sentence when refused. */
+  setTarget(n: number): string | null {
+    const k = this.kind;
+    if (!isVariable(k)) return `${k.label} always has ${k.fixedPoints} points`;
+    if (!Number.isInteger(n)) return "The number of points must be a whole number";
+    if (n < k.minPoints) {
+      return `${k.label} needs at least ${k.minPoints} points`;
+    }
+    const max = Math.floor(MAX_POINTS / entriesPerPoint(k));
+    if (n > max) return `${k.label} can have at most ${max} points`;
+    if (n === this.target) return null;
+    this.checkpoint();
+    this.target = n;
+    this.changed();
+    this.afterStructureChange(true);
+    return null;
+  }
+
+  /** After a change of type or count: plot again, or say how many points are missing. */
+  private afterStructureChange(animate: boolean): void {
+    if (this.complete) {
+      if (animate) this.startFresh();
+      else void this.replot();
+      return;
+    }
+    this.clearSimulation();
+    const missing = this.required - this.points.length;
+    if (this.points.length > 0) {
+      const what = this.kind.hasVectors ? "points and vectors" : "points";
+      const unit = missing === 1 ? "one more" : `${missing} more`;
+      this.say(
+        `${this.kind.label} needs ${unit} ${missing === 1 ? "entry" : what}: continue placing`,
+      );
+    }
+  }
+
+  // ---- editing -------------------------------------------------------------------------------
+
+  /** Selects entry `i` (or nothing). */
+  select(i: number | null): void {
+    const s = i !== null && i >= 0 && i < this.points.length ? i : null;
+    if (s === this.selected) return;
+    this.selected = s;
+    this.events.emit("selection", s);
+  }
+
+  /** Starts dragging entry `i`: the whole drag is one undo step. */
+  beginMove(i: number): void {
+    if (i < 0 || i >= this.points.length) return;
+    this.dragBefore = this.snapshot();
+    this.select(i);
+  }
+
+  /** Moves entry `i` while dragging; the curve re-plots at once, one request in flight. */
+  moveLive(i: number, xy: Xy): void {
+    const p = this.points[i];
+    if (!p || (p[0] === xy[0] && p[1] === xy[1])) return;
+    this.points[i] = [xy[0], xy[1]];
+    this.changed();
+    this.requestLive();
+  }
+
+  /** Ends a drag, recording it for undo when something moved. */
+  async endMove(): Promise<void> {
+    const before = this.dragBefore;
+    this.dragBefore = null;
+    if (before && !sameXyList(before.points, this.points)) this.history.push(before);
+    await this.settleLive();
+  }
+
+  /** Moves entry `i` to `xy` as one undoable step (keyboard, typed coordinates). */
+  async moveTo(i: number, xy: Xy): Promise<void> {
+    const p = this.points[i];
+    if (!p || !Number.isFinite(xy[0]) || !Number.isFinite(xy[1])) return;
+    if (p[0] === xy[0] && p[1] === xy[1]) return;
+    this.checkpoint();
+    this.points[i] = [xy[0], xy[1]];
+    this.changed();
+    if (this.complete) await this.replot();
+  }
+
+  /** Deletes entry `i` (Hermite: the point together with its vector). */
+  async deleteEntry(i: number): Promise<void> {
+    if (i < 0 || i >= this.points.length) return;
+    const k = this.kind;
+    const per = entriesPerPoint(k);
+    const first = Math.floor(i / per) * per;
+    this.checkpoint();
+    this.points.splice(first, per);
+    if (isVariable(k) && this.target > k.minPoints) this.target -= 1;
+    this.selected = null;
+    this.events.emit("selection", null);
+    this.changed();
+    this.arcs = fitArcs(this.arcs, this.arcTotal, this.step);
+    this.afterStructureChange(false);
+  }
+
+  /** Inserts a point (Hermite: with a vector) halfway between entry `i`'s point and the next. */
+  async insertAfter(i: number): Promise<string | null> {
+    const k = this.kind;
+    if (!isVariable(k))
+      return `Points can be inserted into the n-point curves; ${k.label} has a fixed number`;
+    const per = entriesPerPoint(k);
+    const p = Math.floor(i / per);
+    const a = this.points[p * per];
+    const b = this.points[(p + 1) * per];
+    if (!a || !b) return "Select a point that has a next point to insert between them";
+    if (this.points.length + per > MAX_POINTS)
+      return `A project holds at most ${MAX_POINTS} points`;
+    const mid: Xy = [Math.round((a[0] + b[0]) / 2), Math.round((a[1] + b[1]) / 2)];
+    const inserted: Xy[] = [mid];
+    if (per === 2) {
+      const va = this.points[p * per + 1] ?? a;
+      const vb = this.points[(p + 1) * per + 1] ?? b;
+      const dx = (va[0] - a[0] + vb[0] - b[0]) / 2;
+      const dy = (va[1] - a[1] + vb[1] - b[1]) / 2;
+      inserted.push([Math.round(mid[0] + dx), Math.round(mid[1] + dy)]);
+    }
+    this.checkpoint();
+    this.points.splice((p + 1) * per, 0, ...inserted);
+    if (this.points.length > this.required) this.target += 1;
+    this.changed();
+    this.select((p + 1) * per);
+    this.arcs = fitArcs(this.arcs, this.arcTotal, this.step);
+    this.afterStructureChange(false);
+    return null;
+  }
+
+  /** Clears canvas and simulation, at any moment; undoable. */
+  reset(): void {
+    if (this.points.length === 0 && this.simState === "idle") return;
+    this.checkpoint();
+    this.points = [];
+    this.arcs = [];
+    this.selected = null;
+    this.events.emit("selection", null);
+    this.changed();
+    this.clearSimulation();
+  }
+
+  /** Replaces the project with one read from a file, and starts its simulation at once. */
+  load(opened: OpenedProject): void {
+    this.checkpoint();
+    let curve = opened.curve ?? this.curve;
+    const current = kindById(this.kinds, curve);
+    if (opened.curve === null && !isVariable(current)) {
+      const wanted = requiredEntries(current, this.target);
+      if (opened.points.length !== wanted) {
+        const n = this.kinds.find((k) => k.family === current.family && isVariable(k));
+        if (n) curve = n.id;
+      }
+    }
+    this.curve = curve;
+    const k = this.kind;
+    this.points = opened.points.slice(0, MAX_POINTS).map((p) => [p[0], p[1]] as Xy);
+    if (isVariable(k)) this.target = targetFor(k, this.points.length, this.target);
+    this.selected = null;
+    this.events.emit("selection", null);
+    this.changed();
+    const replay: ArcSampling[] = opened.replay
+      .filter((ts) => ts.length > 0)
+      .map((ts) => ({ ts: [...ts] }));
+    if (this.complete) {
+      this.startWith(fitArcs(replay, this.arcTotal, this.step), false);
+    } else {
+      this.clearSimulation();
+      this.say(`${opened.name} has too few points for ${k.label}: continue placing`);
+    }
+  }
+
+  // ---- undo / redo ---------------------------------------------------------------------------
+
+  /** True when there is something to undo. */
+  get canUndo(): boolean {
+    return this.history.canUndo;
+  }
+
+  /** True when there is something to redo. */
+  get canRedo(): boolean {
+    return this.history.canRedo;
+  }
+
+  /** Goes back one step; the curve re-plots instantly. */
+  async undo(): Promise<boolean> {
+    const s = this.history.undo(this.snapshot());
+    if (!s) return false;
+    await this.restore(s);
+    return true;
+  }
+
+  /** Goes forward one step; the curve re-plots instantly. */
+  async redo(): Promise<boolean> {
+    const s = this.history.redo(this.snapshot());
+    if (!s) return false;
+    await this.restore(s);
+    return true;
+  }
+
+  private snapshot(): Snapshot {
+    return {
+      curve: this.curve,
+      target: this.target,
+      points: this.points.map((p) => [p[0], p[1]] as Xy),
+      arcs: this.arcs.map(copyArc),
+    };
+  }
+
+  private checkpoint(): void {
+    this.history.push(this.snapshot());
+  }
+
+  private async restore(s: Snapshot): Promise<void> {
+    this.curve = s.curve;
+    this.target = s.target;
+    this.points = s.points.map((p) => [p[0], p[1]] as Xy);
+    this.arcs = s.arcs.map(copyArc);
+    this.selected = null;
+    this.events.emit("selection", null);
+    this.changed();
+    if (this.complete) await this.replot();
+    else this.clearSimulation();
+  }
+
+  // ---- simulation ----------------------------------------------------------------------------
+
+  /** Starts a new animated simulation with the slider's Δt on every arc. */
+  private startFresh(): void {
+    this.startWith(fitArcs([], this.arcTotal, this.step), false);
+  }
+
+  /** Samples with `arcs` and starts: animated from the first sample, or all at once. */
+  private startWith(arcs: ArcSampling[], instant: boolean): Promise<void> {
+    this.arcs = arcs;
+    const gen = ++this.generation;
+    this.resampling = false;
+    return this.fetch(gen).then((ok) => {
+      if (!ok) return;
+      this.plotted = instant ? this.total : 0;
+      this.events.emit("samples", undefined);
+      this.setSim(instant || this.total === 0 ? "done" : "running");
+    });
+  }
+
+  /** Samples the curve as recorded and shows it whole at once (after an edit, undo, …). */
+  replot(): Promise<void> {
+    if (!this.complete) return Promise.resolve();
+    return this.startWith(fitArcs(this.arcs, this.arcTotal, this.step), true);
+  }
+
+  /** Asks the core for samples; false when the answer is stale or an error (then said). */
+  private async fetch(gen: number): Promise<boolean> {
+    try {
+      const s = await this.backend.sampleCurve(
+        this.curve,
+        this.curvePoints,
+        this.arcs.map(copyArc),
+      );
+      if (gen !== this.generation) return false;
+      this.samples = s;
+      return true;
+    } catch (e) {
+      if (gen !== this.generation) return false;
+      this.say(errorText(e), "error");
+      this.clearSimulation();
+      return false;
+    }
+  }
+
+  private requestLive(): void {
+    if (!this.complete) return;
+    this.livePending = true;
+    if (this.liveInFlight) return;
+    this.liveInFlight = (async () => {
+      while (this.livePending) {
+        this.livePending = false;
+        await this.replot();
+      }
+      this.liveInFlight = null;
+    })();
+  }
+
+  /** Waits until the latest live re-plot has finished. */
+  async settleLive(): Promise<void> {
+    while (this.liveInFlight) await this.liveInFlight;
+  }
+
+  private clearSimulation(): void {
+    this.generation++;
+    this.resampling = false;
+    this.samples = new Float64Array(0);
+    this.plotted = 0;
+    this.events.emit("samples", undefined);
+    this.setSim("idle");
+  }
+
+  private setSim(s: SimState): void {
+    if (s === this.simState) return;
+    this.simState = s;
+    this.events.emit("sim", s);
+  }
+
+  /** Plots `n` more samples (called by the animation loop). */
+  advance(n: number): void {
+    if (this.simState !== "running" || this.resampling || n <= 0) return;
+    this.setPlotted(this.plotted + n);
+  }
+
+  private setPlotted(n: number): void {
+    const v = Math.max(0, Math.min(this.total, Math.floor(n)));
+    if (v !== this.plotted) {
+      this.plotted = v;
+      this.events.emit("plotted", undefined);
+    }
+    if (this.simState === "running" && v >= this.total) this.setSim("done");
+  }
+
+  /** Play/pause: pauses a run, resumes a paused one, plays a finished one again. */
+  togglePlay(): void {
+    switch (this.simState) {
+      case "running":
+        this.setSim("paused");
+        break;
+      case "paused":
+        if (this.plotted >= this.total) this.plotted = 0;
+        this.setSim("running");
+        break;
+      case "done":
+        this.plotted = 0;
+        this.events.emit("plotted", undefined);
+        this.setSim("running");
+        break;
+      case "idle":
+        break;
+    }
+  }
+
+  /** Pauses and moves one sample forward. */
+  stepForward(): void {
+    if (this.simState === "idle") return;
+    this.setSim("paused");
+    this.setPlotted(this.plotted + 1);
+  }
+
+  /** Pauses and moves one sample back. */
+  stepBack(): void {
+    if (this.simState === "idle") return;
+    this.setSim("paused");
+    this.setPlotted(Math.max(1, this.plotted - 1));
+  }
+
+  /** The last plotted sample, or null before the first. */
+  current(): { arc: number; t: number; x: number; y: number; index: number } | null {
+    if (this.plotted <= 0) return null;
+    return { ...sampleAt(this.samples, this.plotted - 1), index: this.plotted - 1 };
+  }
+
+  /** Moves within the current arc to the last sample with t ≤ `t`; pauses. */
+  scrub(t: number): void {
+    if (this.simState === "idle" || this.total === 0) return;
+    const cur = this.current() ?? { ...sampleAt(this.samples, 0), index: 0 };
+    let first = cur.index;
+    while (first > 0 && this.samples[(first - 1) * 4] === cur.arc) first--;
+    let i = first;
+    while (
+      i + 1 < this.total &&
+      this.samples[(i + 1) * 4] === cur.arc &&
+      (this.samples[(i + 1) * 4 + 1] ?? 2) <= t + 1e-12
+    )
+      i++;
+    this.setSim("paused");
+    this.setPlotted(i + 1);
+  }
+
+  /**
+   * Sets Δt. While a simulation runs it takes effect from the next sample (the current arc goes
+   * on with step_ts, what is plotted stays); a finished curve is sampled again with it at once.
+   */
+  setStep(step: number): Promise<void> {
+    const s = Math.min(MAX_STEP, Math.max(MIN_STEP, step));
+    this.step = s;
+    this.stepChain = this.stepChain.then(() => this.applyStep(s));
+    return this.stepChain;
+  }
+
+  private async applyStep(step: number): Promise<void> {
+    if (step !== this.step) return; // a later change is queued
+    if (this.simState === "idle") return;
+    if (this.simState === "done") {
+      this.arcs = fitArcs([], this.arcTotal, step);
+      this.markDirty();
+      await this.startWith(this.arcs, true);
+      return;
+    }
+    const gen = this.generation;
+    this.resampling = true;
+    try {
+      const from = continueFrom(this.samples, this.plotted);
+      const tail = from === null ? null : await this.backend.stepTs(from, step);
+      if (gen !== this.generation) return;
+      const arcs = arcsAfterStepChange(this.arcs, this.samples, this.plotted, step, tail);
+      this.arcs = fitArcs(arcs, this.arcTotal, step);
+      this.markDirty();
+      const ok = await this.fetch(gen);
+      if (ok) this.events.emit("samples", undefined);
+    } catch (e) {
+      this.say(errorText(e), "error");
+    } finally {
+      if (gen === this.generation) this.resampling = false;
+    }
+  }
+
+  // ---- bookkeeping ---------------------------------------------------------------------------
+
+  /** Marks the project saved (after an export). */
+  markSaved(): void {
+    if (!this.dirty) return;
+    this.dirty = false;
+    this.events.emit("dirty", false);
+  }
+
+  private markDirty(): void {
+    if (this.dirty) return;
+    this.dirty = true;
+    this.events.emit("dirty", true);
+  }
+
+  private changed(): void {
+    this.markDirty();
+    this.events.emit("project", undefined);
+  }
+
+  /** Tells the user something. */
+  say(text: string, level: Message["level"] = "info"): void {
+    this.events.emit("message", { text, level });
+  }
+}
+
+function sameXyList(a: readonly Xy[], b: readonly Xy[]): boolean {
+  return a.length === b.length && a.every((p, i) => p[0] === b[i]?.[0] && p[1] === b[i]?.[1]);
+}
+
+/** The sentence to show for anything a backend call rejected with. */
+export function errorText(e: unknown): string {
+  if (
+    typeof e === "object" &&
+    e !== null &&
+    typeof (e as { message?: unknown }).message === "string"
+  ) {
+    return (e as { message: string }).message;
+  }
+  return String(e);
+}

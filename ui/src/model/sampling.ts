@@ -1,0 +1,76 @@
+// Per-arc sampling records: fitting them to an arc count, and a Δt change in the middle of an arc.
+import type { ArcSampling } from "../api";
+
+/** One sample of the flat [arc, t, x, y] buffer. */
+export interface SampleRow {
+  arc: number;
+  t: number;
+  x: number;
+  y: number;
+}
+
+/** The number of samples in a flat buffer. */
+export function sampleCount(samples: Float64Array): number {
+  return Math.floor(samples.length / 4);
+}
+
+/** Reads sample `i` of a flat buffer. */
+export function sampleAt(samples: Float64Array, i: number): SampleRow {
+  const o = i * 4;
+  return {
+    arc: samples[o] ?? 0,
+    t: samples[o + 1] ?? 0,
+    x: samples[o + 2] ?? 0,
+    y: samples[o + 3] ?? 0,
+  };
+}
+
+/** Makes `arcs` exactly `n` long: cut, or padded with a uniform `step`. */
+export function fitArcs(arcs: readonly ArcSampling[], n: number, step: number): ArcSampling[] {
+  const out = arcs.slice(0, n).map(copyArc);
+  while (out.length < n) out.push({ step });
+  return out;
+}
+
+/** A deep copy of one arc's sampling. */
+export function copyArc(a: ArcSampling): ArcSampling {
+  return "ts" in a ? { ts: [...a.ts] } : { step: a.step };
+}
+
+/** The t values of `arc` among the first `plotted` samples. */
+export function plottedTs(samples: Float64Array, plotted: number, arc: number): number[] {
+  const ts: number[] = [];
+  for (let i = 0; i < plotted; i++) {
+    if (samples[i * 4] === arc) ts.push(samples[i * 4 + 1] ?? 0);
+  }
+  return ts;
+}
+
+/**
+ * The sampling after Δt becomes `step` with `plotted` samples already drawn: what is drawn stays,
+ * the rest of the current arc continues with `tail` (step_ts(lastT, step)), later arcs use `step`.
+ * `tail` is null when the last drawn sample ends its arc (or nothing is drawn yet).
+ */
+export function arcsAfterStepChange(
+  arcs: readonly ArcSampling[],
+  samples: Float64Array,
+  plotted: number,
+  step: number,
+  tail: number[] | null,
+): ArcSampling[] {
+  const out = arcs.map(copyArc);
+  if (plotted <= 0) return out.map(() => ({ step }));
+  const last = sampleAt(samples, plotted - 1);
+  for (let a = last.arc + 1; a < out.length; a++) out[a] = { step };
+  if (tail !== null && last.t < 1) {
+    out[last.arc] = { ts: [...plottedTs(samples, plotted, last.arc), ...tail.slice(1)] };
+  }
+  return out;
+}
+
+/** The t from which the current arc must continue after a Δt change, or null when none. */
+export function continueFrom(samples: Float64Array, plotted: number): number | null {
+  if (plotted <= 0) return null;
+  const last = sampleAt(samples, plotted - 1);
+  return last.t < 1 ? last.t : null;
+}

@@ -1,0 +1,94 @@
+// The curve chooser (A) grouped by Interpolation/Approximation, and the point count (H, I).
+import type { KindInfo } from "../api";
+import { DEGREE_NOTE, isVariable } from "../model/kinds";
+import type { Model } from "../model/project";
+
+/** Builds the radio groups and keeps them, the count field and its note in step with the model. */
+export function mountChooser(doc: Document, model: Model): void {
+  const fieldset = req(doc, "curve-chooser");
+  const groups: [string, (k: KindInfo) => boolean][] = [
+    ["Interpolation", (k) => k.family === "hermite"],
+    ["Approximation", (k) => k.family !== "hermite"],
+  ];
+  for (const [title, pick] of groups) {
+    const g = doc.createElement("div");
+    g.className = "chooser-group";
+    g.setAttribute("role", "radiogroup");
+    const h = doc.createElement("div");
+    h.className = "chooser-title";
+    h.id = `chooser-${title.toLowerCase()}`;
+    h.textContent = title;
+    g.setAttribute("aria-labelledby", h.id);
+    g.append(h);
+    for (const k of model.kinds.filter(pick)) {
+      const label = doc.createElement("label");
+      label.className = `radio family-${k.family}`;
+      const input = doc.createElement("input");
+      input.type = "radio";
+      input.name = "curve";
+      input.value = k.id;
+      input.id = `curve-${k.id}`;
+      input.addEventListener("change", () => {
+        if (input.checked) model.setCurve(k.id);
+      });
+      label.append(input, doc.createTextNode(` ${k.label}`));
+      g.append(label);
+    }
+    fieldset.append(g);
+  }
+  req(doc, "degree-note").textContent = DEGREE_NOTE;
+
+  const count = req(doc, "point-count") as HTMLInputElement;
+  const set = req(doc, "set-count") as HTMLButtonElement;
+  const note = req(doc, "count-note");
+  const apply = () => {
+    const raw = count.value.trim();
+    const n = Number(raw);
+    const err = raw === "" ? "Type how many points the curve has" : model.setTarget(n);
+    if (err) model.say(err, "error");
+    sync();
+  };
+  set.addEventListener("click", apply);
+  count.addEventListener("keydown", (e) => {
+    if (e.key === "Enter") {
+      e.preventDefault();
+      apply();
+    }
+  });
+
+  const sync = () => {
+    const k = model.kind;
+    for (const el of fieldset.querySelectorAll<HTMLInputElement>("input[name=curve]")) {
+      el.checked = el.value === k.id;
+    }
+    const variable = isVariable(k);
+    count.disabled = !variable;
+    set.disabled = !variable;
+    count.min = String(k.minPoints);
+    if (doc.activeElement !== count)
+      count.value = String(variable ? model.target : (k.fixedPoints ?? ""));
+    const pts = variable ? model.target : (k.fixedPoints ?? 0);
+    note.textContent = describe(k, pts);
+  };
+  model.events.on("project", sync);
+  sync();
+}
+
+/** One line about what the count means for this type. */
+function describe(k: KindInfo, points: number): string {
+  switch (k.family) {
+    case "hermite":
+      return `${points} points and vectors, ${points - 1} arc${points - 1 === 1 ? "" : "s"}`;
+    case "bezier":
+      return `${points} points, degree ${points - 1}`;
+    case "coons":
+      return `${points} points, ${points - 3} arc${points - 3 === 1 ? "" : "s"}`;
+  }
+}
+
+/** The element with `id`; a missing one is a programming error. */
+export function req(doc: Document, id: string): HTMLElement {
+  const el = doc.getElementById(id);
+  if (!el) throw new Error(`The page has no #${id}.`);
+  return el;
+}

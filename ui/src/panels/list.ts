@@ -1,0 +1,118 @@
+// The list (B): points, vectors and every plotted sample, virtualised (only visible rows exist).
+import type { Model } from "../model/project";
+import { sampleAt } from "../model/sampling";
+import { req } from "./chooser";
+
+/** Row height in CSS pixels; must match .list-row in the CSS. */
+export const ROW_H = 28;
+
+/** Formats a coordinate: whole numbers as they are, others with two decimals. */
+export function fmtXy(v: number): string {
+  return Number.isInteger(v) ? String(v) : v.toFixed(2);
+}
+
+/** Formats t with up to four decimals (0.01 → "0.01", 1 → "1"). */
+export function fmtT(t: number): string {
+  return String(Number(t.toFixed(4)));
+}
+
+/** The virtualised list; `frame()` brings it up to date (called from the animation loop). */
+export class ListView {
+  private readonly box: HTMLElement;
+  private readonly spacer: HTMLElement;
+  private readonly rows: HTMLElement;
+  private dirty = true;
+  private lastKey = "";
+  private follow = true;
+  private version = 0;
+
+  constructor(
+    doc: Document,
+    private readonly model: Model,
+  ) {
+    this.box = req(doc, "list");
+    this.spacer = this.box.querySelector(".list-spacer") as HTMLElement;
+    this.rows = this.box.querySelector(".list-rows") as HTMLElement;
+    this.box.addEventListener("scroll", () => {
+      this.follow =
+        this.box.scrollTop + this.box.clientHeight >= this.box.scrollHeight - ROW_H * 1.5;
+      this.dirty = true;
+      this.frame();
+    });
+    this.rows.addEventListener("click", (e) => {
+      const row = (e.target as HTMLElement).closest<HTMLElement>("[data-entry]");
+      if (row) model.select(Number(row.dataset.entry));
+    });
+    const changed = () => {
+      this.version++;
+      this.dirty = true;
+    };
+    for (const ev of ["project", "samples", "selection"] as const) model.events.on(ev, changed);
+    model.events.on("plotted", () => {
+      this.dirty = true;
+    });
+  }
+
+  /** The number of rows: entries plus plotted samples. */
+  get rowCount(): number {
+    return this.model.points.length + this.model.plotted;
+  }
+
+  /** True when an update is due. */
+  get needsFrame(): boolean {
+    return this.dirty;
+  }
+
+  /** Re-renders the visible rows when something changed. */
+  frame(): void {
+    if (!this.dirty) return;
+    this.dirty = false;
+    const m = this.model;
+    const total = this.rowCount;
+    this.box.dataset.rows = String(total);
+    this.box.dataset.samples = String(m.plotted);
+    this.spacer.style.height = `${total * ROW_H}px`;
+    if (this.follow && m.simState === "running") this.box.scrollTop = this.box.scrollHeight;
+    const first = Math.max(0, Math.floor(this.box.scrollTop / ROW_H) - 4);
+    const visible = Math.ceil((this.box.clientHeight || 600) / ROW_H) + 8;
+    const last = Math.min(total, first + visible);
+    const key = `${first}:${last}:${this.version}`;
+    // Rows before the last plotted one do not change while plotting, so only new ones are added.
+    if (key === this.lastKey) return;
+    this.lastKey = key;
+    this.rows.style.transform = `translateY(${first * ROW_H}px)`;
+    const doc = this.box.ownerDocument;
+    const frag = doc.createDocumentFragment();
+    for (let r = first; r < last; r++) frag.append(this.row(doc, r));
+    this.rows.replaceChildren(frag);
+  }
+
+  private row(doc: Document, r: number): HTMLElement {
+    const m = this.model;
+    const el = doc.createElement("li");
+    el.className = "list-row";
+    el.setAttribute("aria-setsize", String(this.rowCount));
+    el.setAttribute("aria-posinset", String(r + 1));
+    let cells: string[];
+    if (r < m.points.length) {
+      const p = m.points[r] ?? [0, 0];
+      const label = m.label(r);
+      const kind = label.charAt(0);
+      el.classList.add(kind === "V" ? "row-v" : "row-p");
+      if (r >= m.required) el.classList.add("row-unused");
+      if (r === m.selected) el.classList.add("row-selected");
+      el.dataset.entry = String(r);
+      cells = [kind, label.slice(1), "", fmtXy(p[0]), fmtXy(p[1])];
+    } else {
+      const s = sampleAt(m.samples, r - m.points.length);
+      el.classList.add("row-c");
+      cells = ["C", String(s.arc), fmtT(s.t), s.x.toFixed(2), s.y.toFixed(2)];
+    }
+    for (const c of cells) {
+      const span = doc.createElement("span");
+      span.textContent = c;
+      el.append(span);
+    }
+    return el;
+  }
+}

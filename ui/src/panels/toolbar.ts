@@ -1,0 +1,83 @@
+// File actions (Open, Export CSV, Save image, Import, Export) and the drop events from the shell.
+
+import type { CsvPreset } from "../api";
+import * as api from "../api";
+import { errorText, type Model } from "../model/project";
+import { req } from "./chooser";
+
+/** The file actions, for the buttons and the shortcuts. */
+export interface FileActions {
+  open(): void;
+  exportCsv(saveAs: boolean): void;
+  saveImage(): void;
+}
+
+/** True when this system writes 1.5 with a decimal comma. */
+export function prefersDecimalComma(): boolean {
+  return new Intl.NumberFormat().format(1.5).includes(",");
+}
+
+/** Wires the toolbar and list buttons; listens to "curvelab://opened" and "…/open-failed". */
+export function mountToolbar(doc: Document, model: Model): FileActions {
+  const preset = req(doc, "csv-preset") as HTMLSelectElement;
+  preset.value = prefersDecimalComma() ? "spreadsheet" : "canonical";
+  let busy = false;
+
+  const guard = async (what: () => Promise<void>) => {
+    if (busy) return;
+    busy = true;
+    try {
+      await what();
+    } catch (e) {
+      model.say(errorText(e), "error");
+    } finally {
+      busy = false;
+    }
+  };
+
+  const opened = (p: api.OpenedProject) => {
+    model.load(p);
+    model.markSaved();
+    model.say(`Opened ${p.name}`);
+  };
+
+  const actions: FileActions = {
+    open: () =>
+      void guard(async () => {
+        const p = await api.openProject();
+        if (p) opened(p);
+      }),
+    exportCsv: (saveAs) =>
+      void guard(async () => {
+        if (!model.complete) {
+          model.say("Place all the points first: there is no curve to export yet", "error");
+          return;
+        }
+        const path = await api.exportProject(model.dto(), preset.value as CsvPreset, saveAs);
+        if (path) {
+          model.markSaved();
+          model.say(`Exported to ${path}`);
+        }
+      }),
+    saveImage: () =>
+      void guard(async () => {
+        if (!model.complete) {
+          model.say("Place all the points first: there is no curve to save yet", "error");
+          return;
+        }
+        const indices = (req(doc, "indices") as HTMLInputElement).checked;
+        const path = await api.saveImage(model.dto(), 2, true, indices);
+        if (path) model.say(`Image saved to ${path}`);
+      }),
+  };
+
+  req(doc, "open").addEventListener("click", actions.open);
+  req(doc, "import").addEventListener("click", actions.open);
+  req(doc, "export").addEventListener("click", () => actions.exportCsv(false));
+  req(doc, "export-list").addEventListener("click", () => actions.exportCsv(false));
+  req(doc, "save-image").addEventListener("click", actions.saveImage);
+
+  api.onOpened(opened).catch(() => undefined);
+  api.onOpenFailed((f) => model.say(f.error.message, "error")).catch(() => undefined);
+  return actions;
+}

@@ -1,0 +1,118 @@
+// The top layer: the current sample, and the construction behind it (from eval_curve).
+import type { Evaluation, Xy } from "../api";
+import { arrow, labelAt } from "./points";
+import { ROLE, type Theme } from "./theme";
+import type { View } from "./view";
+
+/** What the overlay draws. */
+export interface OverlayState {
+  current: { x: number; y: number } | null;
+  /** The evaluation at the current sample, when "construction" is on. */
+  construction: Evaluation | null;
+}
+
+/** Draws the overlay. `ctx` is in CSS pixels and already cleared. */
+export function drawOverlay(
+  ctx: CanvasRenderingContext2D,
+  v: View,
+  s: OverlayState,
+  th: Theme,
+): void {
+  const ev = s.construction;
+  if (ev) drawConstruction(ctx, v, ev, th);
+  if (s.current) {
+    const x = v.sx(s.current.x);
+    const y = v.sy(s.current.y);
+    ctx.beginPath();
+    ctx.arc(x, y, 9, 0, Math.PI * 2);
+    ctx.fillStyle = th.plane;
+    ctx.globalAlpha = 0.85;
+    ctx.fill();
+    ctx.globalAlpha = 1;
+    ctx.lineWidth = 3;
+    ctx.strokeStyle = ROLE.curve;
+    ctx.stroke();
+    ctx.beginPath();
+    ctx.arc(x, y, 4.5, 0, Math.PI * 2);
+    ctx.fillStyle = ROLE.curve;
+    ctx.fill();
+  }
+}
+
+function drawConstruction(ctx: CanvasRenderingContext2D, v: View, ev: Evaluation, th: Theme): void {
+  const c = ev.construction;
+  const P = (p: Xy): [number, number] => [v.sx(p[0]), v.sy(p[1])];
+  ctx.save();
+  ctx.strokeStyle = ROLE.construction;
+  ctx.fillStyle = ROLE.construction;
+  switch (c.type) {
+    case "bezier": {
+      c.levels.forEach((level, k) => {
+        if (k === 0) return; // the control points themselves are drawn already
+        ctx.globalAlpha = 0.55 + (0.45 * k) / Math.max(1, c.levels.length - 1);
+        ctx.lineWidth = 1.5;
+        ctx.beginPath();
+        level.forEach((p, i) => {
+          const [x, y] = P(p);
+          if (i === 0) ctx.moveTo(x, y);
+          else ctx.lineTo(x, y);
+        });
+        ctx.stroke();
+        for (const p of level) {
+          const [x, y] = P(p);
+          ctx.beginPath();
+          ctx.arc(x, y, 3.5, 0, Math.PI * 2);
+          ctx.fill();
+        }
+      });
+      break;
+    }
+    case "hermite": {
+      const [x0, y0] = P(c.p0);
+      const [x1, y1] = P(c.p1);
+      ctx.lineWidth = 2;
+      arrow(ctx, x0, y0, v.sx(c.p0[0] + c.v0[0]), v.sy(c.p0[1] + c.v0[1]), ROLE.construction, 2.5);
+      arrow(ctx, x1, y1, v.sx(c.p1[0] + c.v1[0]), v.sy(c.p1[1] + c.v1[1]), ROLE.construction, 2.5);
+      break;
+    }
+    case "coons": {
+      ctx.setLineDash([4, 4]);
+      ctx.lineWidth = 1.5;
+      ctx.beginPath();
+      c.controls.forEach((p, i) => {
+        const [x, y] = P(p);
+        if (i === 0) ctx.moveTo(x, y);
+        else ctx.lineTo(x, y);
+      });
+      ctx.stroke();
+      ctx.setLineDash([]);
+      for (const p of c.controls) {
+        const [x, y] = P(p);
+        ctx.beginPath();
+        ctx.arc(x, y, 10, 0, Math.PI * 2);
+        ctx.lineWidth = 2;
+        ctx.stroke();
+      }
+      for (const [name, r] of [
+        ["R(j)", c.r0],
+        ["R(j+1)", c.r1],
+      ] as const) {
+        const [x, y] = P(r);
+        ctx.beginPath();
+        ctx.arc(x, y, 5, 0, Math.PI * 2);
+        ctx.fill();
+        labelAt(ctx, name, x, y - 12, ROLE.construction, th, "bottom");
+      }
+      break;
+    }
+  }
+  ctx.restore();
+  // The tangent at the current point, a third of the derivative long (as a cubic's handle).
+  const [px, py] = P(ev.point);
+  const tx = v.sx(ev.point[0] + ev.derivative[0] / 3);
+  const ty = v.sy(ev.point[1] + ev.derivative[1] / 3);
+  ctx.save();
+  ctx.globalAlpha = 0.8;
+  arrow(ctx, px, py, tx, ty, ROLE.construction, 1.5);
+  ctx.restore();
+}

@@ -1,0 +1,183 @@
+// Control points, Hermite vectors, the dashed control polygon, Coons R points and the indices.
+import type { KindInfo, Xy } from "../api";
+import { font, ROLE, type Theme } from "./theme";
+import type { View } from "./view";
+
+/** What the points layer draws. */
+export interface PointsState {
+  kind: KindInfo;
+  points: readonly Xy[];
+  /** How many entries the curve uses; the rest are drawn dimmed. */
+  used: number;
+  selected: number | null;
+  hovered: number | null;
+  indices: boolean;
+  label: (i: number) => string;
+  /** Coons R(j) points (arc starts and the last arc's end). */
+  rPoints: readonly Xy[];
+}
+
+/** Point radius in CSS pixels. */
+export const POINT_R = 6;
+
+/** Draws the points layer. `ctx` is in CSS pixels. */
+export function drawPoints(
+  ctx: CanvasRenderingContext2D,
+  v: View,
+  s: PointsState,
+  th: Theme,
+): void {
+  const per = s.kind.hasVectors ? 2 : 1;
+  const pts = s.points;
+  ctx.lineJoin = "round";
+  ctx.lineCap = "round";
+
+  if (!s.kind.hasVectors && pts.length > 1) {
+    ctx.save();
+    ctx.setLineDash([6, 5]);
+    ctx.strokeStyle = ROLE.polygon;
+    ctx.lineWidth = 1.5;
+    ctx.beginPath();
+    pts.forEach((p, i) => {
+      if (i === 0) ctx.moveTo(v.sx(p[0]), v.sy(p[1]));
+      else ctx.lineTo(v.sx(p[0]), v.sy(p[1]));
+    });
+    ctx.stroke();
+    ctx.restore();
+  }
+
+  if (per === 2) {
+    for (let i = 1; i < pts.length; i += 2) {
+      const p = pts[i - 1] as Xy;
+      const tip = pts[i] as Xy;
+      ctx.globalAlpha = i < s.used ? 1 : 0.35;
+      arrow(ctx, v.sx(p[0]), v.sy(p[1]), v.sx(tip[0]), v.sy(tip[1]), ROLE.vector, 2.5);
+    }
+    ctx.globalAlpha = 1;
+  }
+
+  const many = pts.length > 2000;
+  for (let i = 0; i < pts.length; i++) {
+    const p = pts[i] as Xy;
+    const isV = per === 2 && i % 2 === 1;
+    const x = v.sx(p[0]);
+    const y = v.sy(p[1]);
+    ctx.globalAlpha = i < s.used ? 1 : 0.35;
+    if (isV) {
+      ctx.beginPath();
+      ctx.arc(x, y, POINT_R - 2, 0, Math.PI * 2);
+      ctx.fillStyle = th.plane;
+      ctx.fill();
+      ctx.lineWidth = 2;
+      ctx.strokeStyle = ROLE.vector;
+      ctx.stroke();
+    } else {
+      ctx.beginPath();
+      ctx.arc(x, y, many ? 2 : POINT_R, 0, Math.PI * 2);
+      ctx.fillStyle = ROLE.point;
+      ctx.fill();
+      if (!many) {
+        ctx.lineWidth = 1.5;
+        ctx.strokeStyle = th.halo;
+        ctx.stroke();
+      }
+    }
+    if (i === s.selected || i === s.hovered) {
+      ctx.beginPath();
+      ctx.arc(x, y, POINT_R + 5, 0, Math.PI * 2);
+      ctx.lineWidth = i === s.selected ? 2.5 : 1.5;
+      ctx.strokeStyle = isV ? ROLE.vector : ROLE.point;
+      ctx.stroke();
+    }
+  }
+  ctx.globalAlpha = 1;
+
+  for (const [j, r] of s.rPoints.entries()) {
+    const x = v.sx(r[0]);
+    const y = v.sy(r[1]);
+    ctx.beginPath();
+    ctx.moveTo(x, y - 7);
+    ctx.lineTo(x + 7, y);
+    ctx.lineTo(x, y + 7);
+    ctx.lineTo(x - 7, y);
+    ctx.closePath();
+    ctx.fillStyle = th.plane;
+    ctx.fill();
+    ctx.lineWidth = 2;
+    ctx.strokeStyle = ROLE.construction;
+    ctx.stroke();
+    if (s.indices && s.rPoints.length <= 400) {
+      labelAt(ctx, `R${j}`, x, y - 10, ROLE.construction, th, "bottom");
+    }
+  }
+
+  if (s.indices && pts.length <= 1000) {
+    for (let i = 0; i < pts.length; i++) {
+      const p = pts[i] as Xy;
+      const isV = per === 2 && i % 2 === 1;
+      ctx.globalAlpha = i < s.used ? 1 : 0.5;
+      labelAt(
+        ctx,
+        s.label(i),
+        v.sx(p[0]),
+        v.sy(p[1]) + 10,
+        isV ? ROLE.vector : ROLE.point,
+        th,
+        "top",
+      );
+    }
+    ctx.globalAlpha = 1;
+  }
+}
+
+/** A text label with a halo so it stays legible on lines. */
+export function labelAt(
+  ctx: CanvasRenderingContext2D,
+  text: string,
+  x: number,
+  y: number,
+  color: string,
+  th: Theme,
+  baseline: CanvasTextBaseline,
+): void {
+  ctx.font = font(15, 600);
+  ctx.textAlign = "center";
+  ctx.textBaseline = baseline;
+  ctx.lineWidth = 4;
+  ctx.strokeStyle = th.halo;
+  ctx.strokeText(text, x, y);
+  ctx.fillStyle = color;
+  ctx.fillText(text, x, y);
+}
+
+/** An arrow from (x0, y0) to (x1, y1) in CSS pixels. */
+export function arrow(
+  ctx: CanvasRenderingContext2D,
+  x0: number,
+  y0: number,
+  x1: number,
+  y1: number,
+  color: string,
+  width: number,
+): void {
+  const dx = x1 - x0;
+  const dy = y1 - y0;
+  const len = Math.hypot(dx, dy);
+  ctx.strokeStyle = color;
+  ctx.fillStyle = color;
+  ctx.lineWidth = width;
+  ctx.beginPath();
+  ctx.moveTo(x0, y0);
+  ctx.lineTo(x1, y1);
+  ctx.stroke();
+  if (len < 1) return;
+  const head = Math.min(14, len * 0.6);
+  const ux = dx / len;
+  const uy = dy / len;
+  ctx.beginPath();
+  ctx.moveTo(x1, y1);
+  ctx.lineTo(x1 - ux * head - uy * head * 0.45, y1 - uy * head + ux * head * 0.45);
+  ctx.lineTo(x1 - ux * head + uy * head * 0.45, y1 - uy * head - ux * head * 0.45);
+  ctx.closePath();
+  ctx.fill();
+}
