@@ -67,13 +67,13 @@ describe("placement", () => {
 
   it("n-point kinds use the chosen count and enforce the minimum", () => {
     const { m } = model("coons-n");
-    expect(m.setTarget(3)).toBe("Coons cubic, n points needs at least 4 points");
+    expect(m.setTarget(3)).toBe("A Coons curve needs at least 4 points");
     expect(m.setTarget(2.5)).toMatch(/whole number/);
     expect(m.setTarget(6)).toBeNull();
     expect(m.required).toBe(6);
     expect(m.arcTotal).toBe(3);
     const h = model("hermite-n").m;
-    expect(h.setTarget(1)).toBe("Hermite, n-th degree needs at least 2 points");
+    expect(h.setTarget(1)).toBe("A Hermite curve needs at least 2 points");
     expect(h.setTarget(3)).toBeNull();
     expect(h.required, `required ${h.required}`).toBe(6);
   });

@@ -223,10 +223,10 @@ export class Model {
     if (!isVariable(k)) return `${k.label} always has ${k.fixedPoints} points`;
     if (!Number.isInteger(n)) return "The number of points must be a whole number";
     if (n < k.minPoints) {
-      return `${k.label} needs at least ${k.minPoints} points`;
+      return `${familyNoun(k)} needs at least ${k.minPoints} points`;
     }
     const max = Math.floor(MAX_POINTS / entriesPerPoint(k));
-    if (n > max) return `${k.label} can have at most ${max} points`;
+    if (n > max) return `${familyNoun(k)} can have at most ${max} points`;
     if (n === this.target) return null;
     this.checkpoint();
     this.target = n;
@@ -433,8 +433,10 @@ export class Model {
     this.target = s.target;
     this.points = s.points.map((p) => [p[0], p[1]] as Xy);
     this.arcs = s.arcs.map(copyArc);
-    this.selected = null;
-    this.events.emit("selection", null);
+    if (this.selected !== null && this.selected >= this.points.length) {
+      this.selected = null;
+      this.events.emit("selection", null);
+    }
     this.changed();
     if (this.complete) await this.replot();
     else this.clearSimulation();
@@ -652,6 +654,12 @@ export class Model {
   say(text: string, level: Message["level"] = "info"): void {
     this.events.emit("message", { text, level });
   }
+}
+
+/** "A Hermite curve", "A Bézier curve", "A Coons curve". */
+function familyNoun(k: KindInfo): string {
+  const name = { hermite: "Hermite", bezier: "Bézier", coons: "Coons" }[k.family];
+  return `A ${name} curve`;
 }
 
 function sameXyList(a: readonly Xy[], b: readonly Xy[]): boolean {

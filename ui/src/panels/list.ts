@@ -25,6 +25,7 @@ export class ListView {
   private lastKey = "";
   private follow = true;
   private version = 0;
+  private lastTotal = 0;
 
   constructor(
     doc: Document,
@@ -72,7 +73,10 @@ export class ListView {
     this.box.dataset.rows = String(total);
     this.box.dataset.samples = String(m.plotted);
     this.spacer.style.height = `${total * ROW_H}px`;
-    if (this.follow && m.simState === "running") this.box.scrollTop = this.box.scrollHeight;
+    // While samples arrive, a list scrolled to its end stays at its end.
+    if (this.follow && total > this.lastTotal && m.plotted > 0)
+      this.box.scrollTop = this.box.scrollHeight;
+    this.lastTotal = total;
     const first = Math.max(0, Math.floor(this.box.scrollTop / ROW_H) - 4);
     const visible = Math.ceil((this.box.clientHeight || 600) / ROW_H) + 8;
     const last = Math.min(total, first + visible);
