@@ -23,7 +23,7 @@ export function hitTest(
   v: View,
   px: number,
   py: number,
-  reach = POINT_R + 5,
+  reach = (POINT_R + 5) * v.k,
 ): number | null {
   let best: number | null = null;
   let bestD = reach * reach;

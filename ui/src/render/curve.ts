@@ -56,7 +56,7 @@ function drawRange(
 ): void {
   ctx.strokeStyle = ROLE.curve;
   ctx.fillStyle = ROLE.curve;
-  ctx.lineWidth = 1.25;
+  ctx.lineWidth = 1.25 * v.k;
   ctx.lineJoin = "round";
   ctx.beginPath();
   const start = Math.max(0, from - 1);
@@ -68,7 +68,7 @@ function drawRange(
   }
   ctx.stroke();
   const dense = to - from > 20_000;
-  const r = dense ? 1.6 : DOT_R;
+  const r = (dense ? 1.6 : DOT_R) * v.k;
   ctx.beginPath();
   for (let i = from; i < to; i++) {
     const x = v.sx(s[i * 4 + 2] ?? 0);

@@ -31,7 +31,7 @@ export function drawGrid(ctx: CanvasRenderingContext2D, v: View, th: Theme): voi
   ctx.rect(v.sx(0), v.sy(PLANE_H), PLANE_W * v.scale, PLANE_H * v.scale);
   ctx.stroke();
 
-  const size = Math.max(11, Math.min(14, 12 * v.scale + 3));
+  const size = Math.max(12, Math.min(14, 12 * v.scale + 3)) * v.k;
   ctx.font = font(size, 400);
   ctx.fillStyle = th.axis;
   ctx.textAlign = "center";

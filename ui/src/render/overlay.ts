@@ -24,16 +24,16 @@ export function drawOverlay(
     const x = v.sx(s.current.x);
     const y = v.sy(s.current.y);
     ctx.beginPath();
-    ctx.arc(x, y, 9, 0, Math.PI * 2);
+    ctx.arc(x, y, 9 * v.k, 0, Math.PI * 2);
     ctx.fillStyle = th.plane;
     ctx.globalAlpha = 0.85;
     ctx.fill();
     ctx.globalAlpha = 1;
-    ctx.lineWidth = 3;
+    ctx.lineWidth = 3 * v.k;
     ctx.strokeStyle = ROLE.curve;
     ctx.stroke();
     ctx.beginPath();
-    ctx.arc(x, y, 4.5, 0, Math.PI * 2);
+    ctx.arc(x, y, 4.5 * v.k, 0, Math.PI * 2);
     ctx.fillStyle = ROLE.curve;
     ctx.fill();
   }
@@ -50,7 +50,7 @@ function drawConstruction(ctx: CanvasRenderingContext2D, v: View, ev: Evaluation
       c.levels.forEach((level, k) => {
         if (k === 0) return; // the control points themselves are drawn already
         ctx.globalAlpha = 0.55 + (0.45 * k) / Math.max(1, c.levels.length - 1);
-        ctx.lineWidth = 1.5;
+        ctx.lineWidth = 1.5 * v.k;
         ctx.beginPath();
         level.forEach((p, i) => {
           const [x, y] = P(p);
@@ -61,7 +61,7 @@ function drawConstruction(ctx: CanvasRenderingContext2D, v: View, ev: Evaluation
         for (const p of level) {
           const [x, y] = P(p);
           ctx.beginPath();
-          ctx.arc(x, y, 3.5, 0, Math.PI * 2);
+          ctx.arc(x, y, 3.5 * v.k, 0, Math.PI * 2);
           ctx.fill();
         }
       });
@@ -71,8 +71,24 @@ function drawConstruction(ctx: CanvasRenderingContext2D, v: View, ev: Evaluation
       const [x0, y0] = P(c.p0);
       const [x1, y1] = P(c.p1);
       ctx.lineWidth = 2;
-      arrow(ctx, x0, y0, v.sx(c.p0[0] + c.v0[0]), v.sy(c.p0[1] + c.v0[1]), ROLE.construction, 2.5);
-      arrow(ctx, x1, y1, v.sx(c.p1[0] + c.v1[0]), v.sy(c.p1[1] + c.v1[1]), ROLE.construction, 2.5);
+      arrow(
+        ctx,
+        x0,
+        y0,
+        v.sx(c.p0[0] + c.v0[0]),
+        v.sy(c.p0[1] + c.v0[1]),
+        ROLE.construction,
+        2.5 * v.k,
+      );
+      arrow(
+        ctx,
+        x1,
+        y1,
+        v.sx(c.p1[0] + c.v1[0]),
+        v.sy(c.p1[1] + c.v1[1]),
+        ROLE.construction,
+        2.5 * v.k,
+      );
       break;
     }
     case "coons": {
@@ -89,8 +105,8 @@ function drawConstruction(ctx: CanvasRenderingContext2D, v: View, ev: Evaluation
       for (const p of c.controls) {
         const [x, y] = P(p);
         ctx.beginPath();
-        ctx.arc(x, y, 10, 0, Math.PI * 2);
-        ctx.lineWidth = 2;
+        ctx.arc(x, y, 10 * v.k, 0, Math.PI * 2);
+        ctx.lineWidth = 2 * v.k;
         ctx.stroke();
       }
       for (const [name, r] of [
@@ -99,9 +115,9 @@ function drawConstruction(ctx: CanvasRenderingContext2D, v: View, ev: Evaluation
       ] as const) {
         const [x, y] = P(r);
         ctx.beginPath();
-        ctx.arc(x, y, 5, 0, Math.PI * 2);
+        ctx.arc(x, y, 5 * v.k, 0, Math.PI * 2);
         ctx.fill();
-        labelAt(ctx, name, x, y - 12, ROLE.construction, th, "bottom");
+        labelAt(ctx, name, x, y - 12 * v.k, ROLE.construction, th, "bottom", v.k);
       }
       break;
     }
@@ -113,6 +129,6 @@ function drawConstruction(ctx: CanvasRenderingContext2D, v: View, ev: Evaluation
   const ty = v.sy(ev.point[1] + ev.derivative[1] / 3);
   ctx.save();
   ctx.globalAlpha = 0.8;
-  arrow(ctx, px, py, tx, ty, ROLE.construction, 1.5);
+  arrow(ctx, px, py, tx, ty, ROLE.construction, 1.5 * v.k);
   ctx.restore();
 }

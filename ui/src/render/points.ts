@@ -27,6 +27,8 @@ export function drawPoints(
   s: PointsState,
   th: Theme,
 ): void {
+  const k = v.k;
+  const R = POINT_R * k;
   const per = s.kind.hasVectors ? 2 : 1;
   const pts = s.points;
   ctx.lineJoin = "round";
@@ -34,9 +36,9 @@ export function drawPoints(
 
   if (!s.kind.hasVectors && pts.length > 1) {
     ctx.save();
-    ctx.setLineDash([6, 5]);
+    ctx.setLineDash([6 * k, 5 * k]);
     ctx.strokeStyle = ROLE.polygon;
-    ctx.lineWidth = 1.5;
+    ctx.lineWidth = 1.5 * k;
     ctx.beginPath();
     pts.forEach((p, i) => {
       if (i === 0) ctx.moveTo(v.sx(p[0]), v.sy(p[1]));
@@ -51,7 +53,7 @@ export function drawPoints(
       const p = pts[i - 1] as Xy;
       const tip = pts[i] as Xy;
       ctx.globalAlpha = i < s.used ? 1 : 0.35;
-      arrow(ctx, v.sx(p[0]), v.sy(p[1]), v.sx(tip[0]), v.sy(tip[1]), ROLE.vector, 2.5);
+      arrow(ctx, v.sx(p[0]), v.sy(p[1]), v.sx(tip[0]), v.sy(tip[1]), ROLE.vector, 2.5 * k);
     }
     ctx.globalAlpha = 1;
   }
@@ -65,15 +67,15 @@ export function drawPoints(
     ctx.globalAlpha = i < s.used ? 1 : 0.35;
     if (isV) {
       ctx.beginPath();
-      ctx.arc(x, y, POINT_R - 2, 0, Math.PI * 2);
+      ctx.arc(x, y, R - 2 * k, 0, Math.PI * 2);
       ctx.fillStyle = th.plane;
       ctx.fill();
-      ctx.lineWidth = 2;
+      ctx.lineWidth = 2 * k;
       ctx.strokeStyle = ROLE.vector;
       ctx.stroke();
     } else {
       ctx.beginPath();
-      ctx.arc(x, y, many ? 2 : POINT_R, 0, Math.PI * 2);
+      ctx.arc(x, y, many ? 2 * k : R, 0, Math.PI * 2);
       ctx.fillStyle = ROLE.point;
       ctx.fill();
       if (!many) {
@@ -84,8 +86,8 @@ export function drawPoints(
     }
     if (i === s.selected || i === s.hovered) {
       ctx.beginPath();
-      ctx.arc(x, y, POINT_R + 5, 0, Math.PI * 2);
-      ctx.lineWidth = i === s.selected ? 2.5 : 1.5;
+      ctx.arc(x, y, R + 5 * k, 0, Math.PI * 2);
+      ctx.lineWidth = (i === s.selected ? 2.5 : 1.5) * k;
       ctx.strokeStyle = isV ? ROLE.vector : ROLE.point;
       ctx.stroke();
     }
@@ -96,18 +98,19 @@ export function drawPoints(
     const x = v.sx(r[0]);
     const y = v.sy(r[1]);
     ctx.beginPath();
-    ctx.moveTo(x, y - 7);
-    ctx.lineTo(x + 7, y);
-    ctx.lineTo(x, y + 7);
-    ctx.lineTo(x - 7, y);
+    const d = 7 * k;
+    ctx.moveTo(x, y - d);
+    ctx.lineTo(x + d, y);
+    ctx.lineTo(x, y + d);
+    ctx.lineTo(x - d, y);
     ctx.closePath();
     ctx.fillStyle = th.plane;
     ctx.fill();
-    ctx.lineWidth = 2;
+    ctx.lineWidth = 2 * k;
     ctx.strokeStyle = ROLE.construction;
     ctx.stroke();
     if (s.indices && s.rPoints.length <= 400) {
-      labelAt(ctx, `R${j}`, x, y - 10, ROLE.construction, th, "bottom");
+      labelAt(ctx, `R${j}`, x, y - 10 * k, ROLE.construction, th, "bottom", k);
     }
   }
 
@@ -120,10 +123,11 @@ export function drawPoints(
         ctx,
         s.label(i),
         v.sx(p[0]),
-        v.sy(p[1]) + 10,
+        v.sy(p[1]) + 10 * k,
         isV ? ROLE.vector : ROLE.point,
         th,
         "top",
+        k,
       );
     }
     ctx.globalAlpha = 1;
@@ -139,8 +143,9 @@ export function labelAt(
   color: string,
   th: Theme,
   baseline: CanvasTextBaseline,
+  k = 1,
 ): void {
-  ctx.font = font(15, 600);
+  ctx.font = font(15 * k, 600);
   ctx.textAlign = "center";
   ctx.textBaseline = baseline;
   ctx.lineWidth = 4;
@@ -171,7 +176,7 @@ export function arrow(
   ctx.lineTo(x1, y1);
   ctx.stroke();
   if (len < 1) return;
-  const head = Math.min(14, len * 0.6);
+  const head = Math.min(width * 5.5, len * 0.6);
   const ux = dx / len;
   const uy = dy / len;
   ctx.beginPath();

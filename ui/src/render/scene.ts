@@ -53,6 +53,11 @@ export class Scene {
     for (const l of [this.grid, this.curve, this.pts]) l.resize(pxW, pxH, dpr);
     this.painter.invalidate();
     this.gridDirty = this.pointsDirty = this.overlayDirty = this.curveDirty = true;
+    // For tests: page x = canvas left + ox + x·scale, page y = canvas top + oy + (700 − y)·scale.
+    const d = this.canvas.dataset;
+    d.ox = String(this.view.ox);
+    d.oy = String(this.view.oy);
+    d.scale = String(this.view.scale);
   }
 
   /** Reads the theme again (the system switched light/dark). */

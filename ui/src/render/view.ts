@@ -19,11 +19,17 @@ export class View {
     this.cssW = Math.max(1, cssW);
     this.cssH = Math.max(1, cssH);
     this.dpr = dpr > 0 ? dpr : 1;
-    const w = Math.max(1, this.cssW - 2 * pad);
-    const h = Math.max(1, this.cssH - 2 * pad);
-    this.scale = Math.min(w / PLANE_W, h / PLANE_H);
+    const fit = (p: number) =>
+      Math.min(Math.max(1, this.cssW - 2 * p) / PLANE_W, Math.max(1, this.cssH - 2 * p) / PLANE_H);
+    this.scale = fit(pad);
+    if (this.k > 1) this.scale = fit(pad * this.k); // bigger labels need a wider margin
     this.ox = (this.cssW - PLANE_W * this.scale) / 2;
     this.oy = (this.cssH - PLANE_H * this.scale) / 2;
+  }
+
+  /** How much bigger marks and labels are drawn on a large canvas (1 up to 2). */
+  get k(): number {
+    return Math.min(2, Math.max(1, this.scale / 0.8));
   }
 
   /** CSS pixel x of plane x. */
