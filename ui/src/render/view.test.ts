@@ -4,11 +4,19 @@ import { clampToPlane, snap, View } from "./view";
 describe("view", () => {
   it("maps the plane corners to a letterboxed rectangle and back", () => {
     const v = new View();
-    v.resize(1060, 1000, 2, 30);
-    expect(v.scale).toBe(1);
-    expect([v.sx(0), v.sy(0)]).toEqual([30, 850]);
-    expect([v.sx(1000), v.sy(700)]).toEqual([1030, 150]);
-    expect(v.toPlane(530, 500)).toEqual([500, 350]);
+    v.resize(560, 500, 2, 30);
+    expect(v.scale).toBe(0.5);
+    expect(v.k).toBe(1);
+    expect([v.sx(0), v.sy(0)]).toEqual([30, 425]);
+    expect([v.sx(1000), v.sy(700)]).toEqual([530, 75]);
+    expect(v.toPlane(280, 250)).toEqual([500, 350]);
+  });
+
+  it("widens the margin when marks grow on a large canvas", () => {
+    const v = new View();
+    v.resize(2060, 1460, 1, 30);
+    expect(v.k, `k ${v.k}`).toBe(2);
+    expect(v.sx(0), `left ${v.sx(0)}`).toBeGreaterThanOrEqual(60);
   });
 
   it("clamps and snaps", () => {

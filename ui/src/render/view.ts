@@ -19,10 +19,10 @@ export class View {
     this.cssW = Math.max(1, cssW);
     this.cssH = Math.max(1, cssH);
     this.dpr = dpr > 0 ? dpr : 1;
-    const fit = (p: number) =>
+    const fitScale = (p: number) =>
       Math.min(Math.max(1, this.cssW - 2 * p) / PLANE_W, Math.max(1, this.cssH - 2 * p) / PLANE_H);
-    this.scale = fit(pad);
-    if (this.k > 1) this.scale = fit(pad * this.k); // bigger labels need a wider margin
+    this.scale = fitScale(pad);
+    if (this.k > 1) this.scale = fitScale(pad * this.k); // bigger labels need a wider margin
     this.ox = (this.cssW - PLANE_W * this.scale) / 2;
     this.oy = (this.cssH - PLANE_H * this.scale) / 2;
   }
