@@ -1,0 +1,57 @@
+import { describe, expect, it } from "vitest";
+import { FakeBackend, KINDS } from "../model/fake.test-support";
+import { Model } from "../model/project";
+import { mountChooser } from "./chooser";
+
+function mount() {
+  document.body.innerHTML = `
+    <fieldset id="curve-chooser"><legend>Curve</legend></fieldset>
+    <p id="degree-note"></p>
+    <input id="point-count" type="number" /><button id="set-count">Set</button>
+    <p id="count-note"></p>`;
+  const m = new Model(new FakeBackend(), KINDS, "hermite-1");
+  const msgs: string[] = [];
+  m.events.on("message", (x) => msgs.push(x.text));
+  mountChooser(document, m);
+  return { m, msgs };
+}
+
+describe("curve chooser", () => {
+  it("groups the kinds and offers one radio per CurveId", () => {
+    mount();
+    const groups = [...document.querySelectorAll(".chooser-group")].map((g) => ({
+      title: g.querySelector(".chooser-title")?.textContent,
+      ids: [...g.querySelectorAll("input")].map((i) => i.value),
+    }));
+    expect(groups).toEqual([
+      { title: "Interpolation", ids: ["hermite-1", "hermite-2", "hermite-3", "hermite-n"] },
+      {
+        title: "Approximation",
+        ids: ["bezier-1", "bezier-2", "bezier-3", "bezier-n", "coons-4", "coons-n"],
+      },
+    ]);
+    expect(document.getElementById("degree-note")?.textContent).toMatch(/arcs for Hermite/);
+  });
+
+  it("switches type and enforces the minimum count with a message", () => {
+    const { m, msgs } = mount();
+    const radio = document.querySelector<HTMLInputElement>(
+      'input[value="coons-n"]',
+    ) as HTMLInputElement;
+    radio.checked = true;
+    radio.dispatchEvent(new Event("change"));
+    expect(m.curve).toBe("coons-n");
+    const count = document.getElementById("point-count") as HTMLInputElement;
+    expect(count.disabled).toBe(false);
+    count.value = "3";
+    document.getElementById("set-count")?.click();
+    expect(msgs.at(-1)).toBe("A Coons curve needs at least 4 points");
+    expect(count.value, "the field shows the count in force").toBe("5");
+    count.value = "7";
+    document.getElementById("set-count")?.click();
+    expect(m.target).toBe(7);
+    expect(document.getElementById("count-note")?.textContent).toBe("7 points, 4 arcs");
+    m.setCurve("bezier-3");
+    expect(count.disabled, "fixed kinds have no count to set").toBe(true);
+  });
+});
