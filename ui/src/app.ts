@@ -306,16 +306,18 @@ class Ui {
 
     const dt = req(doc, "dt") as HTMLInputElement;
     const dtOut = req(doc, "dt-readout");
+    // The slider's value is Δt itself, rounded to its 0.001 grid.
+    const dtValue = () => Math.round(Number(dt.value) * 1000) / 1000;
     const showDt = () => {
-      const text = (Number(dt.value) / 1000).toFixed(3);
+      const text = dtValue().toFixed(3);
       dtOut.textContent = text;
       dt.setAttribute("aria-valuetext", `Δt ${text}`);
     };
     dt.addEventListener("input", () => {
       showDt();
-      void model.setStep(Number(dt.value) / 1000);
+      void model.setStep(dtValue());
     });
-    dt.value = String(Math.round(model.step * 1000));
+    dt.value = String(model.step);
     showDt();
 
     const scrub = req(doc, "t-scrub") as HTMLInputElement;

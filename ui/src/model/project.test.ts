@@ -227,12 +227,17 @@ describe("type switching", () => {
 
   it("a fixed kind with extra points uses the first ones only", async () => {
     const { m, b } = model("bezier-n");
+    const msgs: string[] = [];
+    m.events.on("message", (x) => msgs.push(x.text));
     m.setTarget(6);
     for (const p of P) m.place("P", p);
     await flush();
     m.setCurve("bezier-2");
     await flush();
     expect(b.calls.at(-1)?.points, JSON.stringify(b.calls.at(-1))).toEqual(P.slice(0, 3));
+    expect(msgs.at(-1)).toBe(
+      "Bézier, second degree uses the first 3 points; the other 3 entries stay in the list, dimmed",
+    );
     expect(m.points.length).toBe(6);
   });
 

@@ -237,6 +237,14 @@ export class Model {
 
   /** After a change of type or count: plot again, or say how many points are missing. */
   private afterStructureChange(animate: boolean): void {
+    const extra = this.points.length - this.required;
+    if (extra > 0) {
+      const per = entriesPerPoint(this.kind);
+      const used = this.required / per;
+      this.say(
+        `${this.kind.label} uses the first ${used} points; the other ${extra} entries stay in the list, dimmed`,
+      );
+    }
     if (this.complete) {
       if (animate) this.startFresh();
       else void this.replot();
