@@ -10,6 +10,7 @@ import { sampleAt } from "./model/sampling";
 import { mountChooser, req } from "./panels/chooser";
 import { fmtT, ListView } from "./panels/list";
 import { mountToolbar } from "./panels/toolbar";
+import { showWeights } from "./panels/weights";
 import { Scene } from "./render/scene";
 import { clampToPlane } from "./render/view";
 import { type FrameSink, Loop } from "./sim/loop";
@@ -391,29 +392,13 @@ class Ui {
   }
 
   private updateWeights(): void {
-    const el = req(this.doc, "weights");
-    const ev = this.evaluation;
-    if (!this.construction || !ev) {
-      el.textContent = "";
-      el.hidden = true;
-      return;
-    }
-    el.hidden = false;
     const c = this.model.current();
-    const title = this.doc.createElement("span");
-    title.className = "weights-title";
-    title.textContent = c
-      ? `Basis weights at t = ${fmtT(c.t)}, arc ${c.arc + 1}:`
-      : "Basis weights:";
-    const parts = ev.weights.map((w, i) => {
-      const idx = ev.weighted[i] ?? i;
-      const span = this.doc.createElement("span");
-      const label = this.model.label(idx);
-      span.className = label.startsWith("V") ? "w-v" : "w-p";
-      span.textContent = `${label} × ${w.toFixed(3)}`;
-      return span;
-    });
-    el.replaceChildren(title, ...parts);
+    showWeights(
+      req(this.doc, "weights"),
+      this.construction ? this.evaluation : null,
+      c ? { t: fmtT(c.t), arc: c.arc } : null,
+      (i) => this.model.label(i),
+    );
   }
 
   // ---- exact coordinates ---------------------------------------------------------------------
