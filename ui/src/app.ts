@@ -52,6 +52,7 @@ class Ui {
   private refusedText = "";
   private messageTimer: number | undefined;
   private readoutKey = "";
+  private rCache: { buffer: Float64Array | null; points: Xy[] } = { buffer: null, points: [] };
 
   constructor(
     private readonly doc: Document,
@@ -99,6 +100,7 @@ class Ui {
   /** Coons R(j): the start of every arc and the end of the last, read from the samples. */
   private rPoints(): Xy[] {
     const s = this.model.samples;
+    if (this.rCache.buffer === s) return this.rCache.points;
     const n = this.model.total;
     const out: Xy[] = [];
     for (let i = 0; i < n; i++) {
@@ -106,6 +108,7 @@ class Ui {
       if (row.t === 0) out.push([row.x, row.y]);
       if (i === n - 1 && row.t === 1) out.push([row.x, row.y]);
     }
+    this.rCache = { buffer: s, points: out };
     return out;
   }
 
@@ -123,7 +126,6 @@ class Ui {
         this.scene.invalidatePoints();
         this.loop.wake();
       },
-      refused: (text) => this.refused(text),
     });
     const actions = {
       open: files.open,
@@ -201,7 +203,10 @@ class Ui {
 
   // ---- hint and cursor -----------------------------------------------------------------------
 
+  private lastCursor: [Xy | null, number, number] = [null, 0, 0];
+
   private cursor(p: Xy | null, px: number, py: number): void {
+    this.lastCursor = [p, px, py];
     const coords = req(this.doc, "coords");
     const hint = req(this.doc, "hint");
     const wrap = req(this.doc, "canvas-wrap");
@@ -233,6 +238,7 @@ class Ui {
     hint.textContent = text;
     hint.classList.toggle("refused", refused);
     hint.classList.toggle("empty", text === "");
+    this.cursor(...this.lastCursor); // its size changed: place it again
   }
 
   // ---- messages ------------------------------------------------------------------------------

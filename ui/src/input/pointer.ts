@@ -13,8 +13,6 @@ export interface PointerHost {
   cursor(p: Xy | null, px: number, py: number): void;
   /** The hovered entry changed. */
   hover(i: number | null): void;
-  /** A click was refused; show why at the cursor. */
-  refused(text: string): void;
 }
 
 /** The entry nearest to CSS position (px, py) within reach, preferring the topmost. */
@@ -68,12 +66,10 @@ export function mountPointer(canvas: HTMLCanvasElement, model: Model, host: Poin
         return;
       }
       model.select(null);
-      const why = model.place("P", planeAt(px, py));
-      if (why) host.refused(why);
+      model.place("P", planeAt(px, py)); // a refusal is announced by the model's "refused" event
     } else if (e.button === 2) {
       e.preventDefault();
-      const why = model.place("V", planeAt(px, py));
-      if (why) host.refused(why);
+      model.place("V", planeAt(px, py));
     }
   });
 
