@@ -1,6 +1,7 @@
 // The project a student works on (curve type, placed points, per-arc sampling) and its simulation.
 import type { ArcSampling, CurveId, KindInfo, OpenedProject, ProjectDto, Xy } from "../api";
 import type { Backend } from "./backend";
+import { errorText, familyNoun, midwayEntries, sameXyList } from "./edit";
 import { Emitter } from "./emitter";
 import { History } from "./history";
 import {
@@ -334,15 +335,7 @@ export class Model {
     if (!a || !b) return "Select a point that has a next point to insert between them";
     if (this.points.length + per > MAX_POINTS)
       return `A project holds at most ${MAX_POINTS} points`;
-    const mid: Xy = [Math.round((a[0] + b[0]) / 2), Math.round((a[1] + b[1]) / 2)];
-    const inserted: Xy[] = [mid];
-    if (per === 2) {
-      const va = this.points[p * per + 1] ?? a;
-      const vb = this.points[(p + 1) * per + 1] ?? b;
-      const dx = (va[0] - a[0] + vb[0] - b[0]) / 2;
-      const dy = (va[1] - a[1] + vb[1] - b[1]) / 2;
-      inserted.push([Math.round(mid[0] + dx), Math.round(mid[1] + dy)]);
-    }
+    const inserted = midwayEntries(this.points, per, p);
     this.checkpoint();
     this.points.splice((p + 1) * per, 0, ...inserted);
     if (this.points.length > this.required) this.target += 1;
@@ -662,26 +655,4 @@ export class Model {
   say(text: string, level: Message["level"] = "info"): void {
     this.events.emit("message", { text, level });
   }
-}
-
-/** "A Hermite curve", "A Bézier curve", "A Coons curve". */
-function familyNoun(k: KindInfo): string {
-  const name = { hermite: "Hermite", bezier: "Bézier", coons: "Coons" }[k.family];
-  return `A ${name} curve`;
-}
-
-function sameXyList(a: readonly Xy[], b: readonly Xy[]): boolean {
-  return a.length === b.length && a.every((p, i) => p[0] === b[i]?.[0] && p[1] === b[i]?.[1]);
-}
-
-/** The sentence to show for anything a backend call rejected with. */
-export function errorText(e: unknown): string {
-  if (
-    typeof e === "object" &&
-    e !== null &&
-    typeof (e as { message?: unknown }).message === "string"
-  ) {
-    return (e as { message: string }).message;
-  }
-  return String(e);
 }

@@ -2,7 +2,8 @@
 
 import type { CsvPreset } from "../api";
 import * as api from "../api";
-import { errorText, type Model } from "../model/project";
+import { errorText } from "../model/edit";
+import type { Model } from "../model/project";
 import { req } from "./chooser";
 
 /** The file actions, for the buttons and the shortcuts. */
