@@ -37,5 +37,6 @@ export function readTheme(doc: Document): Theme {
 
 /** The canvas font at a CSS pixel size. */
 export function font(px: number, weight = 500): string {
-  return `${weight} ${px}px system-ui, -apple-system, "Segoe UI", Roboto, sans-serif`;
+  // Named families first: WebKitGTK does not resolve system-ui on a canvas.
+  return `${weight} ${px}px "Segoe UI", Roboto, "Noto Sans", Cantarell, "DejaVu Sans", "Liberation Sans", Arial, sans-serif`;
 }
