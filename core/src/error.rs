@@ -50,4 +50,114 @@ pub enum Error {
         /// The limit.
         limit: usize,
     },
+    /// A file that does not say which curve it holds, read without a type chosen.
+    #[error(
+        "the file does not say which curve type it holds (it has no \"# curve:\" line): choose one"
+    )]
+    NoCurveType,
+    /// A Hermite list ends with a point that has no vector after it.
+    #[error("P{point} has no vector yet: a Hermite curve needs each point followed by the tip of its vector")]
+    MissingVector {
+        /// Index of the point without a vector (P0, P1, …).
+        point: usize,
+    },
+    /// A coordinate so large that the curve could not be computed reliably.
+    #[error("point {index} lies too far out: coordinates must be within ±{limit:e}")]
+    CoordinateTooLarge {
+        /// Index of the offending point in the placed list.
+        index: usize,
+        /// The largest allowed absolute coordinate.
+        limit: f64,
+    },
+    /// A curve parameter t that is not a number from 0 to 1.
+    #[error("the parameter t = {0} must be a number from 0 to 1")]
+    BadParameter(f64),
+    /// An arc index past the last arc.
+    #[error("arc {arc} does not exist: this curve has {arcs} arc(s), numbered from 0")]
+    NoSuchArc {
+        /// The requested arc.
+        arc: usize,
+        /// How many arcs the curve has.
+        arcs: usize,
+    },
+    /// A Bézier curve of degree above 3 asked for as one cubic.
+    #[error("a Bézier curve of degree {0} is not a cubic, so it has no single cubic Bézier form")]
+    NotCubic(usize),
+    /// A de Casteljau construction too large to show.
+    #[error("the de Casteljau construction is shown for up to {limit} control points, but this curve has {points}")]
+    ConstructionTooLarge {
+        /// How many control points the curve has.
+        points: usize,
+        /// The most for which the construction is built.
+        limit: usize,
+    },
+    /// A project file (CSV) that cannot be read: where, and what was expected.
+    #[error("{}", located(*line, *column, message))]
+    Csv {
+        /// The line of the file, from 1.
+        line: usize,
+        /// The field of that line, from 1, when the problem is in one field.
+        column: Option<usize>,
+        /// What is wrong and what was expected, without the location.
+        message: String,
+    },
+    /// A file that is not UTF-8 text (a legacy code page, a workbook, an image).
+    #[error("{}", match line { Some(line) => located(*line, None, message), None => message.clone() })]
+    Encoding {
+        /// The line of the first byte that could not be read, when known.
+        line: Option<usize>,
+        /// What the file seems to be and how to save it as UTF-8.
+        message: String,
+    },
+    /// A file over the size that an import reads.
+    #[error("the file has {size} bytes, but at most {limit} bytes (32 MiB) can be imported")]
+    FileTooLarge {
+        /// The size of the file in bytes.
+        size: usize,
+        /// The limit in bytes.
+        limit: usize,
+    },
+    /// The scale of an exported picture is not a finite number in 0.25 … 8.
+    #[error("the image scale {0} is outside the allowed range 0.25 … 8")]
+    BadScale(f32),
+    /// A point of a picture cannot be drawn.
+    #[error("{what}{index} cannot be drawn: {reason}")]
+    Undrawable {
+        /// What the point is, e.g. "point P", "vector tip V", "curve sample ".
+        what: &'static str,
+        /// Its index among its kind.
+        index: usize,
+        /// Why it cannot be drawn.
+        reason: &'static str,
+    },
+    /// The PNG encoder failed.
+    #[error("the PNG image could not be written: {0}")]
+    ImageEncoding(String),
+}
+
+impl Error {
+    /// The line of the file an error is about (from 1), if it is about one.
+    pub fn line(&self) -> Option<usize> {
+        match self {
+            Self::Csv { line, .. } => Some(*line),
+            Self::Encoding { line, .. } => *line,
+            _ => None,
+        }
+    }
+
+    /// The field (from 1) of that line, if the error is about one field.
+    pub fn column(&self) -> Option<usize> {
+        match self {
+            Self::Csv { column, .. } => *column,
+            _ => None,
+        }
+    }
+}
+
+/// `line 7, column 3: message`, or `line 7: message` without a column.
+fn located(line: usize, column: Option<usize>, message: &str) -> String {
+    match column {
+        Some(column) => format!("line {line}, column {column}: {message}"),
+        None => format!("line {line}: {message}"),
+    }
 }

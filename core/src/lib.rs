@@ -7,12 +7,40 @@
 
 #![warn(missing_docs)]
 
+mod bernstein;
+mod bezier;
+mod coons;
+mod csv_io;
+mod cubic;
+mod curve;
+mod dd;
+mod document;
 mod error;
+mod hermite;
 mod kind;
 mod point;
+mod project;
+#[cfg(feature = "render")]
+mod render;
 mod sample;
 
+pub use csv_io::{
+    read_csv, write_csv, write_samples_csv, CsvPreset, MAX_CSV_BYTES, MAX_CSV_ENTRIES,
+    MAX_CSV_LINES,
+};
+pub use curve::{
+    basis, ArcEval, Construction, Curve, MAX_CONSTRUCTION_POINTS, MAX_COORDINATE, MAX_POINTS,
+};
+pub use document::export_csv;
 pub use error::{Error, Result};
 pub use kind::{CurveFamily, CurveKind};
 pub use point::{Point, Vec2};
-pub use sample::Sample;
+pub use project::{Entry, EntryKind, Project};
+#[cfg(feature = "render")]
+pub use render::{
+    render_pixmap, render_png, Palette, RenderOptions, Rgb, Scene, Theme, MAX_RENDER_COORDINATE,
+    MAX_SCALE, MIN_SCALE,
+};
+pub use sample::{
+    sample, sample_into, step_ts, step_ts_from, ArcSampling, Sample, Step, MAX_SAMPLES,
+};
