@@ -37,6 +37,7 @@ export function readTheme(doc: Document): Theme {
 
 /** The canvas font at a CSS pixel size. */
 export function font(px: number, weight = 500): string {
-  // Named families first: WebKitGTK does not resolve system-ui on a canvas.
-  return `${weight} ${px}px "Segoe UI", Roboto, "Noto Sans", Cantarell, "DejaVu Sans", "Liberation Sans", Arial, sans-serif`;
+  // Only the generic family: fontconfig answers any unknown name with its default face (often a
+  // serif one), so a list of named families would pick a serif font on Linux.
+  return `${weight} ${px}px sans-serif`;
 }
