@@ -70,7 +70,8 @@ function drawConstruction(ctx: CanvasRenderingContext2D, v: View, ev: Evaluation
     case "hermite": {
       const [x0, y0] = P(c.p0);
       const [x1, y1] = P(c.p1);
-      ctx.lineWidth = 2;
+      // Dashed and thin, so the user's vector arrows underneath stay visible.
+      ctx.setLineDash([6 * v.k, 4 * v.k]);
       arrow(
         ctx,
         x0,
@@ -78,7 +79,7 @@ function drawConstruction(ctx: CanvasRenderingContext2D, v: View, ev: Evaluation
         v.sx(c.p0[0] + c.v0[0]),
         v.sy(c.p0[1] + c.v0[1]),
         ROLE.construction,
-        2.5 * v.k,
+        1.75 * v.k,
       );
       arrow(
         ctx,
@@ -87,7 +88,7 @@ function drawConstruction(ctx: CanvasRenderingContext2D, v: View, ev: Evaluation
         v.sx(c.p1[0] + c.v1[0]),
         v.sy(c.p1[1] + c.v1[1]),
         ROLE.construction,
-        2.5 * v.k,
+        1.75 * v.k,
       );
       break;
     }
