@@ -2,7 +2,6 @@
 
 mod common;
 
-
 use common::{curvelab, fixtures};
 
 fn text(bytes: &[u8]) -> String {
