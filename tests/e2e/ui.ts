@@ -1,0 +1,121 @@
+// Driving the interface as a person does: real mouse input with xdotool, reading the DOM through WebDriver.
+// WebKitWebDriver's synthesized right button is broken (no pointerup, the button stays pressed),
+// so every click on the canvas goes through the X server, as a real mouse's would.
+import { execFileSync } from "node:child_process";
+import type { Browser } from "./app";
+
+/** Runs xdotool on the test display. */
+export function xdo(...args: string[]): void {
+  execFileSync("xdotool", args, { stdio: "ignore" });
+}
+
+/** Screen position of a point of the logical plane (the window sits at 0,0 without a window manager). */
+export async function planeToScreen(b: Browser, x: number, y: number): Promise<[number, number]> {
+  const [sx, sy] = await b.execute(
+    (px: number, py: number) => {
+      const canvas = document.getElementById("canvas") as HTMLCanvasElement;
+      const r = canvas.getBoundingClientRect();
+      const [ox, oy, scale] = [canvas.dataset.ox, canvas.dataset.oy, canvas.dataset.scale].map(
+        Number,
+      ) as [number, number, number];
+      return [
+        Math.round(r.left + ox + px * scale),
+        Math.round(r.top + oy + (700 - py) * scale),
+      ] as [number, number];
+    },
+    x,
+    y,
+  );
+  return [Number(sx), Number(sy)];
+}
+
+/** Clicks the canvas at plane point (x, y) with the left (1) or right (3) button. */
+export async function clickPlane(
+  b: Browser,
+  x: number,
+  y: number,
+  button: 1 | 3 = 1,
+): Promise<void> {
+  const [sx, sy] = await planeToScreen(b, x, y);
+  xdo("mousemove", String(sx), String(sy));
+  xdo("click", String(button));
+  await b.pause(60);
+}
+
+/** Drags with the left button from one plane point to another, in small steps. */
+export async function dragPlane(
+  b: Browser,
+  from: [number, number],
+  to: [number, number],
+): Promise<void> {
+  const [x0, y0] = await planeToScreen(b, ...from);
+  const [x1, y1] = await planeToScreen(b, ...to);
+  xdo("mousemove", String(x0), String(y0));
+  xdo("mousedown", "1");
+  for (let i = 1; i <= 10; i++) {
+    xdo(
+      "mousemove",
+      String(Math.round(x0 + ((x1 - x0) * i) / 10)),
+      String(Math.round(y0 + ((y1 - y0) * i) / 10)),
+    );
+    await b.pause(20);
+  }
+  xdo("mouseup", "1");
+  await b.pause(100);
+}
+
+/** Sets a range or number input as a person dragging or typing would: value, then input and change events. */
+export async function setInput(b: Browser, id: string, value: string): Promise<void> {
+  await b.execute(
+    (elId: string, v: string) => {
+      const el = document.getElementById(elId) as HTMLInputElement;
+      el.value = v;
+      el.dispatchEvent(new Event("input", { bubbles: true }));
+      el.dispatchEvent(new Event("change", { bubbles: true }));
+    },
+    id,
+    value,
+  );
+}
+
+/** Picks a curve type in the chooser (A). */
+export async function chooseCurve(b: Browser, id: string): Promise<void> {
+  await b.$(`#curve-chooser input[value="${id}"]`).click();
+}
+
+/** For the n-variants: types the number of points into (H) and presses Set (I). */
+export async function setPointCount(b: Browser, n: number): Promise<void> {
+  await setInput(b, "point-count", String(n));
+  await b.$("#set-count").click();
+}
+
+/** The simulation's state: idle, running, paused or done. */
+export async function simState(b: Browser): Promise<string> {
+  return b.execute(() => document.body.dataset.simState ?? "");
+}
+
+/** Waits until the simulation is in `state`. */
+export async function waitForSim(b: Browser, state: string, timeout = 20_000): Promise<void> {
+  await b.waitUntil(async () => (await simState(b)) === state, {
+    timeout,
+    timeoutMsg: `the simulation did not reach "${state}"`,
+  });
+}
+
+/** Rows of the list (B): all rows, and the plotted samples among them. */
+export async function listCounts(b: Browser): Promise<{ rows: number; samples: number }> {
+  return b.execute(() => {
+    const list = document.getElementById("list") as HTMLElement;
+    return { rows: Number(list.dataset.rows ?? 0), samples: Number(list.dataset.samples ?? 0) };
+  });
+}
+
+/** The visible text of an element. */
+export async function textOf(b: Browser, selector: string): Promise<string> {
+  return b.$(selector).getText();
+}
+
+/** Presses a key chord on the focused window through the X server, e.g. "ctrl+z". */
+export function keys(chord: string): void {
+  xdo("key", chord);
+}
