@@ -1,0 +1,157 @@
+// Files as a person handles them: the native open and save dialogs, typed into with the keyboard.
+import { copyFileSync, existsSync, mkdtempSync, readFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { beforeEach, describe, expect, it } from "vitest";
+import { type Browser, FIXTURES, useApp } from "./app";
+import {
+  chooseCurve,
+  clickPlane,
+  keys,
+  listCounts,
+  setInput,
+  setPointCount,
+  textOf,
+  waitForSim,
+  xdo,
+} from "./ui";
+
+/** Types a full path into the native (GTK) file dialog that has just opened, and confirms it. */
+async function answerDialog(b: Browser, path: string, kind: "open" | "save"): Promise<void> {
+  await b.pause(1500); // the dialog takes a moment to appear
+  xdo("mousemove", "600", "400");
+  if (kind === "open") {
+    keys("ctrl+l"); // the location field
+  } else {
+    keys("ctrl+a"); // the name field has the focus; replace the suggested name
+  }
+  await b.pause(300);
+  // All at once: GTK completes a path while it is being typed slowly.
+  xdo("type", "--delay", "0", path);
+  await b.pause(300);
+  keys("Delete"); // drop what GTK's completion selected after the typed text, if anything
+  keys("Return");
+  await b.pause(500);
+}
+
+/** Per arc, the distinct steps between consecutive t of its C rows. */
+function stepsPerArc(csv: string): number[][] {
+  const ts = new Map<number, number[]>();
+  for (const line of csv.split("\n")) {
+    const f = line.split(",");
+    if (f[0] !== "C") continue;
+    const arc = Number(f[4]);
+    ts.set(arc, [...(ts.get(arc) ?? []), Number(f[5])]);
+  }
+  return [...ts.values()].map((t) => {
+    const steps = t.slice(1, -1).map((v, i) => Math.round((v - (t[i] as number)) * 1e6) / 1e6);
+    return [...new Set(steps)];
+  });
+}
+
+describe("opening and exporting through the native dialogs", () => {
+  const b = useApp();
+  let dir = "";
+  beforeEach(async () => {
+    dir = mkdtempSync(join(tmpdir(), "curvelab-files-"));
+    await b().$("#reset").click();
+    await waitForSim(b(), "idle");
+  });
+
+  it("opens a file, replays its simulation, and exports it back with Ctrl+S", async () => {
+    const file = join(dir, "figure8.csv");
+    copyFileSync(join(FIXTURES, "figure8-hermite-n.csv"), file);
+    await setInput(b(), "speed", "100");
+    await b().$("#open").click();
+    await answerDialog(b(), file, "open");
+    await waitForSim(b(), "done");
+    expect(await listCounts(b())).toEqual({ rows: 12 + 234, samples: 234 });
+    expect(await textOf(b(), "#message")).toMatch(/figure8\.csv/);
+    keys("ctrl+s"); // the project's own file: no dialog
+    await b().waitUntil(
+      () => readFileSync(file, "utf8").startsWith("# curvelab 1\n# curve: hermite-n\nkind"),
+      {
+        timeout: 10_000,
+        timeoutMsg: "the file was not exported",
+      },
+    );
+    expect(readFileSync(file, "utf8")).toBe(
+      readFileSync(join(FIXTURES, "e2e", "figure8-exported.csv"), "utf8"),
+    );
+  });
+
+  it("shows why a bad file was refused and keeps the points on the canvas", async () => {
+    await chooseCurve(b(), "bezier-2");
+    await setInput(b(), "speed", "100");
+    for (const [x, y] of [
+      [100, 100],
+      [500, 600],
+      [900, 100],
+    ] as const) {
+      await clickPlane(b(), x, y);
+    }
+    await waitForSim(b(), "done");
+    const before = await listCounts(b());
+    await b().$("#open").click();
+    await answerDialog(b(), join(FIXTURES, "bad", "thousands-separator.csv"), "open");
+    await b().waitUntil(async () => /line 4, column 3/.test(await textOf(b(), "#message")), {
+      timeout: 10_000,
+      timeoutMsg: "no error message for the bad file",
+    });
+    expect(await textOf(b(), "#message")).toMatch(/"1\.234,5" is not a number/);
+    expect(await listCounts(b())).toEqual(before);
+  });
+
+  it("records the Δt of each arc as the slider moves (Figure 8) and saves it with Save as", async () => {
+    await chooseCurve(b(), "hermite-n");
+    await setPointCount(b(), 6);
+    await setInput(b(), "dt", "0.01");
+    await setInput(b(), "speed", "0"); // one point a second: the student steps through it
+    for (let i = 0; i < 6; i++) {
+      const x = 100 + 150 * i;
+      const y = i % 2 === 0 ? 250 : 500;
+      await clickPlane(b(), x, y, 1);
+      await clickPlane(b(), x + 50, y + 60, 3);
+    }
+    // Step through the simulation with "Step ▶" and move the Δt slider the moment each new arc
+    // starts, as the paper's Figure 8 does.
+    const plotted = await b().executeAsync((done: (n: number) => void) => {
+      const step = document.getElementById("step-forward") as HTMLButtonElement;
+      const readout = document.getElementById("arc-readout") as HTMLElement;
+      const list = document.getElementById("list") as HTMLElement;
+      const dt = document.getElementById("dt") as HTMLInputElement;
+      const sleep = (ms: number) => new Promise((r) => setTimeout(r, ms));
+      const samples = () => Number(list.dataset.samples ?? 0);
+      void (async () => {
+        let arc = 1;
+        for (let i = 0; i < 1000; i++) {
+          const before = samples();
+          step.click();
+          for (let k = 0; k < 200 && samples() === before; k++) await sleep(5);
+          if (samples() === before) break; // the last sample
+          const shown = Number(/arc (\d+)\//.exec(readout.textContent ?? "")?.[1] ?? arc);
+          if (shown !== arc) {
+            arc = shown;
+            dt.value = (0.01 * arc).toFixed(2);
+            dt.dispatchEvent(new Event("input", { bubbles: true }));
+            dt.dispatchEvent(new Event("change", { bubbles: true }));
+            await sleep(250);
+          }
+        }
+        done(samples());
+      })();
+    });
+    expect(plotted).toBe(101 + 51 + 35 + 26 + 21);
+    const file = join(dir, "figure8-by-hand.csv");
+    keys("ctrl+shift+s");
+    await answerDialog(b(), file, "save");
+    await b().waitUntil(() => existsSync(file), { timeout: 10_000, timeoutMsg: "not saved" });
+    expect(stepsPerArc(readFileSync(file, "utf8"))).toEqual([
+      [0.01],
+      [0.02],
+      [0.03],
+      [0.04],
+      [0.05],
+    ]);
+  });
+});
