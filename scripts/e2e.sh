@@ -27,4 +27,4 @@ if [ -z "${DISPLAY:-}" ]; then
   echo "e2e: started Xvfb on $DISPLAY"
 fi
 
-npx vitest run --config tests/e2e/vitest.config.ts "$@"
+npx vitest run --config "${E2E_CONFIG:-tests/e2e/vitest.config.ts}" "$@"

@@ -3,8 +3,9 @@ import { copyFileSync, existsSync, mkdtempSync, readFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { beforeEach, describe, expect, it } from "vitest";
-import { type Browser, FIXTURES, useApp } from "./app";
+import { FIXTURES, useApp } from "./app";
 import {
+  answerDialog,
   chooseCurve,
   clickPlane,
   keys,
@@ -13,26 +14,7 @@ import {
   setPointCount,
   textOf,
   waitForSim,
-  xdo,
 } from "./ui";
-
-/** Types a full path into the native (GTK) file dialog that has just opened, and confirms it. */
-async function answerDialog(b: Browser, path: string, kind: "open" | "save"): Promise<void> {
-  await b.pause(1500); // the dialog takes a moment to appear
-  xdo("mousemove", "600", "400");
-  if (kind === "open") {
-    keys("ctrl+l"); // the location field
-  } else {
-    keys("ctrl+a"); // the name field has the focus; replace the suggested name
-  }
-  await b.pause(300);
-  // All at once: GTK completes a path while it is being typed slowly.
-  xdo("type", "--delay", "0", path);
-  await b.pause(300);
-  keys("Delete"); // drop what GTK's completion selected after the typed text, if anything
-  keys("Return");
-  await b.pause(500);
-}
 
 /** Per arc, the distinct steps between consecutive t of its C rows. */
 function stepsPerArc(csv: string): number[][] {

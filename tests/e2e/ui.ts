@@ -119,3 +119,21 @@ export async function textOf(b: Browser, selector: string): Promise<string> {
 export function keys(chord: string): void {
   xdo("key", chord);
 }
+
+/** Types a full path into the native (GTK) file dialog that has just opened, and confirms it. */
+export async function answerDialog(b: Browser, path: string, kind: "open" | "save"): Promise<void> {
+  await b.pause(1500); // the dialog takes a moment to appear
+  xdo("mousemove", "600", "400");
+  if (kind === "open") {
+    keys("ctrl+l"); // the location field
+  } else {
+    keys("ctrl+a"); // the name field has the focus; replace the suggested name
+  }
+  await b.pause(300);
+  // All at once: GTK completes a path while it is being typed slowly.
+  xdo("type", "--delay", "0", path);
+  await b.pause(300);
+  keys("Delete"); // drop what GTK's completion selected after the typed text, if anything
+  keys("Return");
+  await b.pause(500);
+}

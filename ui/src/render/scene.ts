@@ -1,4 +1,6 @@
 // Composes the layers onto the visible canvas: grid, plotted curve, points, overlay.
+
+import { mark } from "../marks";
 import { CurvePainter } from "./curve";
 import { drawGrid } from "./grid";
 import { Layer } from "./layer";
@@ -120,9 +122,9 @@ export class Scene {
     this.overlayDirty = false;
     if (!this.painted) {
       this.painted = true;
-      performance.mark("first-frame");
+      mark("first-frame");
     }
-    if (curveDrawn) performance.mark("curve-drawn");
+    if (curveDrawn) mark("curve-drawn");
     return true;
   }
 }

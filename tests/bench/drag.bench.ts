@@ -1,0 +1,103 @@
+// How long a dragged point takes to show its new curve, in the real app: from the pointer event
+// to the next redraw of the curve (performance marks "drag-move" and "curve-drawn", read through
+// WebDriver), IPC round trip included. Writes its table into docs/performance.md.
+import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join, resolve } from "node:path";
+import { fileURLToPath } from "node:url";
+import { describe, expect, it } from "vitest";
+import { type Browser, useApp } from "../e2e/app";
+import { answerDialog, planeToScreen, setInput, waitForSim, xdo } from "../e2e/ui";
+
+const repo = resolve(fileURLToPath(new URL("../..", import.meta.url)));
+const results: string[] = [];
+
+/** A CSV with `n` control points on a wide zigzag. */
+function zigzag(curve: string, n: number): string {
+  const rows = Array.from({ length: n }, (_, i) => {
+    const x = 50 + (900 * i) / (n - 1);
+    const y = i % 2 === 0 ? 150 + (i % 7) * 10 : 550 - (i % 5) * 10;
+    return `P,${i},${x.toFixed(2)},${y},,`;
+  });
+  return `# curvelab 1\n# curve: ${curve}\nkind,index,x,y,arc,t\n${rows.join("\n")}\n`;
+}
+
+function percentile(sorted: number[], p: number): number {
+  return sorted[Math.min(sorted.length - 1, Math.floor((p / 100) * sorted.length))] as number;
+}
+
+async function latencies(b: Browser): Promise<number[]> {
+  return b.execute(() => {
+    const moves = performance.getEntriesByName("drag-move").map((e) => e.startTime);
+    const drawn = performance.getEntriesByName("curve-drawn").map((e) => e.startTime);
+    return moves.flatMap((t) => {
+      const next = drawn.find((d) => d >= t);
+      return next === undefined ? [] : [next - t];
+    });
+  });
+}
+
+describe("dragging a point of a 200-point curve", () => {
+  const b = useApp();
+
+  for (const curve of ["bezier-n", "coons-n"]) {
+    it(`re-plots ${curve} while the point moves`, async () => {
+      const dir = mkdtempSync(join(tmpdir(), "curvelab-bench-"));
+      const file = join(dir, `${curve}-200.csv`);
+      writeFileSync(file, zigzag(curve, 200));
+      await setInput(b(), "speed", "100");
+      await b().$("#open").click();
+      await answerDialog(b(), file, "open");
+      await waitForSim(b(), "done");
+      await b().execute(() => {
+        performance.clearMarks("drag-move");
+        performance.clearMarks("curve-drawn");
+      });
+      const x = 50 + (900 * 100) / 199;
+      const [sx, sy] = await planeToScreen(b(), x, 150 + (100 % 7) * 10);
+      xdo("mousemove", String(sx), String(sy));
+      xdo("mousedown", "1");
+      for (let i = 1; i <= 150; i++) {
+        xdo("mousemove", String(sx + (i % 50)), String(sy - Math.floor(i / 3)));
+        await b().pause(8);
+      }
+      xdo("mouseup", "1");
+      await b().pause(500);
+      const ms = (await latencies(b())).sort((p, q) => p - q);
+      expect(ms.length).toBeGreaterThan(20);
+      const row = `| ${curve}, 200 points | ${ms.length} | ${percentile(ms, 50).toFixed(1)} | ${percentile(ms, 95).toFixed(1)} | ${(ms.at(-1) as number).toFixed(1)} |`;
+      console.log(row);
+      results.push(row);
+      await b().$("#reset").click();
+    });
+  }
+
+  it("records the table in docs/performance.md", () => {
+    const doc = join(repo, "docs", "performance.md");
+    const begin = "<!-- drag:begin -->";
+    const end = "<!-- drag:end -->";
+    const section = [
+      begin,
+      "## Dragging a point (real app)",
+      "",
+      "From the pointer event that moves a point to the next redraw of the curve on the canvas",
+      "(performance marks `drag-move` → `curve-drawn`, read through WebDriver), the IPC round trip",
+      "to the core included. Debug build (`tauri build --debug --no-bundle`: WebDriver drives only",
+      "that one), 150 pointer moves 8 ms apart, under Xvfb on this 2-core machine.",
+      "",
+      "Measured with `npm run bench:ui` on " + new Date().toISOString().slice(0, 10) + ".",
+      "",
+      "| curve | pointer events | median ms | p95 ms | max ms |",
+      "| --- | ---: | ---: | ---: | ---: |",
+      ...results,
+      end,
+    ].join("\n");
+    const text = readFileSync(doc, "utf8");
+    const at = text.indexOf(begin);
+    const next =
+      at < 0
+        ? `${text.trimEnd()}\n\n${section}\n`
+        : text.slice(0, at) + section + text.slice(text.indexOf(end) + end.length);
+    writeFileSync(doc, next);
+  });
+});
