@@ -1,6 +1,6 @@
 // The top layer: the current sample, and the construction behind it (from eval_curve).
 import type { Evaluation, Xy } from "../api";
-import { arrow, labelAt } from "./points";
+import { arrow } from "./points";
 import { ROLE, type Theme } from "./theme";
 import type { View } from "./view";
 
@@ -19,7 +19,7 @@ export function drawOverlay(
   th: Theme,
 ): void {
   const ev = s.construction;
-  if (ev) drawConstruction(ctx, v, ev, th);
+  if (ev) drawConstruction(ctx, v, ev);
   if (s.current) {
     const x = v.sx(s.current.x);
     const y = v.sy(s.current.y);
@@ -39,7 +39,7 @@ export function drawOverlay(
   }
 }
 
-function drawConstruction(ctx: CanvasRenderingContext2D, v: View, ev: Evaluation, th: Theme): void {
+function drawConstruction(ctx: CanvasRenderingContext2D, v: View, ev: Evaluation): void {
   const c = ev.construction;
   const P = (p: Xy): [number, number] => [v.sx(p[0]), v.sy(p[1])];
   ctx.save();
@@ -110,15 +110,12 @@ function drawConstruction(ctx: CanvasRenderingContext2D, v: View, ev: Evaluation
         ctx.lineWidth = 2 * v.k;
         ctx.stroke();
       }
-      for (const [name, r] of [
-        ["R(j)", c.r0],
-        ["R(j+1)", c.r1],
-      ] as const) {
+      // R(j) and R(j+1) as dots; their names (R0, R1, …) come with the point labels.
+      for (const r of [c.r0, c.r1]) {
         const [x, y] = P(r);
         ctx.beginPath();
         ctx.arc(x, y, 5 * v.k, 0, Math.PI * 2);
         ctx.fill();
-        labelAt(ctx, name, x, y - 12 * v.k, ROLE.construction, th, "bottom", v.k);
       }
       break;
     }
