@@ -4,6 +4,7 @@ on:
   push:
     branches: [main]
   pull_request:
+  workflow_dispatch:
 
 permissions:
   contents: read
@@ -16,21 +17,28 @@ jobs:
   test:
     name: npm test (Ubuntu)
     runs-on: ubuntu-24.04
-    timeout-minutes: 60
+    timeout-minutes: 75
     steps:
-      - uses: actions/checkout@v4
-      - uses: actions/setup-node@v4
+      - uses: actions/checkout@v5
+      - uses: actions/setup-node@v5
         with:
           node-version: 20
       - uses: dtolnay/rust-toolchain@stable
         with:
           components: rustfmt, clippy
       - uses: Swatinem/rust-cache@v2
+        with:
+          # The Windows cross-compile check keeps its own target dir.
+          workspaces: |
+            . -> target
+            . -> target/windows-check
+      # Everything, exactly as on a developer's machine: setup, lints, unit, fuzz, Windows
+      # cross-compile, workflow lint and end-to-end tests of the real app under Xvfb.
       - name: npm test
         run: npm test
       - name: Screenshots of failed end-to-end tests
         if: failure()
-        uses: actions/upload-artifact@v4
+        uses: actions/upload-artifact@v6
         with:
           name: e2e-screenshots
           path: tests/e2e/screenshots/
@@ -45,12 +53,23 @@ jobs:
     runs-on: ${{ matrix.os }}
     timeout-minutes: 60
     steps:
-      - uses: actions/checkout@v4
-      - uses: actions/setup-node@v4
+      - uses: actions/checkout@v5
+      - uses: actions/setup-node@v5
         with:
           node-version: 20
       - uses: dtolnay/rust-toolchain@stable
       - uses: Swatinem/rust-cache@v2
       - run: npm ci
-      - run: cargo test --workspace --locked
-      - run: npx tauri build --no-bundle
+      # The app crate embeds the built UI, so it must exist before cargo compiles it.
+      - run: npm run build:ui
+      - name: Rust tests
+        run: cargo test --workspace --locked
+      - name: Release build (the bare program, no installer)
+        run: npx tauri build --no-bundle
+      - name: The Windows program runs without WebView2Loader.dll
+        if: runner.os == 'Windows'
+        shell: pwsh
+        run: ./scripts/check-windows-imports.ps1 target/release/curvelab-app.exe
+      - name: Program size
+        shell: bash
+        run: ls -l target/release/curvelab-app*

@@ -1,5 +1,8 @@
 name: Release
 
+# A pushed tag v* builds CurveLab on Windows, macOS and Linux and uploads everything to a draft
+# release named after the tag. Started by hand (workflow_dispatch) it builds the same files and
+# keeps them as workflow artifacts instead, without touching any release.
 on:
   push:
     tags: ["v*"]
@@ -7,6 +10,14 @@ on:
 
 permissions:
   contents: write
+
+concurrency:
+  group: release-${{ github.ref }}
+  cancel-in-progress: false
+
+env:
+  # Release name and file names: the tag, or "dev-<short sha>" for a run by hand.
+  VERSION_LABEL: ${{ github.ref_type == 'tag' && github.ref_name || format('dev-{0}', github.sha) }}
 
 jobs:
   release:
@@ -17,60 +28,81 @@ jobs:
         include:
           - name: windows
             os: windows-latest
+            # The .msi; the bare .exe it is made from is uploaded as the portable program below.
             args: "--bundles msi"
           - name: macos
             os: macos-latest
+            # One .app for Apple silicon and Intel; ad-hoc signed (bundle.macOS.signingIdentity "-").
             args: "--target universal-apple-darwin --bundles app"
           - name: linux
+            # The oldest supported Ubuntu: the AppImage and .deb then run on newer systems too.
             os: ubuntu-22.04
             args: "--bundles appimage,deb"
     runs-on: ${{ matrix.os }}
     timeout-minutes: 90
     steps:
-      - uses: actions/checkout@v4
-      - uses: actions/setup-node@v4
+      - uses: actions/checkout@v5
+      - uses: actions/setup-node@v5
         with:
           node-version: 20
       - uses: dtolnay/rust-toolchain@stable
         with:
           targets: ${{ matrix.name == 'macos' && 'aarch64-apple-darwin,x86_64-apple-darwin' || '' }}
       - uses: Swatinem/rust-cache@v2
+        with:
+          key: release-${{ matrix.name }}
       - name: System packages (Linux)
         if: matrix.name == 'linux'
         run: |
           sudo apt-get update
           sudo apt-get install -y libwebkit2gtk-4.1-dev build-essential curl wget file libxdo-dev libssl-dev libayatana-appindicator3-dev librsvg2-dev
       - run: npm ci
-      - name: Build and upload to a draft release
+
+      - name: Build (and upload to the draft release on a tag)
         uses: tauri-apps/tauri-action@v0
         env:
           GITHUB_TOKEN: ${{ secrets.GITHUB_TOKEN }}
         with:
-          tagName: ${{ github.ref_name }}
-          releaseName: CurveLab ${{ github.ref_name }}
+          tagName: ${{ github.ref_type == 'tag' && github.ref_name || '' }}
+          releaseName: CurveLab ${{ env.VERSION_LABEL }}
+          releaseBody: "Downloads for Windows, macOS and Linux. See README.md, \"Download and run\", for what to do the first time you open an unsigned program."
           releaseDraft: true
           prerelease: false
           args: ${{ matrix.args }}
-      - name: Portable Windows executable
+
+      - name: Portable Windows program (must not need WebView2Loader.dll)
         if: matrix.name == 'windows'
         shell: pwsh
-        env:
-          GH_TOKEN: ${{ secrets.GITHUB_TOKEN }}
         run: |
-          $exe = "target/release/curvelab-app.exe"
-          # The MSVC build links WebView2Loader statically: the exe must not import the DLL.
-          $dumpbin = Get-ChildItem "C:/Program Files/Microsoft Visual Studio" -Recurse -Filter dumpbin.exe | Where-Object { $_.FullName -match "Hostx64\\x64" } | Select-Object -First 1
-          $imports = & $dumpbin.FullName /dependents $exe
-          $imports
-          if ($imports -match "WebView2Loader.dll") { throw "curvelab-app.exe imports WebView2Loader.dll; the portable exe must link it statically" }
-          Copy-Item $exe "CurveLab-${{ github.ref_name }}-windows-x64.exe"
-          gh release upload "${{ github.ref_name }}" "CurveLab-${{ github.ref_name }}-windows-x64.exe" --clobber
-      - name: Zip and ad-hoc sign the macOS app
+          ./scripts/check-windows-imports.ps1 target/release/curvelab-app.exe
+          New-Item -ItemType Directory -Force dist | Out-Null
+          Copy-Item target/release/curvelab-app.exe "dist/CurveLab-${env:VERSION_LABEL}-windows-x64-portable.exe"
+
+      - name: Zip the macOS app
         if: matrix.name == 'macos'
-        env:
-          GH_TOKEN: ${{ secrets.GITHUB_TOKEN }}
         run: |
           app="target/universal-apple-darwin/release/bundle/macos/CurveLab.app"
-          codesign --force --deep --sign - "$app"
-          ditto -c -k --keepParent "$app" "CurveLab-${{ github.ref_name }}-macos-universal.zip"
-          gh release upload "${{ github.ref_name }}" "CurveLab-${{ github.ref_name }}-macos-universal.zip" --clobber
+          codesign --verify --verbose=2 "$app"
+          lipo -archs "$app/Contents/MacOS/curvelab-app"
+          mkdir -p dist
+          # ditto keeps the signature and extended attributes that a plain zip would lose.
+          ditto -c -k --keepParent "$app" "dist/CurveLab-${VERSION_LABEL}-macos-universal.zip"
+
+      - name: Upload the extra files to the draft release
+        if: github.ref_type == 'tag' && matrix.name != 'linux'
+        shell: bash
+        env:
+          GH_TOKEN: ${{ secrets.GITHUB_TOKEN }}
+        run: gh release upload "$GITHUB_REF_NAME" dist/* --clobber
+
+      - name: Keep the files of a run by hand
+        if: github.ref_type != 'tag'
+        uses: actions/upload-artifact@v6
+        with:
+          name: curvelab-${{ matrix.name }}
+          path: |
+            dist/*
+            target/release/bundle/msi/*.msi
+            target/release/bundle/deb/*.deb
+            target/release/bundle/appimage/*.AppImage
+          if-no-files-found: error
