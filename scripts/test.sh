@@ -19,9 +19,11 @@ step "TypeScript typecheck"
 npm run typecheck --silent
 step "Biome"
 npx biome ci ui tests
+step "actionlint (.github/workflows)"; bash scripts/actionlint.sh
 step "Vitest (UI unit tests)"
 npm run test:unit --silent
 step "fuzz pass (when a nightly toolchain is present)"
 if [ -f scripts/fuzz.sh ]; then bash scripts/fuzz.sh; fi
+step "Windows cross-compile check"; bash scripts/check-windows.sh
 step "end-to-end tests of the real app"
 bash scripts/e2e.sh

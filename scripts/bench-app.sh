@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# `npm run bench:app`: builds the release program and .deb (scripts/build.sh) and the debug build
+# that WebDriver can drive (scripts/build-app-debug.sh), starts Xvfb on a free display, and runs
+# scripts/bench-app.mjs, which measures size, start-up, memory and a soak and writes the numbers
+# into docs/performance.md ("App"). Takes about 10 minutes when the builds are warm.
+#   BENCH_SKIP_BUILD=1 npm run bench:app    measure the binaries that are already built
+# See scripts/bench-app.mjs for the other settings. Not part of `npm test`.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh --test
+export PATH="$HOME/.cargo/bin:$PATH"
+if ! command -v import >/dev/null 2>&1; then
+  if [ "$(id -u)" -eq 0 ]; then
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq imagemagick >/dev/null
+  else
+    echo "bench: ImageMagick (for screenshots) is missing: sudo apt-get install -y imagemagick"
+    exit 1
+  fi
+fi
+
+if [ "${BENCH_SKIP_BUILD:-}" != "1" ]; then
+  bash scripts/build.sh
+  bash scripts/build-app-debug.sh
+fi
+
+# Always a display of our own: screenshots must show nothing but the app.
+xvfb_pid=""
+cleanup() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true; }
+trap cleanup EXIT
+for n in $(seq 130 170); do
+  if [ ! -e "/tmp/.X11-unix/X$n" ] && [ ! -e "/tmp/.X$n-lock" ]; then
+    Xvfb ":$n" -screen 0 1280x800x24 -nolisten tcp >/dev/null 2>&1 &
+    xvfb_pid=$!
+    export DISPLAY=":$n"
+    break
+  fi
+done
+[ -n "$xvfb_pid" ] || { echo "bench: no free X display number"; exit 1; }
+for _ in $(seq 50); do
+  [ -e "/tmp/.X11-unix/X${DISPLAY#:}" ] && break
+  sleep 0.1
+done
+export BENCH_SCREEN=1280x800
+
+node scripts/bench-app.mjs
