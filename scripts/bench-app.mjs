@@ -96,10 +96,24 @@ function rssBytes(pid) {
   }
 }
 
-/** Sum of VmRSS over the process tree, plus the parts. */
+/** Proportional set size: shared pages split between the processes that share them. */
+function pssBytes(pid) {
+  try {
+    const m = /Pss:\s+(\d+) kB/.exec(readFileSync(`/proc/${pid}/smaps_rollup`, "utf8"));
+    return m ? Number(m[1]) * 1024 : 0;
+  } catch {
+    return 0;
+  }
+}
+
+/** Sum of VmRSS over the process tree, plus the parts; `pss` is the sum of their PSS. */
 function treeRss(root) {
-  const parts = tree(root).map((p) => ({ ...p, rss: rssBytes(p.pid) }));
-  return { total: parts.reduce((s, p) => s + p.rss, 0), parts };
+  const parts = tree(root).map((p) => ({ ...p, rss: rssBytes(p.pid), pss: pssBytes(p.pid) }));
+  return {
+    total: parts.reduce((s, p) => s + p.rss, 0),
+    pss: parts.reduce((s, p) => s + p.pss, 0),
+    parts,
+  };
 }
 
 /** Finds the running process whose executable is `exe` (the app started by WebKitWebDriver). */
@@ -149,30 +163,48 @@ function stopTree(child) {
 
 // ---------- screenshots ----------
 
-/** The whole X screen as raw RGB bytes. */
+const HAVE_XWD = spawnSync("sh", ["-c", "command -v xwd"]).status === 0;
+
+/**
+ * The whole X screen: { pixels, rowBytes }. `xwd` (x11-apps) is several times quicker than
+ * ImageMagick's `import`, so it is used when present.
+ */
 function screenshot() {
+  if (HAVE_XWD) {
+    const r = spawnSync("xwd", ["-root", "-silent"], { maxBuffer: 64 * 1024 * 1024 });
+    if (r.status !== 0) throw new Error(`xwd failed: ${r.stderr.toString().trim()}`);
+    const b = r.stdout;
+    // XWD header: big-endian 32-bit fields; header_size at 0, bytes_per_line at 48, ncolors at 76.
+    const headerSize = b.readUInt32BE(0);
+    const rowBytes = b.readUInt32BE(48);
+    const colours = b.readUInt32BE(76);
+    const start = headerSize + colours * 12;
+    return { pixels: b.subarray(start, start + rowBytes * SCREEN_H), rowBytes };
+  }
   const r = spawnSync("import", ["-window", "root", "-depth", "8", "rgb:-"], {
     maxBuffer: SCREEN_W * SCREEN_H * 3 + 1024,
   });
   if (r.status !== 0) throw new Error(`import failed: ${r.stderr.toString().trim()}`);
-  return r.stdout;
+  return { pixels: r.stdout, rowBytes: SCREEN_W * 3 };
 }
 
 /** Fraction of pixel rows that differ between two screenshots. */
 function rowDifference(a, b) {
-  if (!a || !b || a.length !== b.length) return 1;
-  const row = SCREEN_W * 3;
+  if (!a || !b || a.pixels.length !== b.pixels.length) return 1;
+  const row = a.rowBytes;
   let differ = 0;
   for (let y = 0; y < SCREEN_H; y++) {
-    if (a.compare(b, y * row, (y + 1) * row, y * row, (y + 1) * row) !== 0) differ++;
+    const from = y * row;
+    if (a.pixels.compare(b.pixels, from, from + row, from, from + row) !== 0) differ++;
   }
   return differ / SCREEN_H;
 }
 
 /** True when a screenshot is one flat colour (nothing drawn yet). */
 function blank(shot) {
-  for (let i = 3; i < shot.length; i += 3 * 97) {
-    if (shot[i] !== shot[0] || shot[i + 1] !== shot[1] || shot[i + 2] !== shot[2]) return false;
+  const p = shot.pixels;
+  for (let i = 4; i < p.length; i += 4 * 97) {
+    if (p[i] !== p[0] || p[i + 1] !== p[1] || p[i + 2] !== p[2]) return false;
   }
   return true;
 }
@@ -254,7 +286,7 @@ async function startOnce(reference) {
   for (let i = 0; i < 50 && child.exitCode === null && child.signalCode === null; i++) {
     await sleep(100);
   }
-  const files = listFiles(home).filter((f) => !f.startsWith(".runtime/"));
+  const files = listFiles(home);
   rmSync(home, { recursive: true, force: true });
   if (readyMs === undefined) {
     throw new Error(`the main screen did not appear within 30 s; app stderr:\n${stderr}`);
@@ -402,11 +434,9 @@ const check = (ok, what) => {
   return ok ? "ok" : "**over the limit**";
 };
 
-for (const f of [RELEASE, DEBUG]) {
-  if (!existsSync(f)) {
-    console.error(`bench: ${f} is missing; run npm run bench:app (it builds both)`);
-    process.exit(1);
-  }
+if (!existsSync(RELEASE)) {
+  console.error(`bench: ${RELEASE} is missing; run npm run bench:app (it builds it)`);
+  process.exit(1);
 }
 const exeSize = statSync(RELEASE).size;
 const debs = existsSync(DEB_DIR) ? readdirSync(DEB_DIR).filter((f) => f.endsWith(".deb")) : [];
@@ -418,6 +448,7 @@ log(`start-up: ${RUNS} runs of the release build (plus one to learn the settled 
 let reference;
 const starts = [];
 const rssRuns = [];
+const pssRuns = [];
 let lastRun;
 const allFiles = new Set();
 const allSockets = [];
@@ -429,33 +460,38 @@ for (let i = 0; i <= RUNS; i++) {
   if (i > 0) {
     starts.push(r.readyMs);
     rssRuns.push(r.rss.total);
+    pssRuns.push(r.rss.pss);
     lastRun = r;
   }
   log(
     `  run ${i}${i === 0 ? " (reference)" : ""}: main screen after ${r.readyMs.toFixed(0)} ms, ` +
-      `RSS ${mb(r.rss.total)} in ${r.rss.parts.length} processes, screenshot ${r.pollMs.toFixed(0)} ms`,
+      `RSS ${mb(r.rss.total)} (PSS ${mb(r.rss.pss)}) in ${r.rss.parts.length} processes, screenshot ${r.pollMs.toFixed(0)} ms`,
   );
 }
 const startMedian = median(starts);
 const rssMedian = median(rssRuns);
 
-let wd = { note: "" };
-try {
-  wd = await withDriver(async (browser, sessionMs) => {
-    await sleep(1000);
-    const mark = await firstFrameMark(browser);
-    const pid = findByExe(DEBUG);
-    const rss = pid ? treeRss(pid).total : NaN;
-    let soakResult;
-    if (process.env.BENCH_NO_SOAK === "1") soakResult = { error: "skipped (BENCH_NO_SOAK=1)" };
-    else {
-      log(`soak: up to ${SOAK_CYCLES} cycles or ${SOAK_SECONDS} s, whichever comes first`);
-      soakResult = await soak(browser);
-    }
-    return { sessionMs, mark, rss, soak: soakResult };
-  });
-} catch (e) {
-  wd = { error: e instanceof Error ? e.message : String(e) };
+let wd = {};
+if (!existsSync(DEBUG)) {
+  wd = { error: `${relative(repo, DEBUG)} is not built (scripts/build-app-debug.sh)` };
+} else {
+  try {
+    wd = await withDriver(async (browser, sessionMs) => {
+      await sleep(1000);
+      const mark = await firstFrameMark(browser);
+      const pid = findByExe(DEBUG);
+      const rss = pid ? treeRss(pid).total : NaN;
+      let soakResult;
+      if (process.env.BENCH_NO_SOAK === "1") soakResult = { error: "skipped (BENCH_NO_SOAK=1)" };
+      else {
+        log(`soak: up to ${SOAK_CYCLES} cycles or ${SOAK_SECONDS} s, whichever comes first`);
+        soakResult = await soak(browser);
+      }
+      return { sessionMs, mark, rss, soak: soakResult };
+    });
+  } catch (e) {
+    wd = { error: e instanceof Error ? e.message : String(e) };
+  }
 }
 
 const date = new Date().toISOString().slice(0, 10);
@@ -471,7 +507,7 @@ lines.push(
   `| release program \`target/release/curvelab-app\` (stripped) | ${mb(exeSize)} (${exeSize} bytes) | ≤ 10 MB: ${check(exeSize <= LIMIT_EXE, "release binary size")} |`,
   `| \`.deb\` (${deb ? deb.f : "missing"}) | ${deb ? `${mb(debSize)} (${debSize} bytes)` : "not built"} | ≤ 6 MB: ${check(debSize <= LIMIT_DEB, ".deb size")} |`,
   `| start-up to the drawn main screen, release build, median of ${RUNS} | ${startMedian.toFixed(0)} ms (runs: ${starts.map((s) => s.toFixed(0)).join(", ")}) | |`,
-  `| memory after start: RSS of the app and its WebKit processes, median of ${RUNS} | ${mb(rssMedian)} (max ${mb(Math.max(...rssRuns))}) | ≤ 500 MB: ${check(Math.max(...rssRuns) <= LIMIT_RSS, "RSS after start")} |`,
+  `| memory after start: RSS of the app and its WebKit processes, median of ${RUNS} | ${mb(rssMedian)} (max ${mb(Math.max(...rssRuns))}; PSS, which counts shared library pages once: ${mb(median(pssRuns))}) | ≤ 500 MB: ${check(Math.max(...rssRuns) <= LIMIT_RSS, "RSS after start")} |`,
 );
 if (wd.error) {
   lines.push(`| WebDriver measurements (debug build) | not measured: ${wd.error.split("\n")[0]} | |`);
@@ -494,7 +530,7 @@ if (wd.error) {
 lines.push(
   "",
   "How start-up is measured: each run starts the release program with an empty `HOME`, then takes",
-  `screenshots of the X screen (\`import -window root\`, ${lastRun.pollMs.toFixed(0)} ms each, which bounds the`,
+  `screenshots of the X screen (\`${HAVE_XWD ? "xwd -root" : "import -window root"}\`, ${lastRun.pollMs.toFixed(0)} ms each, which bounds the`,
   "resolution) from the moment the process is spawned until the screen matches the settled main",
   "screen learnt in a first, uncounted run (at most 1 % of pixel rows may differ). The file cache is",
   "warm; WebKit's caches are not (new `HOME`). Memory is the sum of `VmRSS` over the app's process",
@@ -502,7 +538,7 @@ lines.push(
   "",
   `Processes after start: ${lastRun.rss.parts.map((p) => `${p.name} ${mb(p.rss)}`).join(", ")}.`,
   "",
-  `Files the app wrote under its empty \`HOME\` (all runs): ${allFiles.size ? [...allFiles].sort().map((f) => `\`${f}\``).join(", ") : "none"}.`,
+  `Files the app wrote under its empty \`HOME\` (all runs; \`.runtime\` is \`XDG_RUNTIME_DIR\`): ${allFiles.size ? [...allFiles].sort().map((f) => `\`${f}\``).join(", ") : "none"}.`,
   `TCP sockets open in any of its processes: ${allSockets.length ? allSockets.join(", ") : "none"}.`,
 );
 const body = `${lines.join("\n")}\n`;

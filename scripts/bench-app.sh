@@ -9,11 +9,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh --test
 export PATH="$HOME/.cargo/bin:$PATH"
-if ! command -v import >/dev/null 2>&1; then
+# Screenshots: xwd (x11-apps) is quick; ImageMagick's import is the fallback.
+if ! command -v xwd >/dev/null 2>&1; then
   if [ "$(id -u)" -eq 0 ]; then
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq imagemagick >/dev/null
-  else
-    echo "bench: ImageMagick (for screenshots) is missing: sudo apt-get install -y imagemagick"
+    echo "bench: installing x11-apps (xwd, for screenshots)"
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq x11-apps >/dev/null
+  elif ! command -v import >/dev/null 2>&1; then
+    echo "bench: xwd (for screenshots) is missing: sudo apt-get install -y x11-apps"
     exit 1
   fi
 fi

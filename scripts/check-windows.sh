@@ -45,3 +45,5 @@ CARGO_PROFILE_RELEASE_LTO=false \
 exe="target/windows-check/$target/release/curvelab-app.exe"
 [ -f "$exe" ] || { say "cargo finished but $exe is missing"; exit 1; }
 say "built $exe ($(stat -c %s "$exe") bytes)"
+# For the record: the MinGW build lists WebView2Loader.dll here; the MSVC release build must not.
+x86_64-w64-mingw32-objdump -p "$exe" | sed -n 's/^\s*DLL Name: /  imports /p' | sort -uf
