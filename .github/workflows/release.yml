@@ -16,7 +16,7 @@ concurrency:
   cancel-in-progress: false
 
 env:
-  # Release name and file names: the tag, or "dev-<short sha>" for a run by hand.
+  # Release name and file names: the tag, or "dev-<commit>" for a run by hand.
   VERSION_LABEL: ${{ github.ref_type == 'tag' && github.ref_name || format('dev-{0}', github.sha) }}
 
 jobs:
