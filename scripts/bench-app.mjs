@@ -170,6 +170,18 @@ const HAVE_XWD = spawnSync("sh", ["-c", "command -v xwd"]).status === 0;
  * ImageMagick's `import`, so it is used when present.
  */
 function screenshot() {
+  // A busy X server now and then refuses one connection: try again before giving up.
+  for (let attempt = 1; ; attempt++) {
+    try {
+      return screenshotOnce();
+    } catch (e) {
+      if (attempt >= 5) throw e;
+      Atomics.wait(new Int32Array(new SharedArrayBuffer(4)), 0, 0, 200);
+    }
+  }
+}
+
+function screenshotOnce() {
   if (HAVE_XWD) {
     const r = spawnSync("xwd", ["-root", "-silent"], { maxBuffer: 64 * 1024 * 1024 });
     if (r.status !== 0) throw new Error(`xwd failed: ${r.stderr.toString().trim()}`);

@@ -31,7 +31,7 @@ cleanup() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true; }
 trap cleanup EXIT
 for n in $(seq 130 170); do
   if [ ! -e "/tmp/.X11-unix/X$n" ] && [ ! -e "/tmp/.X$n-lock" ]; then
-    Xvfb ":$n" -screen 0 1280x800x24 -nolisten tcp >/dev/null 2>&1 &
+    Xvfb ":$n" -screen 0 1280x800x24 -nolisten tcp >"${TMPDIR:-/tmp}/curvelab-bench-xvfb.log" 2>&1 &
     xvfb_pid=$!
     export DISPLAY=":$n"
     break
@@ -42,6 +42,7 @@ for _ in $(seq 50); do
   [ -e "/tmp/.X11-unix/X${DISPLAY#:}" ] && break
   sleep 0.1
 done
+kill -0 "$xvfb_pid" 2>/dev/null || { echo "bench: Xvfb did not start on $DISPLAY"; exit 1; }
 export BENCH_SCREEN=1280x800
 
 node scripts/bench-app.mjs
