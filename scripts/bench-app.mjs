@@ -405,7 +405,8 @@ function soakBatch(browser, mode, path, count) {
     mode,
     path,
     count,
-  );
+  ).catch((error) => ({ ok: false, error: error instanceof Error ? error.message : String(error) }));
+  // (WebKitWebDriver reports some rejections as a script error instead of passing them on.)
 }
 
 async function soak(browser) {
@@ -483,7 +484,17 @@ let lastRun;
 const allFiles = new Set();
 const allSockets = [];
 for (let i = 0; i <= RUNS; i++) {
-  const r = await startOnce(reference);
+  let r;
+  for (let attempt = 1; !r; attempt++) {
+    try {
+      r = await startOnce(reference);
+    } catch (e) {
+      // The X server may have been restarted under us: wait for it and run again.
+      if (attempt >= 3) throw e;
+      log(`  run ${i} failed (${String(e).split("\n")[0]}); running it again`);
+      await sleep(2000);
+    }
+  }
   reference = r.reference;
   r.files.forEach((f) => allFiles.add(f));
   allSockets.push(...r.sockets);

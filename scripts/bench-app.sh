@@ -25,24 +25,32 @@ if [ "${BENCH_SKIP_BUILD:-}" != "1" ]; then
   bash scripts/build-app-debug.sh
 fi
 
-# Always a display of our own: screenshots must show nothing but the app.
-xvfb_pid=""
-cleanup() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true; }
+# Always a display of our own: screenshots must show nothing but the app. On a machine shared
+# with other test runs an X server can be stopped under us, so a small loop restarts it.
+xvfb_loop=""
+cleanup() {
+  [ -n "$xvfb_loop" ] && kill "$xvfb_loop" 2>/dev/null
+  [ -n "${DISPLAY:-}" ] && [ -f "/tmp/.X${DISPLAY#:}-lock" ] && kill "$(tr -d ' ' <"/tmp/.X${DISPLAY#:}-lock")" 2>/dev/null
+  true
+}
 trap cleanup EXIT
 for n in $(seq 130 170); do
   if [ ! -e "/tmp/.X11-unix/X$n" ] && [ ! -e "/tmp/.X$n-lock" ]; then
-    Xvfb ":$n" -screen 0 1280x800x24 -nolisten tcp >"${TMPDIR:-/tmp}/curvelab-bench-xvfb.log" 2>&1 &
-    xvfb_pid=$!
     export DISPLAY=":$n"
+    (while true; do
+      Xvfb "$DISPLAY" -screen 0 1280x800x24 -nolisten tcp >>"${TMPDIR:-/tmp}/curvelab-bench-xvfb.log" 2>&1
+      sleep 0.2
+    done) &
+    xvfb_loop=$!
     break
   fi
 done
-[ -n "$xvfb_pid" ] || { echo "bench: no free X display number"; exit 1; }
+[ -n "$xvfb_loop" ] || { echo "bench: no free X display number"; exit 1; }
 for _ in $(seq 50); do
   [ -e "/tmp/.X11-unix/X${DISPLAY#:}" ] && break
   sleep 0.1
 done
-kill -0 "$xvfb_pid" 2>/dev/null || { echo "bench: Xvfb did not start on $DISPLAY"; exit 1; }
+[ -e "/tmp/.X11-unix/X${DISPLAY#:}" ] || { echo "bench: Xvfb did not start on $DISPLAY"; exit 1; }
 export BENCH_SCREEN=1280x800
 
 node scripts/bench-app.mjs
