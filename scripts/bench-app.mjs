@@ -377,35 +377,40 @@ async function firstFrameMark(browser) {
  * without those commands, curve_kinds + app_version ("shell", IPC and web view only).
  */
 function soakBatch(browser, mode, path, count) {
-  return browser.executeAsync(
-    (m, p, n, done) => {
-      const invoke = window.__TAURI_INTERNALS__.invoke;
-      (async () => {
-        let samples = 0;
-        for (let i = 0; i < n; i++) {
-          if (m === "shell") {
-            const kinds = await invoke("curve_kinds", {});
-            await invoke("app_version", {});
-            samples += kinds.length;
-            continue;
+  return browser
+    .executeAsync(
+      (m, p, n, done) => {
+        const invoke = window.__TAURI_INTERNALS__.invoke;
+        (async () => {
+          let samples = 0;
+          for (let i = 0; i < n; i++) {
+            if (m === "shell") {
+              const kinds = await invoke("curve_kinds", {});
+              await invoke("app_version", {});
+              samples += kinds.length;
+              continue;
+            }
+            const opened = await invoke("open_path", { request: { path: p } });
+            const arcs = opened.replay.length ? opened.replay.map((ts) => ({ ts })) : [];
+            const bytes = await invoke("sample_curve", {
+              request: { curve: opened.curve, points: opened.points, arcs },
+            });
+            samples += bytes.byteLength / 32;
           }
-          const opened = await invoke("open_path", { request: { path: p } });
-          const arcs = opened.replay.length ? opened.replay.map((ts) => ({ ts })) : [];
-          const bytes = await invoke("sample_curve", {
-            request: { curve: opened.curve, points: opened.points, arcs },
-          });
-          samples += bytes.byteLength / 32;
-        }
-        return samples;
-      })().then(
-        (samples) => done({ ok: true, samples }),
-        (error) => done({ ok: false, error: error?.message ?? JSON.stringify(error) }),
-      );
-    },
-    mode,
-    path,
-    count,
-  ).catch((error) => ({ ok: false, error: error instanceof Error ? error.message : String(error) }));
+          return samples;
+        })().then(
+          (samples) => done({ ok: true, samples }),
+          (error) => done({ ok: false, error: error?.message ?? JSON.stringify(error) }),
+        );
+      },
+      mode,
+      path,
+      count,
+    )
+    .catch((error) => ({
+      ok: false,
+      error: error instanceof Error ? error.message : String(error),
+    }));
   // (WebKitWebDriver reports some rejections as a script error instead of passing them on.)
 }
 
@@ -471,7 +476,9 @@ if (!existsSync(RELEASE)) {
 }
 const exeSize = statSync(RELEASE).size;
 const debs = existsSync(DEB_DIR) ? readdirSync(DEB_DIR).filter((f) => f.endsWith(".deb")) : [];
-const deb = debs.map((f) => ({ f, st: statSync(join(DEB_DIR, f)) })).sort((a, b) => b.st.mtimeMs - a.st.mtimeMs)[0];
+const deb = debs
+  .map((f) => ({ f, st: statSync(join(DEB_DIR, f)) }))
+  .sort((a, b) => b.st.mtimeMs - a.st.mtimeMs)[0];
 const debSize = deb ? deb.st.size : NaN;
 log(`release binary ${exeSize} bytes, .deb ${deb ? `${deb.f} ${debSize} bytes` : "missing"}`);
 
@@ -496,7 +503,7 @@ for (let i = 0; i <= RUNS; i++) {
     }
   }
   reference = r.reference;
-  r.files.forEach((f) => allFiles.add(f));
+  for (const f of r.files) allFiles.add(f);
   allSockets.push(...r.sockets);
   if (i > 0) {
     starts.push(r.readyMs);
@@ -552,7 +559,9 @@ lines.push(
   `| memory after start: RSS of the app and its WebKit processes, median of ${RUNS} | ${mb(rssMedian)} (max ${mb(Math.max(...rssRuns))}; PSS, which counts shared library pages once: ${mb(median(pssRuns))}) | ≤ 500 MB: ${check(Math.max(...rssRuns) <= LIMIT_RSS, "RSS after start")} |`,
 );
 if (wd.error) {
-  lines.push(`| WebDriver measurements (debug build) | not measured: ${wd.error.split("\n")[0]} | |`);
+  lines.push(
+    `| WebDriver measurements (debug build) | not measured: ${wd.error.split("\n")[0]} | |`,
+  );
 } else {
   lines.push(
     `| \`performance.mark("first-frame")\`, debug build through WebDriver | ${wd.mark === null ? "not measured: the UI sets no such mark" : `${wd.mark.toFixed(0)} ms after navigation start`} | |`,
@@ -560,7 +569,9 @@ if (wd.error) {
   );
   const s = wd.soak;
   if (s.error) {
-    lines.push(`| soak: open_path + sample_curve cycles, debug build | not measured: ${s.error} | |`);
+    lines.push(
+      `| soak: open_path + sample_curve cycles, debug build | not measured: ${s.error} | |`,
+    );
   } else {
     const grew = s.growth > Math.max(20 * 1024 * 1024, 0.1 * s.warm);
     if (grew) failures.push("RSS grew during the soak");
@@ -585,7 +596,14 @@ lines.push(
   "",
   `Processes after start: ${lastRun.rss.parts.map((p) => `${p.name} ${mb(p.rss)}`).join(", ")}.`,
   "",
-  `Files the app wrote under its empty \`HOME\` (all runs; \`.runtime\` is \`XDG_RUNTIME_DIR\`): ${allFiles.size ? [...allFiles].sort().map((f) => `\`${f}\``).join(", ") : "none"}.`,
+  `Files the app wrote under its empty \`HOME\` (all runs; \`.runtime\` is \`XDG_RUNTIME_DIR\`): ${
+    allFiles.size
+      ? [...allFiles]
+          .sort()
+          .map((f) => `\`${f}\``)
+          .join(", ")
+      : "none"
+  }.`,
   `TCP sockets open in any of its processes: ${allSockets.length ? allSockets.join(", ") : "none"}.`,
 );
 if (soakNote) lines.push("", soakNote);
