@@ -60,6 +60,8 @@ export interface Evaluation {
   /** weights[i] multiplies points[weighted[i]]. */
   weights: number[];
   weighted: number[];
+  /** The kind's basis functions at t in formula order (Bernstein, Hermite F1..F4, Coons). */
+  basis: number[];
   construction: Construction;
   rPoints: Xy[];
 }
@@ -172,6 +174,11 @@ export function openProject(): Promise<OpenedProject | null> {
 /** Opens a CSV project by path. */
 export function openPath(path: string): Promise<OpenedProject> {
   return call<OpenedProject>("open_path", { request: { path } });
+}
+
+/** Reads a CSV project from its text (a built-in example); `name` is shown in messages. */
+export function importText(name: string, text: string): Promise<OpenedProject> {
+  return call<OpenedProject>("import_text", { request: { name, text } });
 }
 
 /** Writes the project as CSV; the path written, or null when cancelled. */

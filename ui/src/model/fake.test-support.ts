@@ -132,6 +132,7 @@ export class FakeBackend implements Backend {
       point: [p[0] * t, p[1] * t],
       derivative: [0, 0],
       weights: [1 - t, t],
+      basis: [1 - t, t],
       weighted: [0, 1],
       construction: { type: "bezier", levels: [points] },
       rPoints: [],

@@ -1,0 +1,47 @@
+// The basis functions over a grid of t, asked of the core one t at a time and cached per curve.
+import type { CurveId, Evaluation, Xy } from "../api";
+
+/** How many intervals the plot's t grid has (GRID + 1 values of t). */
+export const GRID = 50;
+
+/** Evaluates one arc at t (api.evalCurve, or a fake in tests). */
+export type Evaluate = (curve: CurveId, points: Xy[], arc: number, t: number) => Promise<Evaluation>;
+
+/** basis[k][i]: function i at t = k / GRID. */
+export type BasisTable = number[][];
+
+/**
+ * Samples the basis functions of a curve type on the t grid. The functions depend only on the
+ * type and the Bézier degree, so the table is cached under that key; the points only have to
+ * make a valid curve.
+ */
+export class BasisSampler {
+  private readonly cache = new Map<string, Promise<BasisTable>>();
+
+  constructor(private readonly evaluate: Evaluate) {}
+
+  /** The cache key: one table per Bézier degree, one per other family. */
+  static key(curve: CurveId, points: number): string {
+    return curve.startsWith("bezier") ? `bezier:${points - 1}` : curve.split("-")[0] ?? curve;
+  }
+
+  /** The table for `curve` with these placed points (arc 0). */
+  table(curve: CurveId, points: Xy[]): Promise<BasisTable> {
+    const key = BasisSampler.key(curve, points.length);
+    let found = this.cache.get(key);
+    if (!found) {
+      found = this.sample(curve, points).catch((e: unknown) => {
+        this.cache.delete(key);
+        throw e;
+      });
+      this.cache.set(key, found);
+    }
+    return found;
+  }
+
+  private async sample(curve: CurveId, points: Xy[]): Promise<BasisTable> {
+    const ts = Array.from({ length: GRID + 1 }, (_, k) => (k === GRID ? 1 : k / GRID));
+    const evs = await Promise.all(ts.map((t) => this.evaluate(curve, points, 0, t)));
+    return evs.map((e) => e.basis);
+  }
+}

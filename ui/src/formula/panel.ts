@@ -1,0 +1,172 @@
+// The formula panel (F): the general form, the same formula with the numbers at t, the basis plot.
+import type { CurveId, Evaluation, Xy } from "../api";
+import { decimalComma, fmtNumber, type MessageKey, t as tr } from "../i18n";
+import { BasisSampler, type Evaluate } from "./basis";
+import { setMath, setSubscriptedText } from "./math";
+import { drawBasis } from "./plot";
+import { arcRangeTex, basisNames, familyOf, generalTex, type NumberStyle, substitutedTex } from "./tex";
+
+/** What the panel reads of the project (the Model satisfies it). */
+export interface FormulaSource {
+  readonly curve: CurveId;
+  readonly complete: boolean;
+  readonly curvePoints: Xy[];
+  readonly arcTotal: number;
+  current(): { arc: number; t: number } | null;
+}
+
+/** The number style of the current language. */
+export function numberStyle(): NumberStyle {
+  return { num: (x) => fmtNumber(x, 4), comma: decimalComma() };
+}
+
+/** Keeps the formula panel in step with the project and the current t. */
+export class FormulaPanel {
+  private readonly general: HTMLElement;
+  private readonly degree: HTMLElement;
+  private readonly liveLabel: HTMLElement;
+  private readonly live: HTMLElement;
+  private readonly plot: HTMLCanvasElement;
+  private readonly about: HTMLElement;
+  private readonly sampler: BasisSampler;
+  private shownCurve = "";
+  private evalKey = "";
+  private busy = false;
+  private evaluation: { key: string; ev: Evaluation; arc: number; t: number } | null = null;
+  private table: { key: string; rows: number[][] } | null = null;
+
+  constructor(
+    private readonly doc: Document,
+    private readonly src: FormulaSource,
+    private readonly evaluate: Evaluate,
+  ) {
+    const get = (id: string) => {
+      const el = doc.getElementById(id);
+      if (!el) throw new Error(`the page has no #${id}`);
+      return el;
+    };
+    this.general = get("formula-general");
+    this.degree = get("formula-degree");
+    this.liveLabel = get("formula-live-label");
+    this.live = get("formula-live");
+    this.plot = get("basis-plot") as HTMLCanvasElement;
+    this.about = get("formula-about");
+    this.sampler = new BasisSampler(evaluate);
+  }
+
+  /** Redraws everything (after a language change). */
+  relabel(): void {
+    this.shownCurve = "";
+    this.evalKey = "";
+    this.update();
+  }
+
+  /** Brings the panel up to date; cheap when nothing changed. */
+  update(): void {
+    const s = this.src;
+    const shapeKey = `${s.curve}:${s.curvePoints.length}:${s.arcTotal}`;
+    if (shapeKey !== this.shownCurve) {
+      this.shownCurve = shapeKey;
+      this.showGeneral();
+    }
+    const c = s.complete ? s.current() : null;
+    if (!c) {
+      this.evaluation = null;
+      this.evalKey = "";
+      this.live.replaceChildren();
+      delete this.live.dataset.x;
+      delete this.live.dataset.y;
+      this.liveLabel.textContent = tr("formula.none");
+      this.drawPlot(null);
+      return;
+    }
+    const key = `${shapeKey}:${c.arc}:${c.t}:${s.curvePoints.map((p) => p.join(",")).join(";")}`;
+    if (key !== this.evalKey) this.fetch(key, c.arc, c.t);
+    this.fetchTable();
+  }
+
+  private showGeneral(): void {
+    const s = this.src;
+    const range = arcRangeTex(s.curve, s.arcTotal);
+    setMath(this.general, range ? `${generalTex(s.curve)},\\quad ${range}` : generalTex(s.curve));
+    const f = familyOf(s.curve);
+    const n = s.curvePoints.length;
+    if (f === "hermite") setSubscriptedText(this.degree, tr("formula.degreeHermite", { n: s.arcTotal }));
+    else if (f === "bezier")
+      setSubscriptedText(this.degree, tr("formula.degreeBezier", { n: Math.max(n - 1, 1), count: n }));
+    else setSubscriptedText(this.degree, tr("formula.degreeCoons", { arcs: s.arcTotal }));
+    setSubscriptedText(this.about, tr(`about.${f}` as MessageKey));
+    this.plot.setAttribute("aria-label", tr("formula.plotLabel"));
+    const cap = this.doc.getElementById("basis-caption");
+    if (cap) cap.textContent = tr("formula.basis");
+    this.table = null;
+  }
+
+  private fetch(key: string, arc: number, t: number): void {
+    if (this.busy) return; // the answer's handler asks again with the latest
+    this.busy = true;
+    this.evalKey = key;
+    const s = this.src;
+    this.evaluate(s.curve, s.curvePoints, arc, t)
+      .then((ev) => {
+        if (this.evalKey !== key) return;
+        this.evaluation = { key, ev, arc, t };
+        this.showLive();
+      })
+      .catch(() => {
+        this.evalKey = "";
+      })
+      .finally(() => {
+        this.busy = false;
+        this.update();
+      });
+  }
+
+  private fetchTable(): void {
+    const s = this.src;
+    const key = BasisSampler.key(s.curve, s.curvePoints.length);
+    if (this.table?.key === key) {
+      this.drawPlot(this.evaluation?.t ?? null);
+      return;
+    }
+    this.sampler
+      .table(s.curve, s.curvePoints)
+      .then((rows) => {
+        if (BasisSampler.key(this.src.curve, this.src.curvePoints.length) !== key) return;
+        this.table = { key, rows };
+        this.drawPlot(this.evaluation?.t ?? null);
+      })
+      .catch(() => undefined);
+  }
+
+  private showLive(): void {
+    const e = this.evaluation;
+    if (!e) return;
+    const st = numberStyle();
+    this.liveLabel.textContent = tr("formula.at", { t: fmtNumber(e.t, 4), arc: e.arc + 1 });
+    setMath(this.live, substitutedTex(this.src.curve, e.arc, e.t, e.ev, st));
+    this.live.dataset.x = String(e.ev.point[0]);
+    this.live.dataset.y = String(e.ev.point[1]);
+    this.live.dataset.t = String(e.t);
+    this.drawPlot(e.t);
+  }
+
+  private drawPlot(t: number | null): void {
+    if (!this.table) return;
+    const cs = this.doc.defaultView?.getComputedStyle(this.doc.documentElement);
+    const v = (n: string, d: string) => cs?.getPropertyValue(n).trim() || d;
+    const s = this.src;
+    const names = basisNames(s.curve, Math.max(s.curvePoints.length - 1, 1)).map((n) =>
+      n.replace(/[{}]/g, "").replace("(t)", "").replace("_", ""),
+    );
+    try {
+      drawBasis(this.plot, this.table.rows, familyOf(s.curve), names, t, {
+        text: v("--muted", "#57606a"),
+        grid: v("--border", "#d0d7de"),
+        marker: v("--text", "#1f2328"),
+      });
+    } catch {
+      // a canvas without a 2D context (tests): nothing to draw
+    }
+  }
+}

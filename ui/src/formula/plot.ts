@@ -1,0 +1,112 @@
+// The small basis-function plot: one curve per function over t ∈ [0, 1], a marker at t.
+import type { BasisTable } from "./basis";
+
+/** The colour of basis function `i`: the role colour of the entry it weights, in shades. */
+export function basisColor(family: string, i: number, count: number): string {
+  if (family === "hermite") return i < 2 ? ["#1f6feb", "#0a3d91"][i] ?? "#1f6feb" : ["#d9480f", "#8a2c05"][i - 2] ?? "#d9480f";
+  // Control points are blue on the canvas: shades from light to dark in index order.
+  const k = count <= 1 ? 0 : i / (count - 1);
+  const light = Math.round(62 - 34 * k);
+  return `hsl(${215 - 10 * k} 85% ${light}%)`;
+}
+
+/** The plot's colours from the page (text and grid follow the light or dark theme). */
+export interface PlotTheme {
+  text: string;
+  grid: string;
+  marker: string;
+}
+
+/**
+ * Draws `table` (rows = t grid, columns = functions) into `canvas` at `t`, labelling each
+ * function at its maximum with `names[i]`.
+ */
+export function drawBasis(
+  canvas: HTMLCanvasElement,
+  table: BasisTable,
+  family: string,
+  names: string[],
+  t: number | null,
+  theme: PlotTheme,
+): void {
+  const ctx = canvas.getContext("2d");
+  if (!ctx) return;
+  const dpr = canvas.ownerDocument.defaultView?.devicePixelRatio || 1;
+  const w = canvas.clientWidth || 300;
+  const h = canvas.clientHeight || 140;
+  if (canvas.width !== Math.round(w * dpr)) canvas.width = Math.round(w * dpr);
+  if (canvas.height !== Math.round(h * dpr)) canvas.height = Math.round(h * dpr);
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.clearRect(0, 0, w, h);
+  const left = 26;
+  const right = 8;
+  const top = 8;
+  const bottom = 18;
+  const pw = w - left - right;
+  const ph = h - top - bottom;
+  const sx = (x: number) => left + x * pw;
+  const sy = (y: number) => top + (1 - y) * ph;
+  const lo = Math.min(0, ...table.flat());
+  const hi = Math.max(1, ...table.flat());
+  const vy = (v: number) => sy((v - lo) / (hi - lo));
+
+  ctx.font = "12px system-ui, sans-serif";
+  ctx.strokeStyle = theme.grid;
+  ctx.fillStyle = theme.text;
+  ctx.lineWidth = 1;
+  ctx.beginPath();
+  for (const v of [0, 1]) {
+    ctx.moveTo(sx(0), vy(v));
+    ctx.lineTo(sx(1), vy(v));
+  }
+  ctx.moveTo(sx(0), sy(0));
+  ctx.lineTo(sx(0), sy(1));
+  ctx.stroke();
+  ctx.textAlign = "right";
+  ctx.textBaseline = "middle";
+  ctx.fillText("0", left - 4, vy(0));
+  ctx.fillText("1", left - 4, vy(1));
+  ctx.textAlign = "center";
+  ctx.textBaseline = "top";
+  ctx.fillText("0", sx(0), h - bottom + 3);
+  ctx.fillText("t", sx(0.5), h - bottom + 3);
+  ctx.fillText("1", sx(1), h - bottom + 3);
+
+  const count = table[0]?.length ?? 0;
+  const last = Math.max(table.length - 1, 1);
+  for (let i = 0; i < count; i++) {
+    ctx.strokeStyle = basisColor(family, i, count);
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    let best = 0;
+    let bestK = 0;
+    table.forEach((row, k) => {
+      const v = row[i] ?? 0;
+      const x = sx(k / last);
+      if (k === 0) ctx.moveTo(x, vy(v));
+      else ctx.lineTo(x, vy(v));
+      if (Math.abs(v) > Math.abs(best)) {
+        best = v;
+        bestK = k;
+      }
+    });
+    ctx.stroke();
+    if (count <= 8) {
+      ctx.fillStyle = basisColor(family, i, count);
+      ctx.textAlign = "center";
+      ctx.textBaseline = best >= 0 ? "bottom" : "top";
+      const lx = Math.min(Math.max(sx(bestK / last), left + 12), w - right - 12);
+      ctx.fillText(names[i] ?? "", lx, vy(best) + (best >= 0 ? -2 : 2));
+    }
+  }
+  if (t !== null) {
+    ctx.strokeStyle = theme.marker;
+    ctx.lineWidth = 1.5;
+    ctx.setLineDash([4, 3]);
+    ctx.beginPath();
+    ctx.moveTo(sx(t), sy(0));
+    ctx.lineTo(sx(t), sy(1));
+    ctx.stroke();
+    ctx.setLineDash([]);
+  }
+}

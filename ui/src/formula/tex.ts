@@ -1,0 +1,187 @@
+// The formulas of the ten curve types as TeX: the general form and the form with numbers at t.
+import type { CurveFamily, CurveId, Evaluation, Xy } from "../api";
+
+/** How numbers are written into a formula (the locale's decimal mark). */
+export interface NumberStyle {
+  /** One number as text, e.g. "0,125". */
+  num(x: number): string;
+  /** True when the decimal mark is a comma (coordinates are then separated by ";"). */
+  comma: boolean;
+}
+
+/** The family of a curve id. */
+export function familyOf(curve: CurveId): CurveFamily {
+  return curve.startsWith("hermite") ? "hermite" : curve.startsWith("bezier") ? "bezier" : "coons";
+}
+
+const HERMITE_F = ["2t^3-3t^2+1", "-2t^3+3t^2", "t^3-2t^2+t", "t^3-t^2"] as const;
+const COONS_F = ["(1-t)^3", "3t^3-6t^2+4", "-3t^3+3t^2+3t+1", "t^3"] as const;
+
+/** The names of the basis functions in formula order, as TeX. */
+export function basisNames(curve: CurveId, degree: number): string[] {
+  const f = familyOf(curve);
+  if (f === "hermite") return ["F_1(t)", "F_2(t)", "F_3(t)", "F_4(t)"];
+  if (f === "coons") return ["c_0(t)", "c_1(t)", "c_2(t)", "c_3(t)"];
+  return Array.from({ length: degree + 1 }, (_, i) => `b_{${degree},${i}}(t)`);
+}
+
+/** A Bernstein polynomial b_{n,i}(t) written out: C(n,i) (1−t)^{n−i} t^i. */
+export function bernsteinTex(n: number, i: number): string {
+  const c = binomial(n, i);
+  const pow = (base: string, e: number) => (e === 0 ? "" : e === 1 ? base : `${base}^{${e}}`);
+  const body = `${pow("t", i)}${pow("(1-t)", n - i)}`;
+  const coef = c === 1 ? "" : String(c);
+  return body === "" ? "1" : `${coef}${body}`;
+}
+
+function binomial(n: number, k: number): number {
+  let r = 1;
+  for (let i = 1; i <= k; i++) r = (r * (n - k + i)) / i;
+  return Math.round(r);
+}
+
+/**
+ * The general formula of `curve` as TeX. `degree` is the Bézier degree (points − 1), the number
+ * of Hermite arcs, or the number of Coons arcs; the fixed kinds ignore it.
+ */
+export function generalTex(curve: CurveId): string {
+  switch (curve) {
+    case "hermite-1":
+      return `H(t)=(${HERMITE_F[0]})\\,P_0+(${HERMITE_F[1]})\\,P_1+(${HERMITE_F[2]})\\,V_0+(${HERMITE_F[3]})\\,V_1`;
+    case "hermite-2":
+    case "hermite-3":
+    case "hermite-n":
+      return `H_j(t)=(${HERMITE_F[0]})\\,P_j+(${HERMITE_F[1]})\\,P_{j+1}+(${HERMITE_F[2]})\\,V_j+(${HERMITE_F[3]})\\,V_{j+1}`;
+    case "bezier-1":
+      return "B(t)=(1-t)\\,P_0+t\\,P_1";
+    case "bezier-2":
+      return "B(t)=(1-t)^2\\,P_0+2t(1-t)\\,P_1+t^2\\,P_2";
+    case "bezier-3":
+      return "B(t)=(1-t)^3\\,P_0+3t(1-t)^2\\,P_1+3t^2(1-t)\\,P_2+t^3\\,P_3";
+    case "bezier-n":
+      return "B(t)=\\sum_{i=0}^{n}\\binom{n}{i}(1-t)^{n-i}\\,t^{i}\\,P_i";
+    case "coons-4":
+      return `C(t)=\\tfrac{1}{6}\\big[${COONS_F[0]}\\,P_0+(${COONS_F[1]})\\,P_1+(${COONS_F[2]})\\,P_2+${COONS_F[3]}\\,P_3\\big]`;
+    case "coons-n":
+      return `C_j(t)=\\tfrac{1}{6}\\big[${COONS_F[0]}\\,P_j+(${COONS_F[1]})\\,P_{j+1}+(${COONS_F[2]})\\,P_{j+2}+${COONS_F[3]}\\,P_{j+3}\\big]`;
+  }
+}
+
+/** Where the indices of arc j run, as TeX ("" for one-arc curves). */
+export function arcRangeTex(curve: CurveId, arcs: number): string {
+  if (curve === "hermite-1" || curve === "coons-4" || familyOf(curve) === "bezier") return "";
+  return `j=0,\\dots,${Math.max(arcs - 1, 0)}`;
+}
+
+/** The most terms written out before the middle ones become "⋯". */
+export const MAX_TERMS = 8;
+
+/** One term of the substituted formula: a basis value, a name and the coordinates it multiplies. */
+export interface Term {
+  /** The multiplied entry, e.g. P_{2}. */
+  name: string;
+  /** Its basis function written out, e.g. 2t^3-3t^2+1. */
+  fn: string;
+  value: number;
+  xy: Xy;
+  /** Role of the multiplied entry: a control point or a Hermite tangent vector. */
+  role: "P" | "V";
+}
+
+/** The terms of the evaluated formula at t, in formula order (basis[i] multiplies terms[i].xy). */
+export function terms(curve: CurveId, arc: number, ev: Evaluation): Term[] {
+  const c = ev.construction;
+  const b = ev.basis;
+  if (c.type === "hermite") {
+    const j = curve === "hermite-1" ? 0 : arc;
+    const entries: [string, Xy, "P" | "V"][] = [
+      [`P_{${j}}`, c.p0, "P"],
+      [`P_{${j + 1}}`, c.p1, "P"],
+      [`V_{${j}}`, c.v0, "V"],
+      [`V_{${j + 1}}`, c.v1, "V"],
+    ];
+    return entries.map(([name, xy, role], i) => ({
+      name,
+      fn: HERMITE_F[i] ?? "",
+      value: b[i] ?? 0,
+      xy,
+      role,
+    }));
+  }
+  if (c.type === "coons") {
+    return c.controls.map((xy, i) => ({
+      name: `P_{${arc + i}}`,
+      fn: `\\tfrac{1}{6}(${COONS_F[i] ?? ""})`,
+      value: b[i] ?? 0,
+      xy,
+      role: "P" as const,
+    }));
+  }
+  const ctrl = c.levels[0] ?? [];
+  const n = ctrl.length - 1;
+  return ctrl.map((xy, i) => ({
+    name: `P_{${i}}`,
+    fn: bernsteinTex(n, i),
+    value: b[i] ?? 0,
+    xy,
+    role: "P" as const,
+  }));
+}
+
+/** Σ basis · coordinates, as the substituted formula adds it up (the Coons ⅙ is in the basis). */
+export function sumOfTerms(ts: readonly Term[]): Xy {
+  let x = 0;
+  let y = 0;
+  for (const term of ts) {
+    x += term.value * term.xy[0];
+    y += term.xy[1] * term.value;
+  }
+  return [x, y];
+}
+
+/** A point (x, y) as TeX, "(x; y)" when decimals have commas. */
+export function xyTex(p: Xy, s: NumberStyle): string {
+  const sep = s.comma ? ";\\ " : ",\\ ";
+  return `\\left(${numTex(p[0], s)}${sep}${numTex(p[1], s)}\\right)`;
+}
+
+/** A number as TeX; a decimal comma is braced so that TeX does not add space after it. */
+export function numTex(x: number, s: NumberStyle): string {
+  return s.num(x).replace(",", "{,}").replace("−", "-");
+}
+
+/** The colour of each role in formulas (the canvas's role colours). */
+export const ROLE_TEX_COLOR = { P: "#1f6feb", V: "#d9480f" } as const;
+
+/** The name of the curve function on `arc` ("H", "H_{2}", "B", "C_{1}"). */
+export function headTex(curve: CurveId, arc: number): string {
+  const f = familyOf(curve);
+  if (f === "bezier") return "B";
+  const letter = f === "hermite" ? "H" : "C";
+  return curve === "hermite-1" || curve === "coons-4" ? letter : `${letter}_{${arc}}`;
+}
+
+/**
+ * The formula with numbers at t, one term a line: name(t) = Σ value·(x, y) = point, each value
+ * labelled with its basis function and each coordinate pair with its point. Long sums keep
+ * their first and last terms with "⋯" between. `point` is the core's answer at t.
+ */
+export function substitutedTex(
+  curve: CurveId,
+  arc: number,
+  t: number,
+  ev: Evaluation,
+  s: NumberStyle,
+): string {
+  const ts = terms(curve, arc, ev);
+  const shown: (Term | null)[] =
+    ts.length > MAX_TERMS ? [...ts.slice(0, 3), null, ...ts.slice(-3)] : ts;
+  const lines = shown.map((term, i) => {
+    const op = i === 0 ? "=" : "+";
+    if (term === null) return `&${op}\\cdots`;
+    const name = `\\color{${ROLE_TEX_COLOR[term.role]}}{${term.name}}`;
+    return `&${op}\\underbrace{${numTex(term.value, s)}}_{${term.fn}}\\cdot\\underbrace{${xyTex(term.xy, s)}}_{${name}}`;
+  });
+  const head = `${headTex(curve, arc)}(${numTex(t, s)})`;
+  return `\\begin{aligned}${head}${lines.join("\\\\")}\\\\&=${xyTex(ev.point, s)}\\end{aligned}`;
+}

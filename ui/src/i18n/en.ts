@@ -1,0 +1,123 @@
+// The English messages: the reference catalog; every other language has the same keys.
+
+/** Every user-visible text of the guidance parts and the static screen, in English. */
+export const en = {
+  "lang.name": "English",
+  "ui.open": "Open…",
+  "ui.open.title": "Open a CSV project (Ctrl+O)",
+  "ui.export": "Export CSV",
+  "ui.export.title": "Export the project as CSV (Ctrl+S; Ctrl+Shift+S to choose a new file)",
+  "ui.saveImage": "Save image",
+  "ui.saveImage.title": "Save the picture as a PNG image (Ctrl+E)",
+  "ui.preset.canonical": "CSV: standard",
+  "ui.preset.spreadsheet": "CSV: spreadsheet (; and 1,5)",
+  "ui.reset": "Reset (L)",
+  "ui.reset.title": "Clear the canvas and the simulation, at any moment",
+  "ui.undo": "Undo",
+  "ui.redo": "Redo",
+  "ui.curve": "Curve (A)",
+  "ui.interpolation": "Interpolation",
+  "ui.approximation": "Approximation",
+  "ui.points": "Points (H)",
+  "ui.set": "Set (I)",
+  "ui.indices": "Point indices (G)",
+  "ui.construction": "Construction",
+  "ui.snap": "Snap to grid (10)",
+  "ui.hints": "Hints",
+  "ui.list": "List (B)",
+  "ui.insert": "Insert after",
+  "ui.delete": "Delete point",
+  "ui.import": "Import (D)",
+  "ui.exportList": "Export (C)",
+  "ui.play": "Play",
+  "ui.pause": "Pause",
+  "ui.replay": "Replay",
+  "ui.speed": "Speed (M)",
+  "ui.dt": "Δt (N)",
+  "ui.help": "Help (J)",
+  "ui.examples": "Examples",
+  "ui.language": "Language",
+  "ui.formula": "Formula (F)",
+  "ui.arc": "arc {arc}/{total}",
+  "kind.hermite-1": "Hermite, first degree",
+  "kind.hermite-2": "Hermite, second degree",
+  "kind.hermite-3": "Hermite, third degree",
+  "kind.hermite-n": "Hermite, n-th degree",
+  "kind.bezier-1": "Bézier, first degree",
+  "kind.bezier-2": "Bézier, second degree",
+  "kind.bezier-3": "Bézier, third degree",
+  "kind.bezier-n": "Bézier, n-th degree",
+  "kind.coons-4": "Coons cubic, 4 points",
+  "kind.coons-n": "Coons cubic, n points",
+  "hint.placeP": "Place P{i} with a left click ({k} of {n})",
+  "hint.placeV": "Now place the vector of P{i} with a right click",
+  "hint.placePFirst": "Place P{i} with a left click first",
+  "hint.allPlaced": "All points are placed: drag a point to move it, or press Reset to start again",
+  "hint.noVectors": "{kind} has no vectors: place points with a left click",
+  "msg.opened": "Opened {name}",
+  "msg.example": "{count} points read from {name}; simulation started",
+  "msg.exampleVectors": "{count} points and {vectors} vectors read from {name}; simulation started",
+  "msg.exampleFailed": "The example {name} could not be loaded: {error}",
+  "formula.general": "General form",
+  "formula.at": "At t = {t}, arc {arc}:",
+  "formula.none": "Place all the points and start the simulation to see the numbers.",
+  "formula.degreeHermite": "n = {n} arcs, each a cubic; arc j uses P_j, P_{j+1}, V_j, V_{j+1}.",
+  "formula.degreeBezier": "Degree n = {n}: {count} control points.",
+  "formula.degreeCoons": "{arcs} arcs; arc j uses P_j … P_{j+3}.",
+  "formula.basis": "Basis functions over t ∈ [0, 1]",
+  "formula.plotLabel": "Plot of the basis functions; the vertical line marks the current t.",
+  "about.hermite":
+    "Hermite curves interpolate: every arc starts exactly at P_j and ends exactly at P_{j+1}. The vectors do not lie on the curve; V_j is the tangent at the start of the arc (the curve leaves P_j in its direction), V_{j+1} the tangent at its end, and a longer vector pulls the curve further its way. Neighbouring arcs share a point and its vector, so they join smoothly (C¹).",
+  "about.bezier":
+    "Bézier curves approximate: the curve starts at P_0 and ends at P_n, but the other points only pull it towards themselves. Its first and last segments of the control polygon are the tangents at the ends, and the whole curve stays inside the convex hull of its points. Each point influences the whole curve: its weight b_{n,i}(t) is largest at t = i/n.",
+  "about.coons":
+    "Coons cubics (uniform cubic B-splines) approximate: the curve passes through none of the control points. Arc j starts at R(0) = (P_j + 4P_{j+1} + P_{j+2})/6 and ends at R(1) = (P_{j+1} + 4P_{j+2} + P_{j+3})/6. R(0) lies on the median of the triangle P_j P_{j+1} P_{j+2} from P_{j+1}, halfway between P_{j+1} and the triangle's centroid (one third of the way from P_{j+1} to the midpoint of P_j P_{j+2}); R(1) is found the same way from P_{j+1} P_{j+2} P_{j+3}. Each arc depends on four points only, and neighbouring arcs join with C² continuity.",
+  "help.offer": "New to CurveLab? A 12-step tour shows every part of the screen.",
+  "help.offerResume": "Continue the tour where you left it (step {step} of 12)?",
+  "help.start": "Start the tour",
+  "help.resume": "Continue",
+  "help.later": "Not now",
+  "help.next": "Next",
+  "help.prev": "Back",
+  "help.done": "Done",
+  "help.progress": "{{current}} of {{total}}",
+  "tour.type.title": "1. Choose a curve type",
+  "tour.type.body":
+    "Hermite curves interpolate (they pass through the points); Bézier and Coons curves approximate. The curve type can be changed at any time: the placed points are kept.",
+  "tour.n.title": "2. How many points",
+  "tour.n.body":
+    "For the n-point types, type the number of points and press Set (I). For Hermite, the degree counts arcs; for Bézier it is the polynomial degree.",
+  "tour.points.title": "3. Place points and vectors",
+  "tour.points.body":
+    "Left click places the next point P. For a Hermite curve, right click places the tip of the vector V of the last point. Drag a point to move it; Tab selects points and arrow keys move them.",
+  "tour.play.title": "4. The simulation",
+  "tour.play.body":
+    "When all points are placed, the curve is plotted point by point. Play pauses and resumes it; the step buttons move one sample back or forward.",
+  "tour.speed.title": "5. Speed",
+  "tour.speed.body": "How many samples are plotted per second.",
+  "tour.dt.title": "6. Frequency Δt",
+  "tour.dt.body":
+    "The distance in t between two samples. Change it while the simulation runs: each arc keeps the Δt it was plotted with (Figure 8 of the paper).",
+  "tour.t.title": "7. The parameter t",
+  "tour.t.body":
+    "Move t within the current arc and see the point, the formula with numbers and the basis functions at that t.",
+  "tour.formula.title": "8. The formula",
+  "tour.formula.body":
+    "The general formula of the chosen curve, the same formula with the numbers at the current t, and the basis functions with a marker at t.",
+  "tour.indices.title": "9. Point indices",
+  "tour.indices.body": "Shows or hides the labels P0, V0, P1, … on the canvas.",
+  "tour.list.title": "10. The list",
+  "tour.list.body":
+    "Every point, vector and computed sample with its arc, t, x and y. Import (D) reads a CSV file, Export (C) writes one.",
+  "tour.image.title": "11. Save the image",
+  "tour.image.body": "Saves the picture of the curve as a PNG file.",
+  "tour.reset.title": "12. Reset",
+  "tour.reset.body":
+    "Clears the canvas and the simulation at any moment. Examples shows ready-made curves; Help starts this tour again.",
+} as const;
+
+/** A key of the message catalog. */
+export type MessageKey = keyof typeof en;
+
+/** A complete catalog: one text per key. */
+export type Catalog = Record<MessageKey, string>;

@@ -1,0 +1,203 @@
+// The message catalog: the current language, t(key), locale numbers, and the static labels.
+import { type Catalog, en, type MessageKey } from "./en";
+import { hu } from "./hu";
+import { sk } from "./sk";
+
+export type { MessageKey } from "./en";
+
+/** The languages the app speaks. */
+export type Lang = "en" | "sk" | "hu";
+
+/** Every catalog, by language. */
+export const CATALOGS: Record<Lang, Catalog> = { en, sk, hu };
+
+/** The languages in the order the language select lists them. */
+export const LANGS: readonly Lang[] = ["en", "sk", "hu"];
+
+const STORE_KEY = "curvelab.language";
+let current: Lang = "en";
+const listeners = new Set<(l: Lang) => void>();
+
+/** The language for a BCP 47 tag such as "sk-SK" or "hu"; English for anything else. */
+export function langFor(tag: string | undefined): Lang {
+  const base = (tag ?? "").toLowerCase().split(/[-_]/)[0] ?? "";
+  return (LANGS as readonly string[]).includes(base) ? (base as Lang) : "en";
+}
+
+/** The current language. */
+export function language(): Lang {
+  return current;
+}
+
+/** Switches the language and tells every listener; remembered in `storage` when given. */
+export function setLanguage(lang: Lang, storage?: Storage): void {
+  current = lang;
+  try {
+    storage?.setItem(STORE_KEY, lang);
+  } catch {
+    // storage may be unavailable (private mode): the choice then lasts for this session
+  }
+  for (const cb of listeners) cb(lang);
+}
+
+/** The remembered language, else the system's. */
+export function initialLanguage(storage: Storage | undefined, systemTag: string | undefined): Lang {
+  let saved: string | null = null;
+  try {
+    saved = storage?.getItem(STORE_KEY) ?? null;
+  } catch {
+    saved = null;
+  }
+  return saved && (LANGS as readonly string[]).includes(saved) ? (saved as Lang) : langFor(systemTag);
+}
+
+/** Calls `cb` after every language change; returns the function that stops it. */
+export function onLanguage(cb: (l: Lang) => void): () => void {
+  listeners.add(cb);
+  return () => listeners.delete(cb);
+}
+
+/** The text of `key` in the current language with `{name}` placeholders filled. */
+export function t(key: MessageKey, vars: Record<string, string | number> = {}): string {
+  const text = CATALOGS[current][key] ?? en[key];
+  return text.replace(/\{(\w+)\}/g, (m, name: string) =>
+    name in vars ? String(vars[name]) : m,
+  );
+}
+
+/** A number in the current language's style (decimal comma in sk and hu). */
+export function fmtNumber(x: number, maxDigits = 4): string {
+  const v = Object.is(x, -0) || Math.abs(x) < 0.5 * 10 ** -maxDigits ? 0 : x;
+  return new Intl.NumberFormat(current, { maximumFractionDigits: maxDigits, useGrouping: false })
+    .format(v)
+    .replace("-", "−");
+}
+
+/** True when the current language writes decimals with a comma. */
+export function decimalComma(): boolean {
+  return fmtNumber(1.5).includes(",");
+}
+
+/** English sentences the model makes, and the catalog entry each becomes. */
+const SENTENCES: [RegExp, MessageKey, string[]][] = [
+  [/^Place P(\d+) with a left click \((\d+) of (\d+)\)$/, "hint.placeP", ["i", "k", "n"]],
+  [/^Now place the vector of P(\d+) with a right click$/, "hint.placeV", ["i"]],
+  [/^Place P(\d+) with a left click first$/, "hint.placePFirst", ["i"]],
+  [
+    /^All points are placed: drag a point to move it, or press Reset to start again$/,
+    "hint.allPlaced",
+    [],
+  ],
+  [/^(.+) has no vectors: place points with a left click$/, "hint.noVectors", ["kind"]],
+  [/^Opened (.+)$/, "msg.opened", ["name"]],
+];
+
+/** A sentence of the model in the current language (as it is when the catalog does not know it). */
+export function translateSentence(text: string): string {
+  if (current === "en" || text === "") return text;
+  for (const [re, key, names] of SENTENCES) {
+    const m = re.exec(text);
+    if (!m) continue;
+    const vars: Record<string, string> = {};
+    names.forEach((n, i) => {
+      vars[n] = m[i + 1] ?? "";
+    });
+    if (vars.kind) vars.kind = kindLabelFromEnglish(vars.kind);
+    return t(key, vars);
+  }
+  return text;
+}
+
+function kindLabelFromEnglish(label: string): string {
+  for (const k of Object.keys(en) as MessageKey[]) {
+    if (k.startsWith("kind.") && en[k] === label) return t(k);
+  }
+  return label;
+}
+
+/** The static labels of the main screen: element id, catalog key, and where the text goes. */
+const STATIC: [string, MessageKey, "text" | "title" | "label"][] = [
+  ["open", "ui.open", "text"],
+  ["open", "ui.open.title", "title"],
+  ["export", "ui.export", "text"],
+  ["export", "ui.export.title", "title"],
+  ["save-image", "ui.saveImage", "text"],
+  ["save-image", "ui.saveImage.title", "title"],
+  ["reset", "ui.reset", "text"],
+  ["reset", "ui.reset.title", "title"],
+  ["undo", "ui.undo", "text"],
+  ["redo", "ui.redo", "text"],
+  ["list-title", "ui.list", "text"],
+  ["insert-point", "ui.insert", "text"],
+  ["delete-point", "ui.delete", "text"],
+  ["import", "ui.import", "text"],
+  ["export-list", "ui.exportList", "text"],
+  ["set-count", "ui.set", "text"],
+  ["help", "ui.help", "text"],
+  ["examples-label", "ui.examples", "text"],
+  ["formula-title", "ui.formula", "text"],
+  ["indices", "ui.indices", "label"],
+  ["construction", "ui.construction", "label"],
+  ["snap-grid", "ui.snap", "label"],
+  ["hints-toggle", "ui.hints", "label"],
+  ["point-count", "ui.points", "label"],
+  ["speed", "ui.speed", "label"],
+  ["dt", "ui.dt", "label"],
+  ["language", "ui.language", "label"],
+];
+
+/** Writes the static labels of `doc` in the current language. */
+export function applyStatic(doc: Document): void {
+  doc.documentElement.lang = current;
+  for (const [id, key, where] of STATIC) {
+    const el = doc.getElementById(id);
+    if (!el) continue;
+    const text = t(key);
+    if (where === "title") el.title = text;
+    else if (where === "text") el.textContent = text;
+    else setLabelOf(doc, el, text);
+  }
+  const legend = doc.querySelector("#curve-chooser > legend");
+  if (legend) legend.textContent = t("ui.curve");
+  const titles: [string, MessageKey][] = [
+    ["chooser-interpolation", "ui.interpolation"],
+    ["chooser-approximation", "ui.approximation"],
+  ];
+  for (const [id, key] of titles) {
+    const el = doc.getElementById(id);
+    if (el) el.textContent = t(key);
+  }
+  for (const input of doc.querySelectorAll<HTMLInputElement>('input[name="curve"]')) {
+    const key = `kind.${input.value}` as MessageKey;
+    const label = input.parentElement;
+    if (label && key in en) replaceTrailingText(label, ` ${t(key)}`);
+  }
+  const preset = doc.getElementById("csv-preset");
+  for (const opt of preset?.querySelectorAll("option") ?? []) {
+    if (opt.value === "canonical") opt.textContent = t("ui.preset.canonical");
+    if (opt.value === "spreadsheet") opt.textContent = t("ui.preset.spreadsheet");
+  }
+}
+
+/** The Play button's word for a simulation state. */
+export function playLabel(state: string): string {
+  return t(state === "running" ? "ui.pause" : state === "done" ? "ui.replay" : "ui.play");
+}
+
+function setLabelOf(doc: Document, input: HTMLElement, text: string): void {
+  const wrapping = input.closest("label");
+  if (wrapping) {
+    replaceTrailingText(wrapping, ` ${text}`);
+    return;
+  }
+  const forLabel = doc.querySelector(`label[for="${input.id}"]`);
+  if (forLabel) forLabel.textContent = text;
+}
+
+/** Replaces the last text node of `el` (a label that also holds its input). */
+function replaceTrailingText(el: Element, text: string): void {
+  const nodes = [...el.childNodes].filter((n) => n.nodeType === 3 && n.textContent?.trim());
+  const last = nodes[nodes.length - 1];
+  if (last) last.textContent = text;
+  else el.append(el.ownerDocument.createTextNode(text));
+}
