@@ -2,6 +2,8 @@
 
 import type { Evaluation, Xy } from "./api";
 import * as api from "./api";
+import { mountGuidance } from "./help/guide";
+import { playLabel, translateSentence } from "./i18n";
 import { mountCanvasKeys, mountShortcuts, parseNumber } from "./input/keyboard";
 import { mountPointer } from "./input/pointer";
 import { errorText } from "./model/edit";
@@ -34,6 +36,7 @@ export async function start(doc: Document): Promise<void> {
   );
   const ui = new Ui(doc, win, model);
   ui.mount();
+  mountGuidance(doc, win, model);
 }
 
 /** The view-side state (toggles, cursor, construction) and the wiring. */
@@ -236,7 +239,7 @@ class Ui {
     const hint = req(this.doc, "hint");
     const refused = performance.now() < this.refusedUntil;
     const text = refused ? this.refusedText : this.model.hint();
-    hint.textContent = text;
+    hint.textContent = translateSentence(text);
     hint.classList.toggle("refused", refused);
     hint.classList.toggle("empty", text === "");
     this.cursor(...this.lastCursor); // its size changed: place it again
@@ -246,7 +249,7 @@ class Ui {
 
   private message(text: string, level: "info" | "error"): void {
     const el = req(this.doc, "message");
-    el.textContent = text;
+    el.textContent = translateSentence(text);
     el.className = level === "error" ? "error" : "info";
     if (this.messageTimer !== undefined) this.win.clearTimeout(this.messageTimer);
     this.messageTimer = this.win.setTimeout(
@@ -352,7 +355,7 @@ class Ui {
     dis("delete-point", model.selected === null);
     dis("insert-point", model.selected === null || !isVariable(model.kind));
     const play = req(doc, "play");
-    const label = s === "running" ? "Pause" : s === "done" ? "Replay" : "Play";
+    const label = playLabel(s);
     play.textContent = label;
     play.setAttribute("aria-label", `${label} the simulation`);
   }

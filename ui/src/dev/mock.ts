@@ -65,6 +65,7 @@ function evaluate(curve: CurveId, points: Xy[], arc: number, t: number): Evaluat
       point: cur[0] as Xy,
       derivative: d,
       weights,
+      basis: weights,
       weighted: points.map((_, i) => i),
       construction: { type: "bezier", levels },
       rPoints: [],

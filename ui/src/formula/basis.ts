@@ -5,7 +5,12 @@ import type { CurveId, Evaluation, Xy } from "../api";
 export const GRID = 50;
 
 /** Evaluates one arc at t (api.evalCurve, or a fake in tests). */
-export type Evaluate = (curve: CurveId, points: Xy[], arc: number, t: number) => Promise<Evaluation>;
+export type Evaluate = (
+  curve: CurveId,
+  points: Xy[],
+  arc: number,
+  t: number,
+) => Promise<Evaluation>;
 
 /** basis[k][i]: function i at t = k / GRID. */
 export type BasisTable = number[][];
@@ -22,7 +27,7 @@ export class BasisSampler {
 
   /** The cache key: one table per Bézier degree, one per other family. */
   static key(curve: CurveId, points: number): string {
-    return curve.startsWith("bezier") ? `bezier:${points - 1}` : curve.split("-")[0] ?? curve;
+    return curve.startsWith("bezier") ? `bezier:${points - 1}` : (curve.split("-")[0] ?? curve);
   }
 
   /** The table for `curve` with these placed points (arc 0). */

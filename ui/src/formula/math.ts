@@ -1,4 +1,5 @@
 // TeX to MathML with Temml, with every style attribute removed (the CSP allows no inline styles).
+import "temml/dist/Temml-Local.css";
 import temml from "temml";
 
 /** MathML markup for `tex`, without style attributes; an error message in <merror> when it fails. */

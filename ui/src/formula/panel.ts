@@ -1,10 +1,18 @@
 // The formula panel (F): the general form, the same formula with the numbers at t, the basis plot.
+import "./formula.css";
 import type { CurveId, Evaluation, Xy } from "../api";
-import { decimalComma, fmtNumber, type MessageKey, t as tr } from "../i18n";
+import { decimalComma, fmtNumber, language, type MessageKey, t as tr } from "../i18n";
 import { BasisSampler, type Evaluate } from "./basis";
 import { setMath, setSubscriptedText } from "./math";
 import { drawBasis } from "./plot";
-import { arcRangeTex, basisNames, familyOf, generalTex, type NumberStyle, substitutedTex } from "./tex";
+import {
+  arcRangeTex,
+  basisNames,
+  familyOf,
+  generalTex,
+  type NumberStyle,
+  substitutedTex,
+} from "./tex";
 
 /** What the panel reads of the project (the Model satisfies it). */
 export interface FormulaSource {
@@ -17,7 +25,8 @@ export interface FormulaSource {
 
 /** The number style of the current language. */
 export function numberStyle(): NumberStyle {
-  return { num: (x) => fmtNumber(x, 4), comma: decimalComma() };
+  const lang = language();
+  return { num: (x) => fmtNumber(x, 4, lang), comma: decimalComma(lang) };
 }
 
 /** Keeps the formula panel in step with the project and the current t. */
@@ -91,9 +100,13 @@ export class FormulaPanel {
     setMath(this.general, range ? `${generalTex(s.curve)},\\quad ${range}` : generalTex(s.curve));
     const f = familyOf(s.curve);
     const n = s.curvePoints.length;
-    if (f === "hermite") setSubscriptedText(this.degree, tr("formula.degreeHermite", { n: s.arcTotal }));
+    if (f === "hermite")
+      setSubscriptedText(this.degree, tr("formula.degreeHermite", { n: s.arcTotal }));
     else if (f === "bezier")
-      setSubscriptedText(this.degree, tr("formula.degreeBezier", { n: Math.max(n - 1, 1), count: n }));
+      setSubscriptedText(
+        this.degree,
+        tr("formula.degreeBezier", { n: Math.max(n - 1, 1), count: n }),
+      );
     else setSubscriptedText(this.degree, tr("formula.degreeCoons", { arcs: s.arcTotal }));
     setSubscriptedText(this.about, tr(`about.${f}` as MessageKey));
     this.plot.setAttribute("aria-label", tr("formula.plotLabel"));

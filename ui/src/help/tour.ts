@@ -54,7 +54,10 @@ export function readMemory(storage: Storage | undefined): TourMemory {
   return {
     offered: get(KEYS.offered) === "1",
     finished: get(KEYS.finished) === "1",
-    step: get(KEYS.step) !== null && Number.isInteger(step) && step >= 0 && step < TOUR.length ? step : null,
+    step:
+      get(KEYS.step) !== null && Number.isInteger(step) && step >= 0 && step < TOUR.length
+        ? step
+        : null,
   };
 }
 

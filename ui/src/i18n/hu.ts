@@ -55,15 +55,18 @@ export const hu: Catalog = {
   "hint.placePFirst": "Előbb helyezze el a P{i} pontot bal kattintással",
   "hint.allPlaced":
     "Minden pont a helyén van: egy pontot húzással mozgathat, vagy a Törlés gombbal újrakezdheti",
-  "hint.noVectors": "A(z) {kind} görbének nincsenek vektorai: a pontokat bal kattintással helyezze el",
+  "hint.noVectors":
+    "A(z) {kind} görbének nincsenek vektorai: a pontokat bal kattintással helyezze el",
   "msg.opened": "Megnyitva: {name}",
   "msg.example": "{count} pont beolvasva innen: {name}; a szimuláció elindult",
-  "msg.exampleVectors": "{count} pont és {vectors} vektor beolvasva innen: {name}; a szimuláció elindult",
+  "msg.exampleVectors":
+    "{count} pont és {vectors} vektor beolvasva innen: {name}; a szimuláció elindult",
   "msg.exampleFailed": "A(z) {name} példát nem sikerült betölteni: {error}",
   "formula.general": "Általános alak",
   "formula.at": "t = {t} esetén, {arc}. ív:",
   "formula.none": "Helyezze el az összes pontot, és indítsa el a szimulációt a számokhoz.",
-  "formula.degreeHermite": "n = {n} ív, mindegyik harmadfokú; a j. ív a P_j, P_{j+1}, V_j, V_{j+1} adatokat használja.",
+  "formula.degreeHermite":
+    "n = {n} ív, mindegyik harmadfokú; a j. ív a P_j, P_{j+1}, V_j, V_{j+1} adatokat használja.",
   "formula.degreeBezier": "Fokszám n = {n}: {count} kontrollpont.",
   "formula.degreeCoons": "{arcs} ív; a j. ív a P_j … P_{j+3} pontokat használja.",
   "formula.basis": "Bázisfüggvények a t ∈ [0, 1] intervallumon",

@@ -48,7 +48,9 @@ export function initialLanguage(storage: Storage | undefined, systemTag: string 
   } catch {
     saved = null;
   }
-  return saved && (LANGS as readonly string[]).includes(saved) ? (saved as Lang) : langFor(systemTag);
+  return saved && (LANGS as readonly string[]).includes(saved)
+    ? (saved as Lang)
+    : langFor(systemTag);
 }
 
 /** Calls `cb` after every language change; returns the function that stops it. */
@@ -60,22 +62,20 @@ export function onLanguage(cb: (l: Lang) => void): () => void {
 /** The text of `key` in the current language with `{name}` placeholders filled. */
 export function t(key: MessageKey, vars: Record<string, string | number> = {}): string {
   const text = CATALOGS[current][key] ?? en[key];
-  return text.replace(/\{(\w+)\}/g, (m, name: string) =>
-    name in vars ? String(vars[name]) : m,
-  );
+  return text.replace(/\{(\w+)\}/g, (m, name: string) => (name in vars ? String(vars[name]) : m));
 }
 
-/** A number in the current language's style (decimal comma in sk and hu). */
-export function fmtNumber(x: number, maxDigits = 4): string {
+/** A number in the style of `lang` (default: the current language; decimal comma in sk and hu). */
+export function fmtNumber(x: number, maxDigits = 4, lang: Lang = current): string {
   const v = Object.is(x, -0) || Math.abs(x) < 0.5 * 10 ** -maxDigits ? 0 : x;
-  return new Intl.NumberFormat(current, { maximumFractionDigits: maxDigits, useGrouping: false })
+  return new Intl.NumberFormat(lang, { maximumFractionDigits: maxDigits, useGrouping: false })
     .format(v)
     .replace("-", "−");
 }
 
-/** True when the current language writes decimals with a comma. */
-export function decimalComma(): boolean {
-  return fmtNumber(1.5).includes(",");
+/** True when `lang` (default: the current language) writes decimals with a comma. */
+export function decimalComma(lang: Lang = current): boolean {
+  return fmtNumber(1.5, 1, lang).includes(",");
 }
 
 /** English sentences the model makes, and the catalog entry each becomes. */

@@ -64,7 +64,8 @@ export const sk: Catalog = {
   "formula.general": "Všeobecný tvar",
   "formula.at": "Pre t = {t}, oblúk {arc}:",
   "formula.none": "Umiestnite všetky body a spustite simuláciu, aby ste videli čísla.",
-  "formula.degreeHermite": "n = {n} oblúkov, každý je kubika; oblúk j používa P_j, P_{j+1}, V_j, V_{j+1}.",
+  "formula.degreeHermite":
+    "n = {n} oblúkov, každý je kubika; oblúk j používa P_j, P_{j+1}, V_j, V_{j+1}.",
   "formula.degreeBezier": "Stupeň n = {n}: {count} riadiacich bodov.",
   "formula.degreeCoons": "Oblúkov: {arcs}; oblúk j používa P_j … P_{j+3}.",
   "formula.basis": "Bázové funkcie pre t ∈ [0, 1]",

@@ -9,6 +9,7 @@ describe("weights readout", () => {
       derivative: [0, 0] as [number, number],
       weights: [0.648, 0.352, 0.144, -0.096],
       weighted: [2, 4, 3, 5],
+      basis: [0.648, 0.352, 0.144, -0.096],
       construction: { type: "bezier" as const, levels: [] },
       rPoints: [],
     };

@@ -1,0 +1,196 @@
+// Mounts the guidance: formula panel, walkthrough and its offer, examples menu, hints, language.
+import "./guidance.css";
+import * as api from "../api";
+import { FormulaPanel } from "../formula/panel";
+import { applyStatic, language, onLanguage, t } from "../i18n";
+import type { Model } from "../model/project";
+import { countEntries, EXAMPLES, type Example, exampleTitle } from "./examples";
+import { mountHintsToggle, mountLanguage } from "./hints";
+import { readMemory, TOUR, Tour } from "./tour";
+
+/** What the guidance gives the rest of the app. */
+export interface Guidance {
+  tour: Tour;
+  formula: FormulaPanel;
+  /** Loads a bundled example by id (the file name without .csv). */
+  loadExample(id: string): Promise<void>;
+}
+
+function storageOf(win: Window): Storage | undefined {
+  try {
+    return win.localStorage;
+  } catch {
+    return undefined;
+  }
+}
+
+/** Mounts every guidance part into `doc`; call once, after the model and panels exist. */
+export function mountGuidance(doc: Document, win: Window, model: Model): Guidance {
+  const storage = storageOf(win);
+  mountLanguage(doc, storage, win.navigator.language);
+  mountHintsToggle(doc, storage);
+
+  const formula = new FormulaPanel(doc, model, api.evalCurve);
+  const refresh = () => formula.update();
+  for (const ev of ["project", "samples", "plotted", "sim"] as const) model.events.on(ev, refresh);
+  formula.update();
+
+  const tour = new Tour(doc, storage);
+  const help = doc.getElementById("help");
+  help?.addEventListener("click", () => {
+    hideOffer(doc);
+    tour.start();
+  });
+  win.addEventListener("keydown", (e) => {
+    if (e.key === "F1") {
+      e.preventDefault();
+      hideOffer(doc);
+      tour.start();
+    }
+  });
+  showOffer(doc, tour, storage);
+
+  const loadExample = async (id: string) => {
+    const ex = EXAMPLES.find((e) => e.id === id);
+    if (!ex) return;
+    try {
+      const opened = await api.importText(ex.file, ex.text);
+      model.load(opened);
+      const { points, vectors } = countEntries(opened);
+      model.say(
+        vectors > 0
+          ? t("msg.exampleVectors", { count: points, vectors, name: ex.file })
+          : t("msg.example", { count: points, name: ex.file }),
+      );
+    } catch (e) {
+      model.say(
+        t("msg.exampleFailed", { name: ex.file, error: api.toApiError(e).message }),
+        "error",
+      );
+    }
+  };
+  mountExamples(doc, loadExample);
+
+  onLanguage(() => {
+    applyStatic(doc);
+    formula.relabel();
+    fillExamples(doc);
+    relabelOffer(doc, storage);
+    model.events.emit("project", undefined); // the hint and buttons re-read their words
+  });
+  return { tour, formula, loadExample };
+}
+
+// ---- the offer on first start ------------------------------------------------------------------
+
+function showOffer(doc: Document, tour: Tour, storage: Storage | undefined): void {
+  const box = doc.getElementById("help-offer");
+  if (!box) return;
+  const mem = readMemory(storage);
+  if (mem.finished || (mem.offered && mem.step === null)) return;
+  relabelOffer(doc, storage);
+  box.hidden = false;
+  doc.getElementById("help-offer-start")?.addEventListener("click", () => {
+    hideOffer(doc);
+    tour.start();
+  });
+  doc.getElementById("help-offer-later")?.addEventListener("click", () => {
+    hideOffer(doc);
+    try {
+      storage?.setItem("curvelab.tour.offered", "1");
+    } catch {
+      // no storage: it is offered again next time
+    }
+  });
+}
+
+function relabelOffer(doc: Document, storage: Storage | undefined): void {
+  const mem = readMemory(storage);
+  const resume = mem.step !== null && mem.step > 0;
+  const text = doc.getElementById("help-offer-text");
+  if (text)
+    text.textContent = resume
+      ? t("help.offerResume", { step: (mem.step ?? 0) + 1 })
+      : t("help.offer");
+  const start = doc.getElementById("help-offer-start");
+  if (start) start.textContent = resume ? t("help.resume") : t("help.start");
+  const later = doc.getElementById("help-offer-later");
+  if (later) later.textContent = t("help.later");
+}
+
+function hideOffer(doc: Document): void {
+  const box = doc.getElementById("help-offer");
+  if (box) box.hidden = true;
+}
+
+// ---- the examples menu -------------------------------------------------------------------------
+
+function mountExamples(doc: Document, load: (id: string) => Promise<void>): void {
+  const button = doc.getElementById("examples");
+  const menu = doc.getElementById("examples-menu");
+  if (!button || !menu) return;
+  fillExamples(doc);
+  const close = (focusButton: boolean) => {
+    menu.hidden = true;
+    button.setAttribute("aria-expanded", "false");
+    if (focusButton) button.focus();
+  };
+  button.addEventListener("click", () => {
+    const open = menu.hidden;
+    menu.hidden = !open;
+    button.setAttribute("aria-expanded", String(open));
+    if (open) menu.querySelector<HTMLButtonElement>("button")?.focus();
+  });
+  menu.addEventListener("click", (e) => {
+    const item = (e.target as HTMLElement).closest<HTMLButtonElement>("button[data-example]");
+    if (!item) return;
+    close(false);
+    void load(item.dataset.example ?? "");
+  });
+  menu.addEventListener("keydown", (e) => {
+    const items = [...menu.querySelectorAll<HTMLButtonElement>("button[data-example]")];
+    const i = items.indexOf(doc.activeElement as HTMLButtonElement);
+    if (e.key === "Escape") close(true);
+    else if (e.key === "ArrowDown") items[(i + 1) % items.length]?.focus();
+    else if (e.key === "ArrowUp") items[(i - 1 + items.length) % items.length]?.focus();
+    else return;
+    e.preventDefault();
+  });
+  doc.addEventListener("click", (e) => {
+    const target = e.target as Node;
+    if (!menu.hidden && !menu.contains(target) && !button.contains(target)) close(false);
+  });
+}
+
+function fillExamples(doc: Document): void {
+  const menu = doc.getElementById("examples-menu");
+  if (!menu) return;
+  const lang = language();
+  const groups: [string, Example[]][] = [
+    ["fig", EXAMPLES.filter((e) => e.id.startsWith("fig"))],
+    ["task", EXAMPLES.filter((e) => e.id.startsWith("task"))],
+    ["shape", EXAMPLES.filter((e) => e.id.startsWith("shape"))],
+  ];
+  const items: HTMLElement[] = [];
+  for (const [, list] of groups) {
+    if (items.length > 0 && list.length > 0) {
+      const sep = doc.createElement("div");
+      sep.className = "menu-sep";
+      sep.setAttribute("role", "separator");
+      items.push(sep);
+    }
+    for (const ex of list) {
+      const b = doc.createElement("button");
+      b.type = "button";
+      b.id = `example-${ex.id}`;
+      b.dataset.example = ex.id;
+      b.setAttribute("role", "menuitem");
+      b.textContent = exampleTitle(ex, lang);
+      items.push(b);
+    }
+  }
+  menu.replaceChildren(...items);
+}
+
+/** The number of walkthrough steps (for tests and the offer text). */
+export const TOUR_LENGTH = TOUR.length;
