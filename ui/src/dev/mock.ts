@@ -172,6 +172,16 @@ const FIGURE8: OpenedProject = {
   replay: [0.01, 0.02, 0.03, 0.04, 0.05].map((s) => stepTs(0, s)),
 };
 
+/** A rough stand-in for the core's CSV reader (P and V rows, curve line), for the mock only. */
+function mockImport(name: string, text: string): OpenedProject {
+  const lines = text.split("\n");
+  const curve = (/^# curve: (\S+)/m.exec(text)?.[1] ?? null) as CurveId | null;
+  const points = lines
+    .filter((l) => /^[PV],/.test(l))
+    .map((l) => [Number(l.split(",")[2]), Number(l.split(",")[3])] as Xy);
+  return { path: name, name, curve, points, replay: [] };
+}
+
 mockIPC(
   (cmd, payload) => {
     const req = (payload as { request?: Record<string, unknown> } | undefined)?.request ?? {};
@@ -195,6 +205,8 @@ mockIPC(
         return FIGURE8;
       case "open_path":
         return FIGURE8;
+      case "import_text":
+        return mockImport(req.name as string, req.text as string);
       case "export_project":
         return "/home/student/curve.csv";
       case "save_image":

@@ -9,7 +9,7 @@ import {
   arcRangeTex,
   basisNames,
   familyOf,
-  generalTex,
+  generalLinesTex,
   type NumberStyle,
   substitutedTex,
 } from "./tex";
@@ -97,7 +97,12 @@ export class FormulaPanel {
   private showGeneral(): void {
     const s = this.src;
     const range = arcRangeTex(s.curve, s.arcTotal);
-    setMath(this.general, range ? `${generalTex(s.curve)},\\quad ${range}` : generalTex(s.curve));
+    setMath(this.general, generalLinesTex(s.curve));
+    const rangeEl = this.doc.getElementById("formula-range");
+    if (rangeEl) {
+      rangeEl.replaceChildren();
+      if (range) setMath(rangeEl, range, false);
+    }
     const f = familyOf(s.curve);
     const n = s.curvePoints.length;
     if (f === "hermite")

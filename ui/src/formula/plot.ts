@@ -111,5 +111,16 @@ export function drawBasis(
     ctx.lineTo(sx(t), sy(1));
     ctx.stroke();
     ctx.setLineDash([]);
+    const pos = t * last;
+    const k = Math.min(Math.floor(pos), last - 1);
+    const f = pos - k;
+    for (let i = 0; i < count; i++) {
+      const a = table[k]?.[i] ?? 0;
+      const b = table[k + 1]?.[i] ?? a;
+      ctx.fillStyle = basisColor(family, i, count);
+      ctx.beginPath();
+      ctx.arc(sx(t), vy(a + (b - a) * f), 3.5, 0, 2 * Math.PI);
+      ctx.fill();
+    }
   }
 }

@@ -40,31 +40,86 @@ function binomial(n: number, k: number): number {
   return Math.round(r);
 }
 
-/**
- * The general formula of `curve` as TeX. `degree` is the Bézier degree (points − 1), the number
- * of Hermite arcs, or the number of Coons arcs; the fixed kinds ignore it.
- */
-export function generalTex(curve: CurveId): string {
+/** The general formula of `curve` as its head and its terms (each a basis function times an entry). */
+export function generalTerms(curve: CurveId): { head: string; terms: string[]; sixth: boolean } {
+  const j = (k: number) => (k === 0 ? "j" : `j+${k}`);
   switch (curve) {
     case "hermite-1":
-      return `H(t)=(${HERMITE_F[0]})\\,P_0+(${HERMITE_F[1]})\\,P_1+(${HERMITE_F[2]})\\,V_0+(${HERMITE_F[3]})\\,V_1`;
+      return {
+        head: "H(t)",
+        terms: [
+          `(${HERMITE_F[0]})\\,P_0`,
+          `(${HERMITE_F[1]})\\,P_1`,
+          `(${HERMITE_F[2]})\\,V_0`,
+          `(${HERMITE_F[3]})\\,V_1`,
+        ],
+        sixth: false,
+      };
     case "hermite-2":
     case "hermite-3":
     case "hermite-n":
-      return `H_j(t)=(${HERMITE_F[0]})\\,P_j+(${HERMITE_F[1]})\\,P_{j+1}+(${HERMITE_F[2]})\\,V_j+(${HERMITE_F[3]})\\,V_{j+1}`;
+      return {
+        head: "H_j(t)",
+        terms: [
+          `(${HERMITE_F[0]})\\,P_j`,
+          `(${HERMITE_F[1]})\\,P_{j+1}`,
+          `(${HERMITE_F[2]})\\,V_j`,
+          `(${HERMITE_F[3]})\\,V_{j+1}`,
+        ],
+        sixth: false,
+      };
     case "bezier-1":
-      return "B(t)=(1-t)\\,P_0+t\\,P_1";
+      return { head: "B(t)", terms: ["(1-t)\\,P_0", "t\\,P_1"], sixth: false };
     case "bezier-2":
-      return "B(t)=(1-t)^2\\,P_0+2t(1-t)\\,P_1+t^2\\,P_2";
+      return { head: "B(t)", terms: ["(1-t)^2\\,P_0", "2t(1-t)\\,P_1", "t^2\\,P_2"], sixth: false };
     case "bezier-3":
-      return "B(t)=(1-t)^3\\,P_0+3t(1-t)^2\\,P_1+3t^2(1-t)\\,P_2+t^3\\,P_3";
+      return {
+        head: "B(t)",
+        terms: ["(1-t)^3\\,P_0", "3t(1-t)^2\\,P_1", "3t^2(1-t)\\,P_2", "t^3\\,P_3"],
+        sixth: false,
+      };
     case "bezier-n":
-      return "B(t)=\\sum_{i=0}^{n}\\binom{n}{i}(1-t)^{n-i}\\,t^{i}\\,P_i";
+      return {
+        head: "B(t)",
+        terms: ["\\sum_{i=0}^{n}\\binom{n}{i}(1-t)^{n-i}\\,t^{i}\\,P_i"],
+        sixth: false,
+      };
     case "coons-4":
-      return `C(t)=\\tfrac{1}{6}\\big[${COONS_F[0]}\\,P_0+(${COONS_F[1]})\\,P_1+(${COONS_F[2]})\\,P_2+${COONS_F[3]}\\,P_3\\big]`;
-    case "coons-n":
-      return `C_j(t)=\\tfrac{1}{6}\\big[${COONS_F[0]}\\,P_j+(${COONS_F[1]})\\,P_{j+1}+(${COONS_F[2]})\\,P_{j+2}+${COONS_F[3]}\\,P_{j+3}\\big]`;
+    case "coons-n": {
+      const one = curve === "coons-4";
+      const p = (k: number) => (one ? `P_${k}` : k === 0 ? "P_j" : `P_{${j(k)}}`);
+      return {
+        head: one ? "C(t)" : "C_j(t)",
+        terms: [
+          `${COONS_F[0]}\\,${p(0)}`,
+          `(${COONS_F[1]})\\,${p(1)}`,
+          `(${COONS_F[2]})\\,${p(2)}`,
+          `${COONS_F[3]}\\,${p(3)}`,
+        ],
+        sixth: true,
+      };
+    }
   }
+}
+
+/** The general formula of `curve` on one line, as TeX. */
+export function generalTex(curve: CurveId): string {
+  const g = generalTerms(curve);
+  const sum = g.terms.join("+");
+  return g.sixth ? `${g.head}=\\tfrac{1}{6}\\big[${sum}\\big]` : `${g.head}=${sum}`;
+}
+
+/** The general formula one term a line (for a narrow panel), as TeX. */
+export function generalLinesTex(curve: CurveId): string {
+  const g = generalTerms(curve);
+  if (g.terms.length <= 2) return generalTex(curve);
+  const lines = g.terms.map((term, i) => {
+    const op = i === 0 ? "=" : "+";
+    const open = i === 0 && g.sixth ? "\\tfrac{1}{6}\\big[" : "";
+    const close = i === g.terms.length - 1 && g.sixth ? "\\big]" : "";
+    return `&${op}${open}${term}${close}`;
+  });
+  return `\\begin{aligned}${g.head}${lines.join("\\\\")}\\end{aligned}`;
 }
 
 /** Where the indices of arc j run, as TeX ("" for one-arc curves). */

@@ -52,7 +52,9 @@ export function mountLanguage(
       ...LANGS.map((l) => {
         const o = doc.createElement("option");
         o.value = l;
-        o.textContent = CATALOGS[l]["lang.name"];
+        o.textContent = l.toUpperCase();
+        o.title = CATALOGS[l]["lang.name"];
+        o.setAttribute("aria-label", CATALOGS[l]["lang.name"]);
         return o;
       }),
     );
