@@ -70,10 +70,10 @@ describe("the formula with numbers", () => {
     const tex = substitutedTex("hermite-n", 1, 0.5, hermiteHalf, dot);
     expect(tex).toBe(
       "\\begin{aligned}H_{1}(0.5)" +
-        "&=\\underbrace{0.5}_{2t^3-3t^2+1}\\cdot\\underbrace{\\left(0,\\ 0\\right)}_{\\color{#1f6feb}{P_{1}}}\\\\" +
-        "&+\\underbrace{0.5}_{-2t^3+3t^2}\\cdot\\underbrace{\\left(100,\\ 0\\right)}_{\\color{#1f6feb}{P_{2}}}\\\\" +
-        "&+\\underbrace{0.125}_{t^3-2t^2+t}\\cdot\\underbrace{\\left(100,\\ 100\\right)}_{\\color{#d9480f}{V_{1}}}\\\\" +
-        "&+\\underbrace{-0.125}_{t^3-t^2}\\cdot\\underbrace{\\left(100,\\ -100\\right)}_{\\color{#d9480f}{V_{2}}}\\\\" +
+        "&=0.5\\cdot\\underbrace{\\left(0,\\ 0\\right)}_{\\color{#1f6feb}{P_{1}}}\\\\" +
+        "&+0.5\\cdot\\underbrace{\\left(100,\\ 0\\right)}_{\\color{#1f6feb}{P_{2}}}\\\\" +
+        "&+0.125\\cdot\\underbrace{\\left(100,\\ 100\\right)}_{\\color{#d9480f}{V_{1}}}\\\\" +
+        "&+(-0.125)\\cdot\\underbrace{\\left(100,\\ -100\\right)}_{\\color{#d9480f}{V_{2}}}\\\\" +
         "&=\\left(50,\\ 25\\right)\\end{aligned}",
     );
   });
@@ -91,7 +91,7 @@ describe("the formula with numbers", () => {
     const tex = substitutedTex("hermite-1", 0, 0.25, hermiteHalf, st);
     expect(tex).toContain("H(0{,}25)");
     expect(tex).toContain("\\left(100;\\ -100\\right)");
-    expect(tex).toContain("\\underbrace{0{,}125}");
+    expect(tex).toContain("&+0{,}125\\cdot");
   });
 
   it("shortens long Bézier sums to the first and last three terms", () => {
@@ -108,7 +108,7 @@ describe("the formula with numbers", () => {
       rPoints: [],
     };
     const tex = substitutedTex("bezier-n", 0, 0.5, ev, dot);
-    expect(tex.match(/\\underbrace\{0\.0833\}/g)?.length).toBe(6);
+    expect(tex.match(/0\.0833\\cdot/g)?.length).toBe(6);
     expect(tex).toContain("&+\\cdots");
     expect(tex).toContain("_{\\color{#1f6feb}{P_{11}}}");
     expect(tex).not.toContain("P_{5}}");

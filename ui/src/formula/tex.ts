@@ -166,7 +166,7 @@ export function terms(curve: CurveId, arc: number, ev: Evaluation): Term[] {
   if (c.type === "coons") {
     return c.controls.map((xy, i) => ({
       name: `P_{${arc + i}}`,
-      fn: `\\tfrac{1}{6}(${COONS_F[i] ?? ""})`,
+      fn: `\\tfrac{1}{6}${i === 1 || i === 2 ? `(${COONS_F[i]})` : (COONS_F[i] ?? "")}`,
       value: b[i] ?? 0,
       xy,
       role: "P" as const,
@@ -217,8 +217,8 @@ export function headTex(curve: CurveId, arc: number): string {
 }
 
 /**
- * The formula with numbers at t, one term a line: name(t) = Σ value·(x, y) = point, each value
- * labelled with its basis function and each coordinate pair with its point. Long sums keep
+ * The formula with numbers at t, one term a line: name(t) = Σ value·(x, y) = point, in the
+ * general form's order, each coordinate pair labelled with its point. Long sums keep
  * their first and last terms with "⋯" between. `point` is the core's answer at t.
  */
 export function substitutedTex(
@@ -235,7 +235,8 @@ export function substitutedTex(
     const op = i === 0 ? "=" : "+";
     if (term === null) return `&${op}\\cdots`;
     const name = `\\color{${ROLE_TEX_COLOR[term.role]}}{${term.name}}`;
-    return `&${op}\\underbrace{${numTex(term.value, s)}}_{${term.fn}}\\cdot\\underbrace{${xyTex(term.xy, s)}}_{${name}}`;
+    const v = numTex(term.value, s);
+    return `&${op}${v.startsWith("-") ? `(${v})` : v}\\cdot\\underbrace{${xyTex(term.xy, s)}}_{${name}}`;
   });
   const head = `${headTex(curve, arc)}(${numTex(t, s)})`;
   return `\\begin{aligned}${head}${lines.join("\\\\")}\\\\&=${xyTex(ev.point, s)}\\end{aligned}`;

@@ -38,6 +38,9 @@ export const en = {
   "ui.examples": "Examples",
   "ui.language": "Language",
   "ui.formula": "Formula (F)",
+  "ui.degreeNote":
+    "Degree: the number of arcs for Hermite (each arc a cubic), the polynomial degree for Bézier.",
+  "ui.step": "Step",
   "ui.arc": "arc {arc}/{total}",
   "kind.hermite-1": "Hermite, first degree",
   "kind.hermite-2": "Hermite, second degree",

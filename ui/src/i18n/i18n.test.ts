@@ -74,7 +74,7 @@ describe("messages", () => {
     );
     expect(
       translateSentence("Bézier, first degree has no vectors: place points with a left click"),
-    ).toBe("Bézierova, prvého stupňa nemá vektory: body umiestňujte ľavým kliknutím");
+    ).toBe("Bézierova, stupeň 1 nemá vektory: body umiestňujte ľavým kliknutím");
     expect(translateSentence("Line 3: expected a number")).toBe("Line 3: expected a number");
     setLanguage("en");
     expect(translateSentence("Place P0 with a left click (1 of 2)")).toBe(

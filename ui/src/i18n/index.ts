@@ -133,7 +133,8 @@ const STATIC: [string, MessageKey, "text" | "title" | "label"][] = [
   ["import", "ui.import", "text"],
   ["export-list", "ui.exportList", "text"],
   ["set-count", "ui.set", "text"],
-  ["help", "ui.help", "text"],
+  ["help-label", "ui.help", "text"],
+  ["help", "ui.help", "title"],
   ["examples-label", "ui.examples", "text"],
   ["formula-title", "ui.formula", "text"],
   ["indices", "ui.indices", "label"],
@@ -172,6 +173,12 @@ export function applyStatic(doc: Document): void {
     const label = input.parentElement;
     if (label && key in en) replaceTrailingText(label, ` ${t(key)}`);
   }
+  const note = doc.getElementById("degree-note");
+  if (note) note.textContent = t("ui.degreeNote");
+  for (const el of doc.querySelectorAll("#step-back .step-word"))
+    el.textContent = ` ${t("ui.step")}`;
+  for (const el of doc.querySelectorAll("#step-forward .step-word"))
+    el.textContent = `${t("ui.step")} `;
   const preset = doc.getElementById("csv-preset");
   for (const opt of preset?.querySelectorAll("option") ?? []) {
     if (opt.value === "canonical") opt.textContent = t("ui.preset.canonical");
