@@ -60,7 +60,9 @@ describe("FormulaPanel", () => {
     expect(text).toContain("0.375"); // 2 · 0.25 · 0.75
     expect(text).toContain("0.0625"); // 0.25²
     expect(text).toContain("123.25");
-    expect(doc.getElementById("formula-live-label")?.textContent).toBe("At t = 0.25, arc 1:");
+    expect(doc.getElementById("formula-live-label")?.textContent).toBe(
+      "At t = 0.25, arc 1 (j = 0):",
+    );
     expect(doc.querySelector("[style]")).toBeNull();
     expect(doc.getElementById("formula-general")?.querySelector("math")).not.toBeNull();
   });
@@ -84,7 +86,9 @@ describe("FormulaPanel", () => {
     await settle();
     setLanguage("en");
     expect(doc.getElementById("formula-live")?.textContent).toContain("123,25");
-    expect(doc.getElementById("formula-live-label")?.textContent).toBe("Pre t = 0,25, oblúk 1:");
+    expect(doc.getElementById("formula-live-label")?.textContent).toBe(
+      "Pre t = 0,25, oblúk 1 (j = 0):",
+    );
   });
 
   it("says what to do while there is no curve", () => {

@@ -161,7 +161,11 @@ export class FormulaPanel {
     const e = this.evaluation;
     if (!e) return;
     const st = numberStyle();
-    this.liveLabel.textContent = tr("formula.at", { t: fmtNumber(e.t, 4), arc: e.arc + 1 });
+    this.liveLabel.textContent = tr("formula.at", {
+      t: fmtNumber(e.t, 4),
+      arc: e.arc + 1,
+      j: e.arc,
+    });
     setMath(this.live, substitutedTex(this.src.curve, e.arc, e.t, e.ev, st));
     this.live.dataset.x = String(e.ev.point[0]);
     this.live.dataset.y = String(e.ev.point[1]);

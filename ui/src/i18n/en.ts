@@ -62,7 +62,7 @@ export const en = {
   "msg.exampleVectors": "{count} points and {vectors} vectors read from {name}; simulation started",
   "msg.exampleFailed": "The example {name} could not be loaded: {error}",
   "formula.general": "General form",
-  "formula.at": "At t = {t}, arc {arc}:",
+  "formula.at": "At t = {t}, arc {arc} (j = {j}):",
   "formula.none": "Place all the points and start the simulation to see the numbers.",
   "formula.degreeHermite": "n = {n} arcs, each a cubic; arc j uses P_j, P_{j+1}, V_j, V_{j+1}.",
   "formula.degreeBezier": "Degree n = {n}: {count} control points.",

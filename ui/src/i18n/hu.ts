@@ -66,7 +66,7 @@ export const hu: Catalog = {
     "{count} pont és {vectors} vektor beolvasva innen: {name}; a szimuláció elindult",
   "msg.exampleFailed": "A(z) {name} példát nem sikerült betölteni: {error}",
   "formula.general": "Általános alak",
-  "formula.at": "t = {t} esetén, {arc}. ív:",
+  "formula.at": "t = {t} esetén, {arc}. ív (j = {j}):",
   "formula.none": "Helyezze el az összes pontot, és indítsa el a szimulációt a számokhoz.",
   "formula.degreeHermite":
     "n = {n} ív, mindegyik harmadfokú; a j. ív a P_j, P_{j+1}, V_j, V_{j+1} adatokat használja.",

@@ -65,7 +65,7 @@ export const sk: Catalog = {
     "Zo súboru {name} načítaných bodov: {count}, vektorov: {vectors}; simulácia sa spustila",
   "msg.exampleFailed": "Príklad {name} sa nepodarilo načítať: {error}",
   "formula.general": "Všeobecný tvar",
-  "formula.at": "Pre t = {t}, oblúk {arc}:",
+  "formula.at": "Pre t = {t}, oblúk {arc} (j = {j}):",
   "formula.none": "Umiestnite všetky body a spustite simuláciu, aby ste videli čísla.",
   "formula.degreeHermite":
     "n = {n} oblúkov, každý je kubika; oblúk j používa P_j, P_{j+1}, V_j, V_{j+1}.",
