@@ -37,5 +37,7 @@ export function readTheme(doc: Document): Theme {
 
 /** The canvas font at a CSS pixel size. */
 export function font(px: number, weight = 500): string {
-  return `${weight} ${px}px system-ui, -apple-system, "Segoe UI", Roboto, sans-serif`;
+  // Only the generic family: fontconfig answers any unknown name with its default face (often a
+  // serif one), so a list of named families would pick a serif font on Linux.
+  return `${weight} ${px}px sans-serif`;
 }
