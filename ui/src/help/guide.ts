@@ -90,18 +90,16 @@ function showOffer(doc: Document, tour: Tour, storage: Storage | undefined): voi
   if (mem.finished || (mem.offered && mem.step === null)) return;
   relabelOffer(doc, storage);
   box.hidden = false;
+  try {
+    storage?.setItem("curvelab.tour.offered", "1");
+  } catch {
+    // no storage: it is offered again next time
+  }
   doc.getElementById("help-offer-start")?.addEventListener("click", () => {
     hideOffer(doc);
     tour.start();
   });
-  doc.getElementById("help-offer-later")?.addEventListener("click", () => {
-    hideOffer(doc);
-    try {
-      storage?.setItem("curvelab.tour.offered", "1");
-    } catch {
-      // no storage: it is offered again next time
-    }
-  });
+  doc.getElementById("help-offer-later")?.addEventListener("click", () => hideOffer(doc));
 }
 
 function relabelOffer(doc: Document, storage: Storage | undefined): void {
