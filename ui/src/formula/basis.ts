@@ -30,6 +30,31 @@ export class BasisSampler {
     return curve.startsWith("bezier") ? `bezier:${points - 1}` : (curve.split("-")[0] ?? curve);
   }
 
+  /**
+   * The table for `curve` whose Bézier degree is `degree` (ignored for the other families).
+   * The functions do not depend on the points, so it evaluates a stand-in curve of the same
+   * family: one Hermite or Coons arc, or a Bézier curve of that degree.
+   */
+  tableFor(curve: CurveId, degree: number): Promise<BasisTable> | null {
+    if (curve.startsWith("hermite"))
+      return this.table("hermite-n", [
+        [0, 0],
+        [1, 0],
+        [2, 0],
+        [3, 0],
+      ]);
+    if (curve.startsWith("coons"))
+      return this.table("coons-n", [
+        [0, 0],
+        [1, 0],
+        [2, 0],
+        [3, 0],
+      ]);
+    if (!Number.isInteger(degree) || degree < 1) return null;
+    const pts = Array.from({ length: degree + 1 }, (_, i) => [i, 0] as Xy);
+    return this.table(degree <= 3 ? (`bezier-${degree}` as CurveId) : "bezier-n", pts);
+  }
+
   /** The table for `curve` with these placed points (arc 0). */
   table(curve: CurveId, points: Xy[]): Promise<BasisTable> {
     const key = BasisSampler.key(curve, points.length);

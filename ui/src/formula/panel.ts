@@ -32,7 +32,7 @@ export function numberStyle(): NumberStyle {
 /** Keeps the formula panel in step with the project and the current t. */
 export class FormulaPanel {
   private readonly general: HTMLElement;
-  private readonly degree: HTMLElement;
+  private readonly degreeNote: HTMLElement;
   private readonly liveLabel: HTMLElement;
   private readonly live: HTMLElement;
   private readonly plot: HTMLCanvasElement;
@@ -55,7 +55,7 @@ export class FormulaPanel {
       return el;
     };
     this.general = get("formula-general");
-    this.degree = get("formula-degree");
+    this.degreeNote = get("formula-degree");
     this.liveLabel = get("formula-live-label");
     this.live = get("formula-live");
     this.plot = get("basis-plot") as HTMLCanvasElement;
@@ -86,6 +86,7 @@ export class FormulaPanel {
       delete this.live.dataset.x;
       delete this.live.dataset.y;
       this.liveLabel.textContent = tr("formula.none");
+      this.fetchTable();
       this.drawPlot(null);
       return;
     }
@@ -104,15 +105,16 @@ export class FormulaPanel {
       if (range) setMath(rangeEl, range, false);
     }
     const f = familyOf(s.curve);
-    const n = s.curvePoints.length;
-    if (f === "hermite")
-      setSubscriptedText(this.degree, tr("formula.degreeHermite", { n: s.arcTotal }));
+    const oneArc = s.curve === "hermite-1" || s.curve === "coons-4";
+    if (oneArc || (f === "bezier" && this.degree() < 1)) this.degreeNote.replaceChildren();
+    else if (f === "hermite")
+      setSubscriptedText(this.degreeNote, tr("formula.degreeHermite", { n: s.arcTotal }));
     else if (f === "bezier")
       setSubscriptedText(
-        this.degree,
-        tr("formula.degreeBezier", { n: Math.max(n - 1, 1), count: n }),
+        this.degreeNote,
+        tr("formula.degreeBezier", { n: Math.max(this.degree(), 1), count: this.degree() + 1 }),
       );
-    else setSubscriptedText(this.degree, tr("formula.degreeCoons", { arcs: s.arcTotal }));
+    else setSubscriptedText(this.degreeNote, tr("formula.degreeCoons", { arcs: s.arcTotal }));
     setSubscriptedText(this.about, tr(`about.${f}` as MessageKey));
     this.plot.setAttribute("aria-label", tr("formula.plotLabel"));
     const cap = this.doc.getElementById("basis-caption");
@@ -140,17 +142,27 @@ export class FormulaPanel {
       });
   }
 
+  /** The Bézier degree the plot shows: fixed for bezier-1..3, else the placed points − 1. */
+  private degree(): number {
+    const c = this.src.curve;
+    const fixed = Number(c.split("-")[1]);
+    return c.startsWith("bezier") && Number.isInteger(fixed)
+      ? fixed
+      : this.src.curvePoints.length - 1;
+  }
+
   private fetchTable(): void {
     const s = this.src;
-    const key = BasisSampler.key(s.curve, s.curvePoints.length);
+    const key = BasisSampler.key(s.curve, this.degree() + 1);
     if (this.table?.key === key) {
       this.drawPlot(this.evaluation?.t ?? null);
       return;
     }
-    this.sampler
-      .table(s.curve, s.curvePoints)
-      .then((rows) => {
-        if (BasisSampler.key(this.src.curve, this.src.curvePoints.length) !== key) return;
+    const pending = this.sampler.tableFor(s.curve, this.degree());
+    this.plot.hidden = pending === null;
+    pending
+      ?.then((rows) => {
+        if (BasisSampler.key(this.src.curve, this.degree() + 1) !== key) return;
         this.table = { key, rows };
         this.drawPlot(this.evaluation?.t ?? null);
       })
@@ -178,7 +190,7 @@ export class FormulaPanel {
     const cs = this.doc.defaultView?.getComputedStyle(this.doc.documentElement);
     const v = (n: string, d: string) => cs?.getPropertyValue(n).trim() || d;
     const s = this.src;
-    const names = basisNames(s.curve, Math.max(s.curvePoints.length - 1, 1)).map((n) =>
+    const names = basisNames(s.curve, Math.max(this.degree(), 1)).map((n) =>
       n.replace(/[{}]/g, "").replace("(t)", "").replace("_", ""),
     );
     try {
