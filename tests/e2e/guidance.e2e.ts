@@ -71,8 +71,13 @@ describe("guidance", () => {
     await b.$(".driver-popover").waitForDisplayed({ timeout: 10_000 });
     // Help starts at the beginning after a finished tour.
     expect(await bodyData(b, "tourStep")).toBe("1");
-    for (let i = 0; i < 3; i++) await b.keys("ArrowRight");
-    await b.waitUntil(async () => (await bodyData(b, "tourStep")) === "4", { timeout: 5_000 });
+    for (let step = 2; step <= 4; step++) {
+      await b.keys("ArrowRight");
+      await b.waitUntil(async () => (await bodyData(b, "tourStep")) === String(step), {
+        timeout: 5_000,
+        timeoutMsg: `the tour did not reach step ${step}`,
+      });
+    }
     await b.keys("Escape");
     await b.waitUntil(async () => (await bodyData(b, "tour")) === "left", { timeout: 5_000 });
     await b.$("#help").click();
