@@ -18,11 +18,19 @@ fn png_size(bytes: &[u8]) -> (u32, u32) {
 fn every_example_renders_to_its_own_picture() {
     let mut names: Vec<String> = std::fs::read_dir(examples())
         .expect("the examples folder")
-        .map(|e| e.expect("an entry").file_name().to_string_lossy().into_owned())
+        .map(|e| {
+            e.expect("an entry")
+                .file_name()
+                .to_string_lossy()
+                .into_owned()
+        })
         .filter(|n| n.ends_with(".csv"))
         .collect();
     names.sort();
-    assert!(names.len() >= 15, "figures 2–8, four tasks, four shapes: {names:?}");
+    assert!(
+        names.len() >= 15,
+        "figures 2–8, four tasks, four shapes: {names:?}"
+    );
 
     let dir = std::env::temp_dir().join(format!("curvelab-examples-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
