@@ -43,7 +43,7 @@ export function drawBasis(
   ctx.clearRect(0, 0, w, h);
   const left = 26;
   const right = 8;
-  const top = 8;
+  const top = 16;
   const bottom = 18;
   const pw = w - left - right;
   const ph = h - top - bottom;
