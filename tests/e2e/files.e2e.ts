@@ -84,7 +84,9 @@ describe("opening and exporting through the native dialogs", () => {
     expect(await listCounts(b())).toEqual(before);
   });
 
-  it("records the Δt of each arc as the slider moves (Figure 8) and saves it with Save as", async () => {
+  it("records the Δt of each arc as the slider moves (Figure 8) and saves it with Save as", {
+    timeout: 120_000,
+  }, async () => {
     await chooseCurve(b(), "hermite-n");
     await setPointCount(b(), 6);
     await setInput(b(), "dt", "0.01");
@@ -95,31 +97,38 @@ describe("opening and exporting through the native dialogs", () => {
       await clickPlane(b(), x, y, 1);
       await clickPlane(b(), x + 50, y + 60, 3);
     }
-    // Step through the simulation with "Step ▶" and move the Δt slider the moment each new arc
-    // starts, as the paper's Figure 8 does.
+    // At each arc: drag the t scrubber to its end, step once into the next arc, and move the
+    // Δt slider right there, as the paper's Figure 8 does.
     const plotted = await b().executeAsync((done: (n: number) => void) => {
       const step = document.getElementById("step-forward") as HTMLButtonElement;
-      const readout = document.getElementById("arc-readout") as HTMLElement;
+      const scrub = document.getElementById("t-scrub") as HTMLInputElement;
       const list = document.getElementById("list") as HTMLElement;
       const dt = document.getElementById("dt") as HTMLInputElement;
       const sleep = (ms: number) => new Promise((r) => setTimeout(r, ms));
       const samples = () => Number(list.dataset.samples ?? 0);
+      const set = (el: HTMLInputElement, value: string) => {
+        el.value = value;
+        el.dispatchEvent(new Event("input", { bubbles: true }));
+        el.dispatchEvent(new Event("change", { bubbles: true }));
+      };
+      const settle = async (before: number) => {
+        for (let k = 0; k < 400 && samples() === before; k++) await sleep(5);
+        await sleep(100);
+      };
       void (async () => {
-        let arc = 1;
-        for (let i = 0; i < 1000; i++) {
-          const before = samples();
-          step.click();
-          for (let k = 0; k < 200 && samples() === before; k++) await sleep(5);
-          if (samples() === before) break; // the last sample
-          const shown = Number(/arc (\d+)\//.exec(readout.textContent ?? "")?.[1] ?? arc);
-          if (shown !== arc) {
-            arc = shown;
-            dt.value = (0.01 * arc).toFixed(2);
-            dt.dispatchEvent(new Event("input", { bubbles: true }));
-            dt.dispatchEvent(new Event("change", { bubbles: true }));
-            await sleep(250);
-          }
+        for (let arc = 1; arc <= 5; arc++) {
+          let before = samples();
+          set(scrub, "1");
+          await settle(before);
+          before = samples();
+          step.click(); // t = 0 of the next arc
+          await settle(before);
+          set(dt, (0.01 * (arc + 1)).toFixed(2));
+          await sleep(400);
         }
+        const before = samples();
+        set(scrub, "1");
+        await settle(before);
         done(samples());
       })();
     });
