@@ -22,4 +22,23 @@ describe("weights readout", () => {
     showWeights(el, null, null, label);
     expect(el.hidden).toBe(true);
   });
+
+  it("writes a Hermite point with the vectors, in the formula's order", () => {
+    const el = document.createElement("div");
+    // At t = 0.5: F = [0.5, 0.5, 0.125, -0.125] on P0, P1, V0, V1; the core's tip weights differ.
+    const ev = {
+      point: [10, 20] as [number, number],
+      derivative: [0, 0] as [number, number],
+      weights: [0.375, 0.125, 0.625, -0.125],
+      weighted: [0, 1, 2, 3],
+      basis: [0.5, 0.5, 0.125, -0.125],
+      construction: { type: "hermite" as const, p0: [0, 0], p1: [1, 1], v0: [1, 0], v1: [0, 1] },
+      rPoints: [],
+    } as Parameters<typeof showWeights>[1];
+    const label = (i: number) => `${i % 2 === 0 ? "P" : "V"}${Math.floor(i / 2)}`;
+    showWeights(el, ev, { t: "0.5", arc: 0 }, label);
+    expect(el.textContent).toBe(
+      "At t = 0.5, arc 1:0.500·P0+ 0.500·P1+ 0.125·V0− 0.125·V1= (10, 20)",
+    );
+  });
 });

@@ -25,19 +25,33 @@ export function showWeights(
     return s;
   };
   const parts: HTMLElement[] = [span("weights-title", `At t = ${at.t}, arc ${at.arc + 1}:`)];
-  const n = Math.min(ev.weights.length, MAX_TERMS);
+  const terms = termsOf(ev, label);
+  const n = Math.min(terms.length, MAX_TERMS);
   for (let i = 0; i < n; i++) {
-    const name = label(ev.weighted[i] ?? i);
-    const w = ev.weights[i] ?? 0;
+    const [w, name] = terms[i] as [number, string];
     const sign = i === 0 ? (w < 0 ? "−" : "") : w < 0 ? "− " : "+ ";
     parts.push(
       span(name.startsWith("V") ? "w-v" : "w-p", `${sign}${Math.abs(w).toFixed(3)}·${name}`),
     );
   }
-  if (ev.weights.length > n) parts.push(span("w-more", `+ … (${ev.weights.length} terms)`));
+  if (terms.length > n) parts.push(span("w-more", `+ … (${terms.length} terms)`));
   parts.push(span("w-point", `= (${fmtXy(round2(ev.point[0]))}, ${fmtXy(round2(ev.point[1]))})`));
   el.replaceChildren(...parts);
   el.hidden = false;
+}
+
+/**
+ * The sum's terms as the formula writes them. For Hermite that is F1·P_j + F2·P_j+1 + F3·V_j +
+ * F4·V_j+1 with V the vectors (tip − P), as in the formula panel; the core's `weights` would
+ * weigh the tips instead, a true but different sum that reads as a contradiction beside it.
+ */
+function termsOf(ev: Evaluation, label: (i: number) => string): [number, string][] {
+  const w = ev.weighted;
+  if (ev.construction.type === "hermite" && ev.basis.length === 4 && w.length === 4) {
+    const order = [w[0], w[2], w[1], w[3]] as number[];
+    return ev.basis.map((b, i) => [b, label(order[i] as number)]);
+  }
+  return ev.weights.map((b, i) => [b, label(w[i] ?? i)]);
 }
 
 function round2(v: number): number {
