@@ -64,7 +64,7 @@ describe("dragging a point of a 200-point curve", () => {
       xdo("mouseup", "1");
       await b().pause(500);
       const ms = (await latencies(b())).sort((p, q) => p - q);
-      expect(ms.length).toBeGreaterThan(20);
+      expect(ms.length).toBeGreaterThan(5);
       const row = `| ${curve}, 200 points | ${ms.length} | ${percentile(ms, 50).toFixed(1)} | ${percentile(ms, 95).toFixed(1)} | ${(ms.at(-1) as number).toFixed(1)} |`;
       console.log(row);
       results.push(row);

@@ -166,6 +166,21 @@ export function evalCurve(
   return call<Evaluation>("eval_curve", { request: { curve, points, arc, t } });
 }
 
+/**
+ * As `evalCurve`, without building the whole construction: a Bézier's construction then holds
+ * only its control points (level 0). What the formula panel needs, cheaply on every drag step.
+ */
+export function evalPoint(
+  curve: CurveId,
+  points: Xy[],
+  arc: number,
+  t: number,
+): Promise<Evaluation> {
+  return call<Evaluation>("eval_curve", {
+    request: { curve, points, arc, t, construction: false },
+  });
+}
+
 /** Shows the native open dialog; null when cancelled. */
 export function openProject(): Promise<OpenedProject | null> {
   return call<OpenedProject | null>("open_project");

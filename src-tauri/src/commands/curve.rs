@@ -71,6 +71,15 @@ pub(crate) struct EvalRequest {
     points: Vec<Xy>,
     arc: usize,
     t: f64,
+    /// Whether to build the whole construction; without it a Bézier's has only its control
+    /// points (level 0), which is all the formula panel needs: the full de Casteljau scheme of
+    /// a 200-point curve is 20 000 points on every drag step.
+    #[serde(default = "yes")]
+    construction: bool,
+}
+
+const fn yes() -> bool {
+    true
 }
 
 /// Everything about one point of the curve: where, which way, who pulls how much, how it is built.
@@ -102,7 +111,11 @@ pub(crate) fn eval_curve(request: EvalRequest) -> CmdResult<Evaluation> {
         weights: eval.weights,
         weighted: eval.weighted,
         basis: eval.basis,
-        construction: curve.construction(request.arc, request.t)?.into(),
+        construction: if request.construction || curve.kind().family() != CurveFamily::Bezier {
+            curve.construction(request.arc, request.t)?.into()
+        } else {
+            ConstructionDto::Bezier { levels: vec![curve.points().into_iter().map(xy).collect()] }
+        },
         r_points: curve.r_points().into_iter().map(xy).collect(),
     })
 }

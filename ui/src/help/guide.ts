@@ -30,7 +30,7 @@ export function mountGuidance(doc: Document, win: Window, model: Model): Guidanc
   mountLanguage(doc, storage, win.navigator.language);
   mountHintsToggle(doc, storage);
 
-  const formula = new FormulaPanel(doc, model, api.evalCurve);
+  const formula = new FormulaPanel(doc, model, api.evalPoint);
   const refresh = () => formula.update();
   for (const ev of ["project", "samples", "plotted", "sim"] as const) model.events.on(ev, refresh);
   formula.update();
