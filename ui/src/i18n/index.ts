@@ -65,6 +65,20 @@ export function t(key: MessageKey, vars: Record<string, string | number> = {}): 
   return text.replace(/\{(\w+)\}/g, (m, name: string) => (name in vars ? String(vars[name]) : m));
 }
 
+/** The plural-form keys: `{base}.one`, `{base}.few` (Slovak 2–4) and `{base}.other`. */
+export type PluralBase = MessageKey extends infer K
+  ? K extends `${infer B}.one`
+    ? B
+    : never
+  : never;
+
+/** The text of the plural form of `base` that suits `n` in the current language; `{n}` is `shown`. */
+export function tn(base: PluralBase, n: number, shown: string = fmtNumber(n)): string {
+  const rule = new Intl.PluralRules(current).select(n);
+  const form = rule === "one" || rule === "few" ? rule : "other";
+  return t(`${base}.${form}` as MessageKey, { n: shown });
+}
+
 /** A number in the style of `lang` (default: the current language; decimal comma in sk and hu). */
 export function fmtNumber(x: number, maxDigits = 4, lang: Lang = current): string {
   const v = Object.is(x, -0) || Math.abs(x) < 0.5 * 10 ** -maxDigits ? 0 : x;
@@ -90,6 +104,36 @@ const SENTENCES: [RegExp, MessageKey, string[]][] = [
   ],
   [/^(.+) has no vectors: place points with a left click$/, "hint.noVectors", ["kind"]],
   [/^Opened (.+)$/, "msg.opened", ["name"]],
+  [/^Type how many points the curve has$/, "msg.typeCount", []],
+  [/^A project holds at most (\d+) points$/, "msg.maxProject", ["n"]],
+  [/^The number of points must be a whole number$/, "msg.wholeNumber", []],
+  [/^(A \S+ curve) needs at least (\d+) points$/, "msg.minPoints", ["family", "n"]],
+  [/^(A \S+ curve) can have at most (\d+) points$/, "msg.maxPoints", ["family", "n"]],
+  [/^(.+) always has (\d+) points$/, "msg.fixedCount", ["kind", "n"]],
+  [
+    /^(.+) uses the first (\d+) points; the other (\d+) entries stay in the list, dimmed$/,
+    "msg.usesFirst",
+    ["kind", "n", "extra"],
+  ],
+  [/^(.+) needs one more entry: continue placing$/, "msg.needsOne", ["kind"]],
+  [
+    /^(.+) needs (\d+) more points and vectors: continue placing$/,
+    "msg.needsPointsVectors",
+    ["kind", "n"],
+  ],
+  [/^(.+) needs (\d+) more points: continue placing$/, "msg.needsPoints", ["kind", "n"]],
+  [
+    /^Points can be inserted into the n-point curves; (.+) has a fixed number$/,
+    "msg.insertFixed",
+    ["kind"],
+  ],
+  [/^Select a point that has a next point to insert between them$/, "msg.insertSelect", []],
+  [/^(.+) has too few points for (.+): continue placing$/, "msg.tooFew", ["name", "kind"]],
+  [/^Place all the points first: there is no curve to export yet$/, "msg.noCurveExport", []],
+  [/^Place all the points first: there is no curve to save yet$/, "msg.noCurveImage", []],
+  [/^Exported to (.+)$/, "msg.exported", ["path"]],
+  [/^Image saved to (.+)$/, "msg.imageSaved", ["path"]],
+  [/^Type two numbers, for example 120 or 120,5$/, "msg.twoNumbers", []],
 ];
 
 /** A sentence of the model in the current language (as it is when the catalog does not know it). */
@@ -102,15 +146,16 @@ export function translateSentence(text: string): string {
     names.forEach((n, i) => {
       vars[n] = m[i + 1] ?? "";
     });
-    if (vars.kind) vars.kind = kindLabelFromEnglish(vars.kind);
+    if (vars.kind) vars.kind = labelFromEnglish("kind.", vars.kind);
+    if (vars.family) vars.family = labelFromEnglish("family.", vars.family);
     return t(key, vars);
   }
   return text;
 }
 
-function kindLabelFromEnglish(label: string): string {
+function labelFromEnglish(prefix: string, label: string): string {
   for (const k of Object.keys(en) as MessageKey[]) {
-    if (k.startsWith("kind.") && en[k] === label) return t(k);
+    if (k.startsWith(prefix) && en[k] === label) return t(k);
   }
   return label;
 }
@@ -172,6 +217,11 @@ export function applyStatic(doc: Document): void {
     const key = `kind.${input.value}` as MessageKey;
     const label = input.parentElement;
     if (label && key in en) replaceTrailingText(label, ` ${t(key)}`);
+  }
+  const list = doc.getElementById("list");
+  if (list) {
+    list.dataset.empty = t("ui.listEmpty");
+    list.setAttribute("aria-label", t("ui.listLabel"));
   }
   const note = doc.getElementById("degree-note");
   if (note) note.textContent = t("ui.degreeNote");
