@@ -3,7 +3,7 @@
 import type { Evaluation, Xy } from "./api";
 import * as api from "./api";
 import { mountGuidance } from "./help/guide";
-import { playLabel, translateSentence } from "./i18n";
+import { onLanguage, playLabel, t, translateSentence } from "./i18n";
 import { mountCanvasKeys, mountShortcuts, parseNumber } from "./input/keyboard";
 import { mountPointer } from "./input/pointer";
 import { errorText } from "./model/edit";
@@ -314,6 +314,12 @@ class Ui {
     };
     speed.addEventListener("input", applySpeed);
     applySpeed();
+    onLanguage(() => {
+      applySpeed();
+      this.readoutKey = "";
+      this.readouts();
+      this.updateHint();
+    });
 
     const dt = req(doc, "dt") as HTMLInputElement;
     const dtOut = req(doc, "dt-readout");
@@ -368,7 +374,9 @@ class Ui {
     if (key === this.readoutKey) return;
     this.readoutKey = key;
     req(this.doc, "t-readout").textContent = c ? `t = ${fmtT(c.t)}` : "t = –";
-    req(this.doc, "arc-readout").textContent = c ? `arc ${c.arc + 1}/${m.arcTotal}` : "arc –";
+    req(this.doc, "arc-readout").textContent = c
+      ? t("ui.arc", { arc: c.arc + 1, total: m.arcTotal })
+      : t("ui.arcNone");
     const scrub = req(this.doc, "t-scrub") as HTMLInputElement;
     if (c && this.doc.activeElement !== scrub) scrub.value = String(c.t);
   }

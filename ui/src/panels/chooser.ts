@@ -1,5 +1,6 @@
 // The curve chooser (A) grouped by Interpolation/Approximation, and the point count (H, I).
 import type { KindInfo } from "../api";
+import { onLanguage, t, tn } from "../i18n";
 import { DEGREE_NOTE, isVariable } from "../model/kinds";
 import type { Model } from "../model/project";
 
@@ -71,18 +72,19 @@ export function mountChooser(doc: Document, model: Model): void {
     note.textContent = describe(k, pts);
   };
   model.events.on("project", sync);
+  onLanguage(sync);
   sync();
 }
 
-/** One line about what the count means for this type. */
-function describe(k: KindInfo, points: number): string {
+/** One line about what the count means for this type, in the current language. */
+export function describe(k: KindInfo, points: number): string {
   switch (k.family) {
     case "hermite":
-      return `${points} points and vectors, ${points - 1} arc${points - 1 === 1 ? "" : "s"}`;
+      return `${tn("count.pointsVectors", points)}, ${tn("count.arcs", points - 1)}`;
     case "bezier":
-      return `${points} points, degree ${points - 1}`;
+      return `${tn("count.points", points)}, ${t("count.degree", { n: points - 1 })}`;
     case "coons":
-      return `${points} points, ${points - 3} arc${points - 3 === 1 ? "" : "s"}`;
+      return `${tn("count.points", points)}, ${tn("count.arcs", points - 3)}`;
   }
 }
 

@@ -1,4 +1,5 @@
 // The list (B): points, vectors and every plotted sample, virtualised (only visible rows exist).
+import { decimalComma, type Lang, language, onLanguage } from "../i18n";
 import type { Model } from "../model/project";
 import { sampleAt } from "../model/sampling";
 import { req } from "./chooser";
@@ -6,14 +7,24 @@ import { req } from "./chooser";
 /** Row height in CSS pixels; must match .list-row in the CSS. */
 export const ROW_H = 28;
 
-/** Formats a coordinate: whole numbers as they are, others with two decimals. */
-export function fmtXy(v: number): string {
-  return Number.isInteger(v) ? String(v) : v.toFixed(2);
+/** Formats a coordinate: whole numbers as they are, others with two decimals, in the language's style. */
+export function fmtXy(v: number, lang: Lang = language()): string {
+  return decimalMark(Number.isInteger(v) ? String(v) : v.toFixed(2), lang);
 }
 
-/** Formats t with up to four decimals (0.01 → "0.01", 1 → "1"). */
-export function fmtT(t: number): string {
-  return String(Number(t.toFixed(4)));
+/** Formats t with up to four decimals (0.01 → "0.01", 1 → "1"), in the language's style. */
+export function fmtT(t: number, lang: Lang = language()): string {
+  return decimalMark(String(Number(t.toFixed(4))), lang);
+}
+
+/** A plotted coordinate: always two decimals, in the language's style. */
+function fmtXy2(v: number): string {
+  return decimalMark(v.toFixed(2), language());
+}
+
+/** `text` (a number as JavaScript writes it) with the decimal mark of `lang`. */
+function decimalMark(text: string, lang: Lang): string {
+  return decimalComma(lang) ? text.replace(".", ",") : text;
 }
 
 /** The virtualised list; `frame()` brings it up to date (called from the animation loop). */
@@ -52,6 +63,7 @@ export class ListView {
     model.events.on("plotted", () => {
       this.dirty = true;
     });
+    onLanguage(changed);
   }
 
   /** The number of rows: entries plus plotted samples. */
@@ -110,7 +122,7 @@ export class ListView {
     } else {
       const s = sampleAt(m.samples, r - m.points.length);
       el.classList.add("row-c");
-      cells = ["C", String(s.arc), fmtT(s.t), s.x.toFixed(2), s.y.toFixed(2)];
+      cells = ["C", String(s.arc), fmtT(s.t), fmtXy2(s.x), fmtXy2(s.y)];
     }
     for (const c of cells) {
       const span = doc.createElement("span");

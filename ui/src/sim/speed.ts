@@ -1,4 +1,5 @@
 // The speed slider's scale: 1 point per second up to 10 000, then "instant".
+import { fmtNumber, t, tn } from "../i18n";
 
 /** The slider's largest value, which means "instant". */
 export const SPEED_MAX = 100;
@@ -10,10 +11,10 @@ export function pointsPerSecond(v: number): number {
   return Math.round(10 ** (4 * x) * 100) / 100;
 }
 
-/** The readout for a slider value. */
+/** The readout for a slider value, in the current language. */
 export function speedText(v: number): string {
   const pps = pointsPerSecond(v);
-  if (!Number.isFinite(pps)) return "instant";
-  const shown = pps < 10 ? pps.toFixed(1).replace(/\.0$/, "") : String(Math.round(pps));
-  return `${shown} point${shown === "1" ? "" : "s"}/s`;
+  if (!Number.isFinite(pps)) return t("speed.instant");
+  const n = pps < 10 ? Math.round(pps * 10) / 10 : Math.round(pps);
+  return tn("speed.pps", n, fmtNumber(n, 1));
 }
