@@ -8,6 +8,7 @@ import {
   langFor,
   setLanguage,
   t,
+  tn,
   translateSentence,
 } from "./index";
 
@@ -79,6 +80,103 @@ describe("messages", () => {
     setLanguage("en");
     expect(translateSentence("Place P0 with a left click (1 of 2)")).toBe(
       "Place P0 with a left click (1 of 2)",
+    );
+  });
+});
+
+describe("the texts outside the guidance", () => {
+  const fill = (text: string, vars: Record<string, string>) =>
+    text.replace(/\{(\w+)\}/g, (m, name: string) => vars[name] ?? m);
+
+  it("have their keys in every catalog", () => {
+    const keys = [
+      "ui.listEmpty",
+      "ui.listLabel",
+      "ui.arcNone",
+      "count.degree",
+      "speed.instant",
+      "family.coons",
+      "msg.minPoints",
+      "msg.typeCount",
+      "msg.twoNumbers",
+    ] as const;
+    for (const base of ["count.pointsVectors", "count.points", "count.arcs", "speed.pps"]) {
+      for (const form of ["one", "few", "other"]) {
+        for (const lang of LANGS) {
+          const key = `${base}.${form}` as keyof typeof en;
+          expect(CATALOGS[lang][key], `${lang} ${key}`).toMatch(/\{n\}/);
+        }
+      }
+    }
+    for (const lang of LANGS) {
+      for (const key of keys) expect(CATALOGS[lang][key], `${lang} ${key}`).toBeTruthy();
+    }
+  });
+
+  it("pick the plural form the language needs", () => {
+    setLanguage("sk");
+    expect([1, 3, 5].map((n) => tn("count.arcs", n))).toEqual(["1 oblúk", "3 oblúky", "5 oblúkov"]);
+    setLanguage("hu");
+    expect([1, 3, 5].map((n) => tn("count.arcs", n))).toEqual(["1 ív", "3 ív", "5 ív"]);
+    setLanguage("en");
+    expect([1, 3].map((n) => tn("count.arcs", n))).toEqual(["1 arc", "3 arcs"]);
+  });
+
+  it("translate every sentence the model says, with the kind and family in the language", () => {
+    const keys = [
+      "hint.placeP",
+      "hint.placeV",
+      "hint.placePFirst",
+      "hint.allPlaced",
+      "hint.noVectors",
+      "msg.opened",
+      "msg.typeCount",
+      "msg.maxProject",
+      "msg.fixedCount",
+      "msg.wholeNumber",
+      "msg.minPoints",
+      "msg.maxPoints",
+      "msg.usesFirst",
+      "msg.needsOne",
+      "msg.needsPoints",
+      "msg.needsPointsVectors",
+      "msg.insertFixed",
+      "msg.insertSelect",
+      "msg.tooFew",
+      "msg.noCurveExport",
+      "msg.noCurveImage",
+      "msg.exported",
+      "msg.imageSaved",
+      "msg.twoNumbers",
+    ] as const;
+    const english = {
+      i: "2",
+      k: "3",
+      n: "4",
+      extra: "2",
+      name: "task.csv",
+      path: "/home/a/curve.png",
+      kind: en["kind.bezier-2"],
+      family: en["family.coons"],
+    };
+    for (const lang of ["sk", "hu"] as const) {
+      setLanguage(lang);
+      const local = { ...english, kind: t("kind.bezier-2"), family: t("family.coons") };
+      for (const key of keys) {
+        const sentence = fill(en[key], english);
+        expect(translateSentence(sentence), `${lang} ${key}`).toBe(
+          fill(CATALOGS[lang][key], local),
+        );
+        expect(translateSentence(sentence), `${lang} ${key}`).not.toBe(sentence);
+      }
+    }
+    setLanguage("sk");
+    expect(translateSentence("A Coons curve needs at least 4 points")).toBe(
+      "Coonsova krivka potrebuje aspoň 4 body",
+    );
+    setLanguage("en");
+    expect(translateSentence("A Coons curve needs at least 4 points")).toBe(
+      "A Coons curve needs at least 4 points",
     );
   });
 });

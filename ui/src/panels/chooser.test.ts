@@ -1,4 +1,5 @@
 import { describe, expect, it } from "vitest";
+import { setLanguage } from "../i18n";
 import { FakeBackend, KINDS } from "../model/fake.test-support";
 import { Model } from "../model/project";
 import { mountChooser } from "./chooser";
@@ -53,5 +54,28 @@ describe("curve chooser", () => {
     expect(document.getElementById("count-note")?.textContent).toBe("7 points, 4 arcs");
     m.setCurve("bezier-3");
     expect(count.disabled, "fixed kinds have no count to set").toBe(true);
+  });
+
+  it("writes the count note and the refusals in the current language, again on a change", () => {
+    const { m, msgs } = mount();
+    const note = () => document.getElementById("count-note")?.textContent;
+    expect(note()).toBe("2 points and vectors, 1 arc");
+    setLanguage("sk");
+    expect(note()).toBe("2 body a vektory, 1 oblúk");
+    m.setCurve("coons-n");
+    expect(note()).toBe("5 bodov, 2 oblúky");
+    setLanguage("hu");
+    expect(note()).toBe("5 pont, 2 ív");
+    m.setCurve("bezier-2");
+    expect(note()).toBe("3 pont, fokszám: 2");
+    setLanguage("en");
+    expect(note()).toBe("3 points, degree 2");
+    m.setCurve("coons-n");
+    const count = document.getElementById("point-count") as HTMLInputElement;
+    count.value = "";
+    document.getElementById("set-count")?.click();
+    expect(msgs.at(-1), "the model speaks English; the screen translates").toBe(
+      "Type how many points the curve has",
+    );
   });
 });

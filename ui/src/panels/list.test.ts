@@ -1,7 +1,8 @@
 import { describe, expect, it } from "vitest";
+import { setLanguage } from "../i18n";
 import { FakeBackend, flush, KINDS } from "../model/fake.test-support";
 import { Model } from "../model/project";
-import { fmtT, ListView } from "./list";
+import { fmtT, fmtXy, ListView } from "./list";
 
 function mount() {
   document.body.innerHTML =
@@ -32,11 +33,25 @@ describe("list", () => {
       [...(box.querySelectorAll("li")[i]?.children ?? [])].map((c) => c.textContent);
     expect(cells(0)).toEqual(["P", "0", "", "0", "0"]);
     expect(cells(3)).toEqual(["C", "0", "0.001", "0.10", "0.05"]);
+    setLanguage("sk");
+    list.frame();
+    expect(cells(3), "a language change re-renders the rows").toEqual([
+      "C",
+      "0",
+      "0,001",
+      "0,10",
+      "0,05",
+    ]);
+    setLanguage("en");
   });
 
   it("formats t without trailing zeros", () => {
     expect(fmtT(0.1)).toBe("0.1");
     expect(fmtT(1)).toBe("1");
     expect(fmtT(0.30000000000000004)).toBe("0.3");
+    expect(fmtT(0.25, "hu")).toBe("0,25");
+    expect(fmtXy(12.5, "sk")).toBe("12,50");
+    expect(fmtXy(-3, "sk")).toBe("-3");
+    expect(fmtXy(12.5, "en")).toBe("12.50");
   });
 });
