@@ -3,7 +3,7 @@
 import type { Evaluation, Xy } from "./api";
 import * as api from "./api";
 import { mountGuidance } from "./help/guide";
-import { onLanguage, playLabel, t, translateSentence } from "./i18n";
+import { onLanguage, playAria, playLabel, t, translateSentence } from "./i18n";
 import { mountCanvasKeys, mountShortcuts, parseNumber } from "./input/keyboard";
 import { mountPointer } from "./input/pointer";
 import { errorText } from "./model/edit";
@@ -26,7 +26,7 @@ export async function start(doc: Document): Promise<void> {
   try {
     kinds = await api.curveKinds();
   } catch (e) {
-    req(doc, "message").textContent = `The curve types could not be loaded: ${errorText(e)}`;
+    req(doc, "message").textContent = t("msg.kindsFailed", { error: errorText(e) });
     return;
   }
   const model = new Model(
@@ -319,6 +319,8 @@ class Ui {
       this.readoutKey = "";
       this.readouts();
       this.updateHint();
+      this.updateWeights();
+      this.updateControls();
     });
 
     const dt = req(doc, "dt") as HTMLInputElement;
@@ -363,7 +365,7 @@ class Ui {
     const play = req(doc, "play");
     const label = playLabel(s);
     play.textContent = label;
-    play.setAttribute("aria-label", `${label} the simulation`);
+    play.setAttribute("aria-label", playAria(s));
   }
 
   /** t, arc and scrubber readouts; cheap, runs each frame but touches the DOM only on change. */

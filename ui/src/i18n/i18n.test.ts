@@ -6,6 +6,7 @@ import {
   initialLanguage,
   LANGS,
   langFor,
+  playAria,
   setLanguage,
   t,
   tn,
@@ -111,6 +112,14 @@ describe("the texts outside the guidance", () => {
     for (const lang of LANGS) {
       for (const key of keys) expect(CATALOGS[lang][key], `${lang} ${key}`).toBeTruthy();
     }
+  });
+
+  it("name the Play button for each state", () => {
+    expect(playAria("running")).toBe("Pause the simulation");
+    setLanguage("hu");
+    expect(playAria("done")).toBe("A szimuláció újrajátszása");
+    expect(t("msg.kindsFailed", { error: "x" })).toBe("A görbetípusokat nem sikerült betölteni: x");
+    setLanguage("en");
   });
 
   it("pick the plural form the language needs", () => {

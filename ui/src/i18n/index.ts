@@ -236,6 +236,13 @@ export function applyStatic(doc: Document): void {
   }
 }
 
+/** The Play button's accessible name for a simulation state. */
+export function playAria(state: string): string {
+  return t(
+    state === "running" ? "ui.pauseAria" : state === "done" ? "ui.replayAria" : "ui.playAria",
+  );
+}
+
 /** The Play button's word for a simulation state. */
 export function playLabel(state: string): string {
   return t(state === "running" ? "ui.pause" : state === "done" ? "ui.replay" : "ui.play");

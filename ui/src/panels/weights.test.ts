@@ -1,4 +1,5 @@
 import { describe, expect, it } from "vitest";
+import { setLanguage } from "../i18n";
 import { showWeights } from "./weights";
 
 describe("weights readout", () => {
@@ -19,6 +20,17 @@ describe("weights readout", () => {
       "At t = 0.4, arc 2:0.648·P1+ 0.352·P2+ 0.144·V1− 0.096·V2= (412.30, 380)",
     );
     expect(el.hidden).toBe(false);
+    setLanguage("sk");
+    showWeights(el, ev, { t: "0,4", arc: 1 }, label);
+    expect(el.textContent, "Slovak: decimal comma, coordinates split by a semicolon").toBe(
+      "Pre t = 0,4, oblúk 2:0,648·P1+ 0,352·P2+ 0,144·V1− 0,096·V2= (412,30; 380)",
+    );
+    setLanguage("hu");
+    showWeights(el, ev, { t: "0,4", arc: 1 }, label);
+    expect(el.textContent).toBe(
+      "t = 0,4 esetén, 2. ív:0,648·P1+ 0,352·P2+ 0,144·V1− 0,096·V2= (412,30; 380)",
+    );
+    setLanguage("en");
     showWeights(el, null, null, label);
     expect(el.hidden).toBe(true);
   });

@@ -1,5 +1,6 @@
 // The construction readout: the point at t as a weighted sum of the control points (from eval_curve).
 import type { Evaluation } from "../api";
+import { decimalComma, t } from "../i18n";
 import { fmtXy } from "./list";
 
 /** At most this many terms are written out; the rest are counted. */
@@ -24,18 +25,21 @@ export function showWeights(
     s.textContent = text;
     return s;
   };
-  const parts: HTMLElement[] = [span("weights-title", `At t = ${at.t}, arc ${at.arc + 1}:`)];
+  const parts: HTMLElement[] = [
+    span("weights-title", t("weights.at", { t: at.t, arc: at.arc + 1 })),
+  ];
   const terms = termsOf(ev, label);
   const n = Math.min(terms.length, MAX_TERMS);
   for (let i = 0; i < n; i++) {
     const [w, name] = terms[i] as [number, string];
     const sign = i === 0 ? (w < 0 ? "−" : "") : w < 0 ? "− " : "+ ";
-    parts.push(
-      span(name.startsWith("V") ? "w-v" : "w-p", `${sign}${Math.abs(w).toFixed(3)}·${name}`),
-    );
+    parts.push(span(name.startsWith("V") ? "w-v" : "w-p", `${sign}${fixed3(Math.abs(w))}·${name}`));
   }
-  if (terms.length > n) parts.push(span("w-more", `+ … (${terms.length} terms)`));
-  parts.push(span("w-point", `= (${fmtXy(round2(ev.point[0]))}, ${fmtXy(round2(ev.point[1]))})`));
+  if (terms.length > n) parts.push(span("w-more", t("weights.more", { n: terms.length })));
+  // With a decimal comma the coordinates are separated by a semicolon: (412,30; 380).
+  const sep = decimalComma() ? "; " : ", ";
+  const [x, y] = [fmtXy(round2(ev.point[0])), fmtXy(round2(ev.point[1]))];
+  parts.push(span("w-point", `= (${x}${sep}${y})`));
   el.replaceChildren(...parts);
   el.hidden = false;
 }
@@ -56,4 +60,10 @@ function termsOf(ev: Evaluation, label: (i: number) => string): [number, string]
 
 function round2(v: number): number {
   return Math.round(v * 100) / 100;
+}
+
+/** A weight with three decimals, in the language's style. */
+function fixed3(w: number): string {
+  const text = w.toFixed(3);
+  return decimalComma() ? text.replace(".", ",") : text;
 }
