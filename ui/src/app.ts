@@ -3,7 +3,7 @@
 import type { Evaluation, Xy } from "./api";
 import * as api from "./api";
 import { mountGuidance } from "./help/guide";
-import { onLanguage, playAria, playLabel, t, translateSentence } from "./i18n";
+import { decimalComma, onLanguage, playAria, playLabel, t, translateSentence } from "./i18n";
 import { mountCanvasKeys, mountShortcuts, parseNumber } from "./input/keyboard";
 import { mountPointer } from "./input/pointer";
 import { errorText } from "./model/edit";
@@ -328,7 +328,9 @@ class Ui {
     // The slider's value is Δt itself, rounded to its 0.001 grid.
     const dtValue = () => Math.round(Number(dt.value) * 1000) / 1000;
     const showDt = () => {
-      const text = dtValue().toFixed(3);
+      const text = dtValue()
+        .toFixed(3)
+        .replace(".", decimalComma() ? "," : ".");
       dtOut.textContent = text;
       dt.setAttribute("aria-valuetext", `Δt ${text}`);
     };
@@ -338,6 +340,7 @@ class Ui {
     });
     dt.value = String(model.step);
     showDt();
+    onLanguage(showDt);
 
     const scrub = req(doc, "t-scrub") as HTMLInputElement;
     scrub.addEventListener("input", () => model.scrub(Number(scrub.value)));

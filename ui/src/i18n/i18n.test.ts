@@ -1,6 +1,7 @@
 import { describe, expect, it } from "vitest";
 import { en } from "./en";
 import {
+  applyStatic,
   CATALOGS,
   fmtNumber,
   initialLanguage,
@@ -112,6 +113,18 @@ describe("the texts outside the guidance", () => {
     for (const lang of LANGS) {
       for (const key of keys) expect(CATALOGS[lang][key], `${lang} ${key}`).toBeTruthy();
     }
+  });
+
+  it("write the empty-list text and the list's name from the catalog", () => {
+    document.body.innerHTML = '<section id="list" aria-label="Points" data-rows="0"></section>';
+    const list = document.getElementById("list") as HTMLElement;
+    setLanguage("sk");
+    applyStatic(document);
+    expect(list.dataset.empty).toBe("Tu sa zobrazia umiestnené body, vektory a vykreslené vzorky.");
+    expect(list.getAttribute("aria-label")).toBe("Body, vektory a vykreslené vzorky");
+    setLanguage("en");
+    applyStatic(document);
+    expect(list.dataset.empty).toBe("Placed points, vectors and plotted samples appear here.");
   });
 
   it("name the Play button for each state", () => {
