@@ -3,7 +3,7 @@
 import type { Evaluation, Xy } from "./api";
 import * as api from "./api";
 import { mountGuidance } from "./help/guide";
-import { playLabel, translateSentence } from "./i18n";
+import { decimalComma, onLanguage, playAria, playLabel, t, translateSentence } from "./i18n";
 import { mountCanvasKeys, mountShortcuts, parseNumber } from "./input/keyboard";
 import { mountPointer } from "./input/pointer";
 import { errorText } from "./model/edit";
@@ -26,7 +26,7 @@ export async function start(doc: Document): Promise<void> {
   try {
     kinds = await api.curveKinds();
   } catch (e) {
-    req(doc, "message").textContent = `The curve types could not be loaded: ${errorText(e)}`;
+    req(doc, "message").textContent = t("msg.kindsFailed", { error: errorText(e) });
     return;
   }
   const model = new Model(
@@ -314,13 +314,23 @@ class Ui {
     };
     speed.addEventListener("input", applySpeed);
     applySpeed();
+    onLanguage(() => {
+      applySpeed();
+      this.readoutKey = "";
+      this.readouts();
+      this.updateHint();
+      this.updateWeights();
+      this.updateControls();
+    });
 
     const dt = req(doc, "dt") as HTMLInputElement;
     const dtOut = req(doc, "dt-readout");
     // The slider's value is Δt itself, rounded to its 0.001 grid.
     const dtValue = () => Math.round(Number(dt.value) * 1000) / 1000;
     const showDt = () => {
-      const text = dtValue().toFixed(3);
+      const text = dtValue()
+        .toFixed(3)
+        .replace(".", decimalComma() ? "," : ".");
       dtOut.textContent = text;
       dt.setAttribute("aria-valuetext", `Δt ${text}`);
     };
@@ -330,6 +340,7 @@ class Ui {
     });
     dt.value = String(model.step);
     showDt();
+    onLanguage(showDt);
 
     const scrub = req(doc, "t-scrub") as HTMLInputElement;
     scrub.addEventListener("input", () => model.scrub(Number(scrub.value)));
@@ -357,7 +368,7 @@ class Ui {
     const play = req(doc, "play");
     const label = playLabel(s);
     play.textContent = label;
-    play.setAttribute("aria-label", `${label} the simulation`);
+    play.setAttribute("aria-label", playAria(s));
   }
 
   /** t, arc and scrubber readouts; cheap, runs each frame but touches the DOM only on change. */
@@ -368,7 +379,9 @@ class Ui {
     if (key === this.readoutKey) return;
     this.readoutKey = key;
     req(this.doc, "t-readout").textContent = c ? `t = ${fmtT(c.t)}` : "t = –";
-    req(this.doc, "arc-readout").textContent = c ? `arc ${c.arc + 1}/${m.arcTotal}` : "arc –";
+    req(this.doc, "arc-readout").textContent = c
+      ? t("ui.arc", { arc: c.arc + 1, total: m.arcTotal })
+      : t("ui.arcNone");
     const scrub = req(this.doc, "t-scrub") as HTMLInputElement;
     if (c && this.doc.activeElement !== scrub) scrub.value = String(c.t);
   }
