@@ -114,7 +114,9 @@ pub(crate) fn eval_curve(request: EvalRequest) -> CmdResult<Evaluation> {
         construction: if request.construction || curve.kind().family() != CurveFamily::Bezier {
             curve.construction(request.arc, request.t)?.into()
         } else {
-            ConstructionDto::Bezier { levels: vec![curve.points().into_iter().map(xy).collect()] }
+            ConstructionDto::Bezier {
+                levels: vec![curve.points().into_iter().map(xy).collect()],
+            }
         },
         r_points: curve.r_points().into_iter().map(xy).collect(),
     })
