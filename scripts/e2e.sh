@@ -27,4 +27,13 @@ if [ -z "${DISPLAY:-}" ]; then
   echo "e2e: started Xvfb on $DISPLAY"
 fi
 
+# Two free TCP ports for tauri-driver and WebKitWebDriver, unless given.
+if [ -z "${CURVELAB_E2E_PORT:-}" ]; then
+  read -r CURVELAB_E2E_PORT CURVELAB_E2E_NATIVE_PORT < <(node -e '
+    const net = require("node:net");
+    const free = () => new Promise((res) => { const s = net.createServer(); s.listen(0, "127.0.0.1", () => { const p = s.address().port; s.close(() => res(p)); }); });
+    Promise.all([free(), free()]).then((p) => console.log(p.join(" ")));')
+  export CURVELAB_E2E_PORT CURVELAB_E2E_NATIVE_PORT
+fi
+
 npx vitest run --config "${E2E_CONFIG:-tests/e2e/vitest.config.ts}" "$@"

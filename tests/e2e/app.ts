@@ -16,7 +16,7 @@ export type Browser = WebdriverIO.Browser;
 export async function openApp(): Promise<Browser> {
   const browser = await remote({
     hostname: "127.0.0.1",
-    port: 4444,
+    port: Number(process.env.CURVELAB_E2E_PORT ?? 4444),
     logLevel: "error",
     capabilities: {
       "wdio:enforceWebDriverClassic": true,

@@ -5,7 +5,9 @@ import { connect } from "node:net";
 import { homedir } from "node:os";
 import { join } from "node:path";
 
-export const DRIVER_PORT = 4444;
+// scripts/e2e.sh picks free ports, so that two runs on one machine do not meet.
+export const DRIVER_PORT = Number(process.env.CURVELAB_E2E_PORT ?? 4444);
+const NATIVE_PORT = Number(process.env.CURVELAB_E2E_NATIVE_PORT ?? DRIVER_PORT + 1);
 
 let driver: ChildProcess | undefined;
 
@@ -26,9 +28,13 @@ function portOpen(port: number): Promise<boolean> {
 }
 
 export async function setup(): Promise<void> {
-  driver = spawn(driverBinary(), ["--port", String(DRIVER_PORT)], {
-    stdio: ["ignore", "ignore", "inherit"],
-  });
+  driver = spawn(
+    driverBinary(),
+    ["--port", String(DRIVER_PORT), "--native-port", String(NATIVE_PORT)],
+    {
+      stdio: ["ignore", "ignore", "inherit"],
+    },
+  );
   driver.once("error", (err) => {
     throw new Error(`could not start tauri-driver: ${err.message}`);
   });
