@@ -4,6 +4,7 @@
 mod commands;
 mod dto;
 mod error;
+mod ops;
 mod save;
 mod session;
 

@@ -1,6 +1,22 @@
 // The only module that talks to Rust: one typed async wrapper per command, plus the two events.
-import { invoke } from "@tauri-apps/api/core";
-import { listen, type UnlistenFn } from "@tauri-apps/api/event";
+// In the app Rust answers through Tauri; in the web build (`vite --mode web`) the same commands
+// go to the core compiled to WebAssembly (web/backend.ts, loaded on first use, and left out of
+// the desktop bundle). Nothing outside this module knows which one it runs on.
+import { invoke as tauriInvoke } from "@tauri-apps/api/core";
+import { listen as tauriListen, type UnlistenFn } from "@tauri-apps/api/event";
+
+/** True in the web build: the browser's backend answers the commands. */
+const IN_BROWSER = import.meta.env.MODE === "web";
+
+async function invoke<T>(cmd: string, args?: Record<string, unknown>): Promise<T> {
+  if (IN_BROWSER) return (await import("./web/backend")).invoke<T>(cmd, args);
+  return tauriInvoke<T>(cmd, args);
+}
+
+async function listen<T>(event: string, cb: (e: { payload: T }) => void): Promise<UnlistenFn> {
+  if (IN_BROWSER) return (await import("./web/backend")).listen<T>(event, cb);
+  return tauriListen<T>(event, cb);
+}
 
 /** A point of the logical plane: x to the right, y up, default view 0..1000 × 0..700. */
 export type Xy = [number, number];
@@ -133,13 +149,14 @@ export async function sampleCurve(
   points: Xy[],
   arcs: ArcSampling[],
 ): Promise<Float64Array> {
-  const raw = await call<ArrayBuffer | number[] | Uint8Array>("sample_curve", {
+  const raw = await call<ArrayBuffer | number[] | Uint8Array | Float64Array>("sample_curve", {
     request: { curve, points, arcs },
   });
   return toFloat64(raw);
 }
 
-function toFloat64(raw: ArrayBuffer | number[] | Uint8Array): Float64Array {
+function toFloat64(raw: ArrayBuffer | number[] | Uint8Array | Float64Array): Float64Array {
+  if (raw instanceof Float64Array) return raw;
   if (raw instanceof ArrayBuffer)
     return new Float64Array(raw.slice(0, raw.byteLength - (raw.byteLength % 8)));
   if (raw instanceof Uint8Array) {

@@ -4,50 +4,27 @@ use std::fs::File;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
-use curvelab_core::{CsvPreset, RenderOptions, Scene, MAX_CSV_BYTES};
+use curvelab_core::MAX_CSV_BYTES;
 use serde::Deserialize;
 use tauri::{AppHandle, Manager, Runtime, State};
 use tauri_plugin_dialog::DialogExt;
 
-use crate::dto::{xy, CurveDto, OpenedProject};
-use crate::error::{AppError, CmdResult, ErrorKind};
+use crate::dto::{CurveDto, OpenedProject};
+use crate::error::CmdResult;
+use crate::ops::{self, ImageRequest, ImportText, Preset};
 use crate::save::{io_error, write_atomically};
 use crate::session::Session;
 
 /// Reads the CSV project at `path`; the core decides whether it is one.
 pub(crate) fn read_project(path: &Path) -> CmdResult<OpenedProject> {
     let bytes = read_bounded(path)?;
-    parse_project(&bytes, &file_name(path), path.display().to_string())
-}
-
-fn parse_project(bytes: &[u8], name: &str, path: String) -> CmdResult<OpenedProject> {
-    let project = curvelab_core::read_csv(bytes).map_err(|err| AppError::from_file(name, &err))?;
-    Ok(OpenedProject {
-        path,
-        name: name.to_owned(),
-        curve: project.curve.map(|k| k.id()),
-        points: project.placed().into_iter().map(xy).collect(),
-        replay: project.recorded_ts,
-    })
-}
-
-/// The request of `import_text`.
-#[derive(Debug, Clone, Deserialize)]
-pub(crate) struct ImportText {
-    name: String,
-    text: String,
+    ops::parse_project(&bytes, &file_name(path), path.display().to_string())
 }
 
 /// Reads a CSV project given as text (the built-in examples); nothing is read from disk.
 #[tauri::command]
 pub(crate) fn import_text(request: ImportText) -> CmdResult<OpenedProject> {
-    if request.text.len() > MAX_CSV_BYTES {
-        return Err(AppError::new(
-            ErrorKind::InvalidInput,
-            format!("{} is too large to import.", request.name),
-        ));
-    }
-    parse_project(request.text.as_bytes(), &request.name, String::new())
+    ops::import_text(request)
 }
 
 /// Reads at most one byte more than a project file may have, so a huge file costs no memory.
@@ -113,14 +90,6 @@ pub(crate) struct ExportRequest {
     save_as: bool,
 }
 
-/// The CSV dialects the UI offers.
-#[derive(Debug, Clone, Copy, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub(crate) enum Preset {
-    Canonical,
-    Spreadsheet,
-}
-
 /// Writes the project as CSV: to its file, or where the user chooses. `None` when cancelled.
 #[tauri::command]
 pub(crate) async fn export_project<R: Runtime>(
@@ -128,12 +97,7 @@ pub(crate) async fn export_project<R: Runtime>(
     request: ExportRequest,
     session: State<'_, Session>,
 ) -> CmdResult<Option<String>> {
-    let curve = request.project.curve()?;
-    let preset = match request.preset {
-        Preset::Canonical => CsvPreset::Canonical,
-        Preset::Spreadsheet => CsvPreset::Spreadsheet,
-    };
-    let text = curvelab_core::export_csv(&curve, &request.project.arcs, preset)?;
+    let text = ops::csv_text(&request.project, request.preset)?;
     let target = match session.last_path().filter(|_| !request.save_as) {
         Some(path) => path,
         None => match ask_save_path(
@@ -153,30 +117,13 @@ pub(crate) async fn export_project<R: Runtime>(
     Ok(Some(target.display().to_string()))
 }
 
-/// The request of `save_image`.
-#[derive(Debug, Clone, Deserialize)]
-pub(crate) struct ImageRequest {
-    project: CurveDto,
-    scale: f32,
-    grid: bool,
-    indices: bool,
-}
-
 /// Renders the project as PNG (in Rust, not a screenshot) and saves it where the user chooses.
 #[tauri::command]
 pub(crate) async fn save_image<R: Runtime>(
     app: AppHandle<R>,
     request: ImageRequest,
 ) -> CmdResult<Option<String>> {
-    let curve = request.project.curve()?;
-    let scene = Scene::from_curve(&curve, &request.project.arcs)?;
-    let options = RenderOptions {
-        scale: request.scale,
-        grid: request.grid,
-        indices: request.indices,
-        ..RenderOptions::default()
-    };
-    let png = curvelab_core::render_png(&scene, &options)?;
+    let png = ops::png_bytes(&request)?;
     let Some(target) = ask_save_path(
         &app,
         "Save the picture as PNG",
@@ -227,20 +174,4 @@ pub(crate) fn set_dirty(request: Dirty, session: State<'_, Session>) {
 /// Whether `app`'s session has unsaved changes.
 pub(crate) fn is_dirty<R: Runtime>(app: &AppHandle<R>) -> bool {
     app.state::<Session>().is_dirty()
-}
-
-impl AppError {
-    /// A core error about the file `name`, with the file's line and column when there are.
-    fn from_file(name: &str, err: &curvelab_core::Error) -> Self {
-        let kind = match err {
-            curvelab_core::Error::FileTooLarge { .. } => ErrorKind::Io,
-            _ => ErrorKind::Csv,
-        };
-        Self {
-            kind,
-            message: format!("{name}: {err}"),
-            line: err.line(),
-            column: err.column(),
-        }
-    }
 }

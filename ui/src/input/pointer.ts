@@ -1,4 +1,6 @@
-// Mouse/pen on the canvas: place P (left) and V (right), drag entries, follow the cursor.
+// Mouse, pen and finger on the canvas: place P (left / tap) and V (right / long press), drag
+// entries, follow the cursor. A finger gets larger hit targets, and the canvas does not scroll
+// or zoom the page under it (touch-action: none in styles.css).
 import type { Xy } from "../api";
 import { mark } from "../marks";
 import type { Model } from "../model/project";
@@ -15,6 +17,13 @@ export interface PointerHost {
   /** The hovered entry changed. */
   hover(i: number | null): void;
 }
+
+/** How far from a point a finger still grabs it, in CSS pixels: a fingertip is about 44 px wide. */
+export const TOUCH_REACH = 24;
+/** A finger held this long on an empty spot places a vector (the right click of a mouse). */
+export const LONG_PRESS_MS = 500;
+/** A finger that moves farther than this before lifting has not tapped (CSS pixels). */
+const TAP_SLOP = 10;
 
 /** The entry nearest to CSS position (px, py) within reach, preferring the topmost. */
 export function hitTest(
@@ -53,10 +62,23 @@ export function mountPointer(canvas: HTMLCanvasElement, model: Model, host: Poin
 
   canvas.addEventListener("contextmenu", (e) => e.preventDefault());
 
+  // A finger on an empty spot: a tap places P where it lifts, a long press places V.
+  let press: { id: number; x: number; y: number; timer: number } | null = null;
+  const cancelPress = () => {
+    if (press) clearTimeout(press.timer);
+    press = null;
+  };
+
   canvas.addEventListener("pointerdown", (e) => {
     const [px, py] = local(e);
+    const touch = e.pointerType === "touch";
+    if (touch && !e.isPrimary) {
+      cancelPress(); // a second finger: a pinch or a mistake, not a placement
+      return;
+    }
     if (e.button === 0) {
-      const hit = hitTest(model, host.view, px, py);
+      const reach = touch ? Math.max(TOUCH_REACH, (POINT_R + 5) * host.view.k) : undefined;
+      const hit = hitTest(model, host.view, px, py, reach);
       if (hit !== null) {
         const p = model.points[hit] as Xy;
         grab = [host.view.sx(p[0]) - px, host.view.sy(p[1]) - py];
@@ -67,6 +89,20 @@ export function mountPointer(canvas: HTMLCanvasElement, model: Model, host: Poin
         return;
       }
       model.select(null);
+      if (touch) {
+        const id = e.pointerId;
+        press = {
+          id,
+          x: px,
+          y: py,
+          timer: window.setTimeout(() => {
+            if (press?.id !== id) return;
+            press = null;
+            model.place("V", planeAt(px, py));
+          }, LONG_PRESS_MS),
+        };
+        return;
+      }
       model.place("P", planeAt(px, py)); // a refusal is announced by the model's "refused" event
     } else if (e.button === 2) {
       e.preventDefault();
@@ -76,6 +112,10 @@ export function mountPointer(canvas: HTMLCanvasElement, model: Model, host: Poin
 
   canvas.addEventListener("pointermove", (e) => {
     const [px, py] = local(e);
+    if (press && e.pointerId === press.id) {
+      if (Math.hypot(px - press.x, py - press.y) > TAP_SLOP) cancelPress();
+      return;
+    }
     if (dragging !== null) {
       const p = planeAt(px + grab[0], py + grab[1]);
       // For the drag benchmark: from this pointer event to the next "curve-drawn" mark.
@@ -91,6 +131,12 @@ export function mountPointer(canvas: HTMLCanvasElement, model: Model, host: Poin
   });
 
   const end = (e: PointerEvent) => {
+    if (press && e.pointerId === press.id) {
+      const { x, y } = press;
+      cancelPress();
+      if (e.type === "pointerup") model.place("P", planeAt(x, y));
+      return;
+    }
     if (dragging === null) return;
     dragging = null;
     canvas.classList.remove("dragging");

@@ -1,0 +1,274 @@
+//! What the commands compute, without Tauri: the desktop shell wraps these in commands, and the
+//! WebAssembly build (`wasm/`, which includes this file with `dto.rs` and `error.rs`) exports the
+//! same functions to the browser, so both speak exactly the same request and reply shapes.
+
+use curvelab_core::{
+    basis, step_ts_from, Construction, CsvPreset, CurveFamily, CurveKind, RenderOptions, Scene,
+    Step, MAX_CSV_BYTES,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::dto::{xy, CurveDto, OpenedProject, Xy};
+use crate::error::{AppError, CmdResult, ErrorKind};
+
+/// What the UI needs to know about a curve type to let the user place its points.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub(crate) struct KindInfo {
+    id: &'static str,
+    label: &'static str,
+    family: CurveFamily,
+    has_vectors: bool,
+    fixed_points: Option<usize>,
+    min_points: usize,
+}
+
+/// The app's version.
+pub(crate) const fn app_version() -> &'static str {
+    env!("CARGO_PKG_VERSION")
+}
+
+/// The ten curve types with their placement rules.
+pub(crate) fn curve_kinds() -> Vec<KindInfo> {
+    CurveKind::ALL
+        .into_iter()
+        .map(|k| KindInfo {
+            id: k.id(),
+            label: k.label(),
+            family: k.family(),
+            has_vectors: k.has_vectors(),
+            fixed_points: k.fixed_points(),
+            min_points: k.min_points(),
+        })
+        .collect()
+}
+
+/// Every sample of the curve as flat quadruples `[arc, t, x, y]`.
+pub(crate) fn sample_flat(request: &CurveDto) -> CmdResult<Vec<f64>> {
+    let curve = request.curve()?;
+    let mut flat = Vec::new();
+    curvelab_core::sample_into(&curve, &request.arcs, &mut flat)?;
+    Ok(flat)
+}
+
+/// A change of Δt in the middle of an arc.
+#[derive(Debug, Clone, Copy, Deserialize)]
+pub(crate) struct StepFrom {
+    from: f64,
+    step: f64,
+}
+
+/// `from, from + Δt, from + 2Δt, …` ending at exactly 1.
+pub(crate) fn step_ts(request: StepFrom) -> CmdResult<Vec<f64>> {
+    Ok(step_ts_from(request.from, Step::new(request.step)?)?)
+}
+
+/// One arc at one t, as the UI asks for it.
+#[derive(Debug, Clone, Deserialize)]
+pub(crate) struct EvalRequest {
+    curve: String,
+    points: Vec<Xy>,
+    arc: usize,
+    t: f64,
+    /// Whether to build the whole construction; without it a Bézier's has only its control
+    /// points (level 0), which is all the formula panel needs: the full de Casteljau scheme of
+    /// a 200-point curve is 20 000 points on every drag step.
+    #[serde(default = "yes")]
+    construction: bool,
+}
+
+const fn yes() -> bool {
+    true
+}
+
+/// Everything about one point of the curve: where, which way, who pulls how much, how it is built.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub(crate) struct Evaluation {
+    point: Xy,
+    derivative: Xy,
+    weights: Vec<f64>,
+    weighted: Vec<usize>,
+    basis: Vec<f64>,
+    construction: ConstructionDto,
+    r_points: Vec<Xy>,
+}
+
+/// The point, derivative, basis weights and construction of one arc at t.
+pub(crate) fn eval_curve(request: EvalRequest) -> CmdResult<Evaluation> {
+    let dto = CurveDto {
+        curve: request.curve,
+        points: request.points,
+        arcs: Vec::new(),
+    };
+    let curve = dto.curve()?;
+    let eval = curve.eval(request.arc, request.t)?;
+    Ok(Evaluation {
+        point: xy(eval.point),
+        derivative: [eval.derivative.x, eval.derivative.y],
+        weights: eval.weights,
+        weighted: eval.weighted,
+        basis: eval.basis,
+        construction: if request.construction || curve.kind().family() != CurveFamily::Bezier {
+            curve.construction(request.arc, request.t)?.into()
+        } else {
+            ConstructionDto::Bezier {
+                levels: vec![curve.points().into_iter().map(xy).collect()],
+            }
+        },
+        r_points: curve.r_points().into_iter().map(xy).collect(),
+    })
+}
+
+/// [`Construction`] with every point and vector as `[x, y]`, as the UI draws it.
+#[derive(Debug, Clone, Serialize)]
+#[serde(tag = "type", rename_all = "lowercase")]
+pub(crate) enum ConstructionDto {
+    Bezier { levels: Vec<Vec<Xy>> },
+    Hermite { p0: Xy, p1: Xy, v0: Xy, v1: Xy },
+    Coons { controls: Vec<Xy>, r0: Xy, r1: Xy },
+}
+
+impl From<Construction> for ConstructionDto {
+    fn from(c: Construction) -> Self {
+        match c {
+            Construction::Bezier { levels } => Self::Bezier {
+                levels: levels
+                    .into_iter()
+                    .map(|l| l.into_iter().map(xy).collect())
+                    .collect(),
+            },
+            Construction::Hermite { p0, p1, v0, v1 } => Self::Hermite {
+                p0: xy(p0),
+                p1: xy(p1),
+                v0: [v0.x, v0.y],
+                v1: [v1.x, v1.y],
+            },
+            Construction::Coons { controls, r0, r1 } => Self::Coons {
+                controls: controls.into_iter().map(xy).collect(),
+                r0: xy(r0),
+                r1: xy(r1),
+            },
+        }
+    }
+}
+
+/// Which basis functions to tabulate: the curve type and, for Bézier, its degree.
+#[derive(Debug, Clone, Copy, Deserialize)]
+pub(crate) struct BasisRequest {
+    curve: CurveKind,
+    degree: usize,
+    samples: usize,
+}
+
+/// The basis functions over t in [0, 1], for the formula panel's plot.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct BasisTable {
+    ts: Vec<f64>,
+    /// `values[i][k]`: function i at `ts[k]`.
+    values: Vec<Vec<f64>>,
+}
+
+/// Tabulates the basis functions of a curve type at `samples` evenly spaced t (2 ..= 1001).
+pub(crate) fn basis_table(request: BasisRequest) -> CmdResult<BasisTable> {
+    let samples = request.samples.clamp(2, 1001);
+    let step = Step::new(1.0 / (samples - 1) as f64)?;
+    let ts = curvelab_core::step_ts(step);
+    let family = request.curve.family();
+    let mut values: Vec<Vec<f64>> = Vec::new();
+    for &t in &ts {
+        for (i, v) in basis(family, request.degree, t)?.into_iter().enumerate() {
+            if values.len() <= i {
+                values.push(Vec::with_capacity(ts.len()));
+            }
+            values[i].push(v);
+        }
+    }
+    Ok(BasisTable { ts, values })
+}
+
+/// Reads the CSV project in `bytes`, named `name` in messages, that came from `path`.
+pub(crate) fn parse_project(bytes: &[u8], name: &str, path: String) -> CmdResult<OpenedProject> {
+    let project = curvelab_core::read_csv(bytes).map_err(|err| AppError::from_file(name, &err))?;
+    Ok(OpenedProject {
+        path,
+        name: name.to_owned(),
+        curve: project.curve.map(|k| k.id()),
+        points: project.placed().into_iter().map(xy).collect(),
+        replay: project.recorded_ts,
+    })
+}
+
+/// The request of `import_text`.
+#[derive(Debug, Clone, Deserialize)]
+pub(crate) struct ImportText {
+    name: String,
+    text: String,
+}
+
+/// Reads a CSV project given as text; nothing is read from disk.
+pub(crate) fn import_text(request: ImportText) -> CmdResult<OpenedProject> {
+    if request.text.len() > MAX_CSV_BYTES {
+        return Err(AppError::new(
+            ErrorKind::InvalidInput,
+            format!("{} is too large to import.", request.name),
+        ));
+    }
+    parse_project(request.text.as_bytes(), &request.name, String::new())
+}
+
+/// The CSV dialects the UI offers.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub(crate) enum Preset {
+    Canonical,
+    Spreadsheet,
+}
+
+/// The project as the text of a CSV file in the dialect `preset`.
+pub(crate) fn csv_text(project: &CurveDto, preset: Preset) -> CmdResult<String> {
+    let curve = project.curve()?;
+    let preset = match preset {
+        Preset::Canonical => CsvPreset::Canonical,
+        Preset::Spreadsheet => CsvPreset::Spreadsheet,
+    };
+    Ok(curvelab_core::export_csv(&curve, &project.arcs, preset)?)
+}
+
+/// The request of `save_image`.
+#[derive(Debug, Clone, Deserialize)]
+pub(crate) struct ImageRequest {
+    project: CurveDto,
+    scale: f32,
+    grid: bool,
+    indices: bool,
+}
+
+/// The project drawn as a PNG file (by the core, not a screenshot).
+pub(crate) fn png_bytes(request: &ImageRequest) -> CmdResult<Vec<u8>> {
+    let curve = request.project.curve()?;
+    let scene = Scene::from_curve(&curve, &request.project.arcs)?;
+    let options = RenderOptions {
+        scale: request.scale,
+        grid: request.grid,
+        indices: request.indices,
+        ..RenderOptions::default()
+    };
+    Ok(curvelab_core::render_png(&scene, &options)?)
+}
+
+impl AppError {
+    /// A core error about the file `name`, with the file's line and column when there are.
+    pub(crate) fn from_file(name: &str, err: &curvelab_core::Error) -> Self {
+        let kind = match err {
+            curvelab_core::Error::FileTooLarge { .. } => ErrorKind::Io,
+            _ => ErrorKind::Csv,
+        };
+        Self {
+            kind,
+            message: format!("{name}: {err}"),
+            line: err.line(),
+            column: err.column(),
+        }
+    }
+}

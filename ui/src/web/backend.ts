@@ -1,0 +1,207 @@
+// The browser's backend: the desktop shell's commands and events, answered by the core compiled
+// to WebAssembly and by the browser's file pickers. api.ts loads this module (lazily, only in the
+// web build) and calls it exactly as it calls Tauri's `invoke` and `listen`.
+
+import init, * as core from "curvelab-wasm";
+import type { ApiError, OpenedProject } from "../api";
+import { t } from "../i18n";
+import { type FileType, pickFile, saveFile } from "./files";
+
+/** The event shape of Tauri's `listen`, which api.ts unwraps. */
+export interface WebEvent<T> {
+  payload: T;
+}
+
+type Handler = (e: WebEvent<unknown>) => void;
+
+const win = window;
+const listeners = new Map<string, Set<Handler>>();
+const ready = init().then(() => {
+  mountDrop(win.document);
+  mountCloseGuard();
+  registerServiceWorker();
+});
+
+/** Where the next plain Export writes: the file last opened or exported, when the browser says. */
+let csvFile: { name: string; handle: FileSystemFileHandle | null } = {
+  name: "curve.csv",
+  handle: null,
+};
+let dirty = false;
+
+/** Runs the command `cmd` with Tauri's argument shape (`{ request: … }`). */
+export async function invoke<T>(cmd: string, args: Record<string, unknown> = {}): Promise<T> {
+  await ready;
+  return (await run(cmd, args.request)) as T;
+}
+
+/** Calls `handler` for every `event` (the drop events "curvelab://opened" and "…/open-failed"). */
+export async function listen<T>(
+  event: string,
+  handler: (e: WebEvent<T>) => void,
+): Promise<() => void> {
+  const set = listeners.get(event) ?? new Set<Handler>();
+  listeners.set(event, set);
+  const h = handler as Handler;
+  set.add(h);
+  return () => set.delete(h);
+}
+
+function emit(event: string, payload: unknown): void {
+  for (const h of listeners.get(event) ?? []) h({ payload });
+}
+
+async function run(cmd: string, request: unknown): Promise<unknown> {
+  const json = JSON.stringify(request ?? null);
+  switch (cmd) {
+    case "app_version":
+      return core.app_version();
+    case "curve_kinds":
+      return JSON.parse(call(() => core.curve_kinds()));
+    case "sample_curve":
+      return call(() => core.sample_curve(json));
+    case "step_ts":
+      return JSON.parse(call(() => core.step_ts(json)));
+    case "eval_curve":
+      return JSON.parse(call(() => core.eval_curve(json)));
+    case "basis_table":
+      return JSON.parse(call(() => core.basis_table(json)));
+    case "import_text":
+      return JSON.parse(call(() => core.import_text(json)));
+    case "open_project":
+      return openProject();
+    case "open_path":
+      throw fail("io", t("web.openPath"));
+    case "export_project":
+      return exportProject(request as ExportRequest);
+    case "save_image":
+      return saveImage(request as Record<string, unknown>);
+    case "set_dirty":
+      dirty = (request as { dirty: boolean }).dirty;
+      return null;
+    default:
+      throw fail("internal", t("web.unknownCommand", { name: cmd }));
+  }
+}
+
+/** Runs a core function; its thrown JSON becomes the ApiError, a crash an internal error. */
+function call<T>(f: () => T): T {
+  try {
+    return f();
+  } catch (e) {
+    if (typeof e === "string") throw JSON.parse(e) as ApiError;
+    throw fail(
+      "internal",
+      t("web.coreFailed", { error: e instanceof Error ? e.message : String(e) }),
+    );
+  }
+}
+
+function fail(kind: ApiError["kind"], message: string): ApiError {
+  return { kind, message };
+}
+
+/** Reads a chosen or dropped file as the desktop reads one: at most one byte over the limit. */
+async function readProject(file: File): Promise<OpenedProject> {
+  let bytes: Uint8Array;
+  try {
+    bytes = new Uint8Array(await file.slice(0, core.max_csv_bytes() + 1).arrayBuffer());
+  } catch (e) {
+    throw fail("io", t("web.readFailed", { name: file.name, error: String(e) }));
+  }
+  const opened = JSON.parse(call(() => core.open_bytes(file.name, bytes))) as OpenedProject;
+  return { ...opened, path: file.name };
+}
+
+async function openProject(): Promise<OpenedProject | null> {
+  const picked = await guarded("csv", () => pickFile(win, "csv"));
+  if (!picked) return null;
+  const opened = await readProject(picked.file);
+  csvFile = { name: picked.file.name, handle: picked.handle };
+  return opened;
+}
+
+interface ExportRequest {
+  project: unknown;
+  preset: string;
+  saveAs: boolean;
+}
+
+async function exportProject(request: ExportRequest): Promise<string | null> {
+  const text = call(() =>
+    core.export_csv(JSON.stringify({ project: request.project, preset: request.preset })),
+  );
+  const saved = await guarded("csv", () =>
+    saveFile(win, "csv", text, csvFile.name, csvFile.handle, request.saveAs),
+  );
+  if (!saved) return null;
+  csvFile = saved;
+  dirty = false;
+  return saved.name;
+}
+
+async function saveImage(request: Record<string, unknown>): Promise<string | null> {
+  const png = call(() => core.render_png(JSON.stringify(request)));
+  const name = csvFile.name.replace(/\.(csv|txt)$/i, "") || "curve";
+  const saved = await guarded("png", () => saveFile(win, "png", png, `${name}.png`, null, true));
+  return saved ? saved.name : null;
+}
+
+/** A picker or write that the browser refused (permission, disk) as an ApiError. */
+async function guarded<T>(type: FileType, f: () => Promise<T>): Promise<T> {
+  try {
+    return await f();
+  } catch (e) {
+    const error = e instanceof Error ? e.message : String(e);
+    throw fail("io", t("web.fileFailed", { type: type.toUpperCase(), error }));
+  }
+}
+
+/** Drops of CSV files on the page: one file at a time, as in the desktop window. */
+function mountDrop(doc: Document): void {
+  const hasFiles = (e: DragEvent) => e.dataTransfer?.types.includes("Files") ?? false;
+  doc.addEventListener("dragover", (e) => {
+    if (!hasFiles(e)) return;
+    e.preventDefault();
+    if (e.dataTransfer) e.dataTransfer.dropEffect = "copy";
+  });
+  doc.addEventListener("drop", (e) => {
+    if (!hasFiles(e) || !e.dataTransfer) return;
+    e.preventDefault();
+    const files = [...e.dataTransfer.files];
+    const entry = e.dataTransfer.items[0]?.webkitGetAsEntry?.();
+    const refuse = (file: string, message: string) =>
+      emit("curvelab://open-failed", { file, error: fail("invalid-input", message) });
+    const [file] = files;
+    if (files.length !== 1 || !file) {
+      refuse("", t("web.dropMany", { n: files.length }));
+      return;
+    }
+    if (entry?.isDirectory) {
+      refuse(file.name, t("web.dropFolder"));
+      return;
+    }
+    readProject(file).then(
+      (opened) => {
+        csvFile = { name: file.name, handle: null };
+        emit("curvelab://opened", opened);
+      },
+      (error: unknown) => emit("curvelab://open-failed", { file: file.name, error }),
+    );
+  });
+}
+
+/** The desktop asks before closing with unsaved changes; a page asks through the browser. */
+function mountCloseGuard(): void {
+  win.addEventListener("beforeunload", (e) => {
+    if (!dirty) return;
+    e.preventDefault();
+    e.returnValue = "";
+  });
+}
+
+/** Caches the page's files so it opens offline after the first visit. */
+function registerServiceWorker(): void {
+  if (!("serviceWorker" in navigator) || win.location.protocol === "file:") return;
+  navigator.serviceWorker.register("./sw.js").catch(() => undefined);
+}

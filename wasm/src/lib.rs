@@ -1,0 +1,253 @@
+//! CurveLab's core for the browser: the desktop app's commands, as WebAssembly functions.
+//!
+//! The request and reply shapes are the desktop shell's own: `dto.rs`, `error.rs` and `ops.rs`
+//! of `src-tauri` are compiled into this crate as they are (they do not use Tauri), so the
+//! UI's `api.ts` sends the same JSON to either backend. Requests and replies cross as JSON
+//! text (serde_json with `float_roundtrip`: every f64 arrives exactly as sent); samples and
+//! PNG files cross as typed arrays. A failure is thrown as the JSON of the shell's
+//! `AppError` `{ kind, message, line?, column? }`.
+
+#[path = "../../src-tauri/src/dto.rs"]
+mod dto;
+#[path = "../../src-tauri/src/error.rs"]
+mod error;
+#[path = "../../src-tauri/src/ops.rs"]
+mod ops;
+
+use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
+use wasm_bindgen::prelude::wasm_bindgen;
+
+use crate::dto::CurveDto;
+use crate::error::{AppError, CmdResult, ErrorKind};
+use crate::ops::{ImageRequest, Preset};
+
+/// A reply, or the JSON text of the error the UI receives.
+type Reply<T> = Result<T, String>;
+
+/// The version of CurveLab this core belongs to.
+#[wasm_bindgen]
+#[must_use]
+pub fn app_version() -> String {
+    ops::app_version().to_owned()
+}
+
+/// The ten curve types with their placement rules, as JSON.
+///
+/// # Errors
+/// None in practice: the list always serializes.
+#[wasm_bindgen]
+pub fn curve_kinds() -> Reply<String> {
+    reply(Ok(ops::curve_kinds()))
+}
+
+/// Every sample of the curve `{ curve, points, arcs }` as flat `[arc, t, x, y]` quadruples.
+///
+/// # Errors
+/// The `AppError` JSON when the request is malformed or the curve is not valid.
+#[wasm_bindgen]
+pub fn sample_curve(request: &str) -> Reply<Vec<f64>> {
+    parse::<CurveDto>(request)
+        .and_then(|r| ops::sample_flat(&r))
+        .map_err(|e| error_json(&e))
+}
+
+/// `from, from + Δt, …` ending at exactly 1, for `{ from, step }`, as JSON.
+///
+/// # Errors
+/// The `AppError` JSON when the request is malformed or Δt is out of range.
+#[wasm_bindgen]
+pub fn step_ts(request: &str) -> Reply<String> {
+    reply(parse(request).and_then(ops::step_ts))
+}
+
+/// One arc at one t (`{ curve, points, arc, t, construction? }`), as the JSON `Evaluation`.
+///
+/// # Errors
+/// The `AppError` JSON when the request is malformed, the curve invalid or t out of range.
+#[wasm_bindgen]
+pub fn eval_curve(request: &str) -> Reply<String> {
+    reply(parse(request).and_then(ops::eval_curve))
+}
+
+/// The basis functions of `{ curve, degree, samples }` over t in [0, 1], as JSON.
+///
+/// # Errors
+/// The `AppError` JSON when the request is malformed.
+#[wasm_bindgen]
+pub fn basis_table(request: &str) -> Reply<String> {
+    reply(parse(request).and_then(ops::basis_table))
+}
+
+/// Reads the CSV project `{ name, text }` as the JSON `OpenedProject` (its `path` is empty).
+///
+/// # Errors
+/// The `AppError` JSON naming the file, line and column of what could not be read.
+#[wasm_bindgen]
+pub fn import_text(request: &str) -> Reply<String> {
+    reply(parse(request).and_then(ops::import_text))
+}
+
+/// The most bytes a CSV file may have; the page reads at most one more before asking the core.
+#[wasm_bindgen]
+#[must_use]
+pub fn max_csv_bytes() -> usize {
+    curvelab_core::MAX_CSV_BYTES
+}
+
+/// Reads the bytes of the CSV file `name` (chosen or dropped by the user) as the JSON
+/// `OpenedProject`; as the desktop reads a file, so the same files fail with the same message.
+///
+/// # Errors
+/// The `AppError` JSON naming the file, line and column of what could not be read.
+#[wasm_bindgen]
+pub fn open_bytes(name: &str, bytes: &[u8]) -> Reply<String> {
+    reply(ops::parse_project(bytes, name, String::new()))
+}
+
+/// The request of [`export_csv`]: the desktop `export_project` without its file choice.
+#[derive(Debug, Clone, Deserialize)]
+struct ExportRequest {
+    project: CurveDto,
+    preset: Preset,
+}
+
+/// The text of the CSV file of `{ project, preset }`.
+///
+/// # Errors
+/// The `AppError` JSON when the request is malformed or the curve is not valid.
+#[wasm_bindgen]
+pub fn export_csv(request: &str) -> Reply<String> {
+    parse::<ExportRequest>(request)
+        .and_then(|r| ops::csv_text(&r.project, r.preset))
+        .map_err(|e| error_json(&e))
+}
+
+/// The PNG file of `{ project, scale, grid, indices }`, drawn by the core.
+///
+/// # Errors
+/// The `AppError` JSON when the request is malformed, the curve invalid or the scale out of range.
+#[wasm_bindgen]
+pub fn render_png(request: &str) -> Reply<Vec<u8>> {
+    parse::<ImageRequest>(request)
+        .and_then(|r| ops::png_bytes(&r))
+        .map_err(|e| error_json(&e))
+}
+
+/// Reads a request; a malformed one is a bug of the caller, reported as such.
+fn parse<T: DeserializeOwned>(json: &str) -> CmdResult<T> {
+    serde_json::from_str(json).map_err(|e| {
+        AppError::new(
+            ErrorKind::Internal,
+            format!("The request could not be read: {e}"),
+        )
+    })
+}
+
+fn reply<T: Serialize>(result: CmdResult<T>) -> Reply<String> {
+    let value = result.map_err(|e| error_json(&e))?;
+    serde_json::to_string(&value).map_err(|e| {
+        error_json(&AppError::new(
+            ErrorKind::Internal,
+            format!("The reply could not be written: {e}"),
+        ))
+    })
+}
+
+fn error_json(err: &AppError) -> String {
+    serde_json::to_string(err).unwrap_or_else(|_| {
+        r#"{"kind":"internal","message":"An error could not be reported."}"#.to_owned()
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn samples_are_flat_quadruples_ending_at_one() {
+        let flat =
+            sample_curve(r#"{"curve":"bezier-1","points":[[0,0],[10,20]],"arcs":[{"step":0.5}]}"#)
+                .expect("a line samples");
+        assert_eq!(
+            flat,
+            vec![0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 5.0, 10.0, 0.0, 1.0, 10.0, 20.0],
+            "samples: {flat:?}"
+        );
+    }
+
+    #[test]
+    fn an_invalid_curve_is_an_app_error_a_student_can_read() {
+        let err = sample_curve(r#"{"curve":"coons-4","points":[[0,0]],"arcs":[]}"#)
+            .expect_err("one point is no Coons curve");
+        let value: serde_json::Value = serde_json::from_str(&err).expect("the error is JSON");
+        assert_eq!(value["kind"], "invalid-input", "error: {err}");
+        let message = value["message"].as_str().unwrap_or_default();
+        assert!(
+            message.starts_with(char::is_uppercase),
+            "message: {message}"
+        );
+    }
+
+    #[test]
+    fn a_malformed_request_is_an_internal_error() {
+        let err = step_ts("{\"from\":").expect_err("cut-off JSON");
+        assert!(err.contains("\"kind\":\"internal\""), "error: {err}");
+    }
+
+    #[test]
+    fn import_names_the_file_and_line_of_a_bad_row() {
+        let request = serde_json::json!({ "name": "task.csv", "text": "x,y\n1,2\n3,zz\n" });
+        let err = import_text(&request.to_string()).expect_err("zz is no number");
+        let value: serde_json::Value = serde_json::from_str(&err).expect("the error is JSON");
+        assert_eq!(value["kind"], "csv", "error: {err}");
+        assert_eq!(value["line"], 3, "error: {err}");
+        assert!(
+            value["message"]
+                .as_str()
+                .unwrap_or_default()
+                .starts_with("task.csv"),
+            "error: {err}"
+        );
+    }
+
+    #[test]
+    fn export_then_import_gives_back_the_points_exactly() {
+        let points = [[0.1, 0.2], [1.0 / 3.0, 2.0 / 3.0], [1e-300, 123_456.789]];
+        let project =
+            serde_json::json!({ "curve": "bezier-2", "points": points, "arcs": [{"step": 0.25}] });
+        let text = export_csv(
+            &serde_json::json!({ "project": project, "preset": "canonical" }).to_string(),
+        )
+        .expect("exports");
+        let opened = import_text(&serde_json::json!({ "name": "a.csv", "text": text }).to_string())
+            .expect("imports");
+        let value: serde_json::Value = serde_json::from_str(&opened).expect("JSON");
+        let back: Vec<[f64; 2]> = serde_json::from_value(value["points"].clone()).expect("points");
+        assert_eq!(back, points, "opened: {opened}");
+        assert_eq!(value["curve"], "bezier-2", "opened: {opened}");
+    }
+
+    #[test]
+    fn the_png_starts_with_the_png_signature() {
+        let request = serde_json::json!({
+            "project": { "curve": "bezier-1", "points": [[0, 0], [100, 100]], "arcs": [] },
+            "scale": 1.0, "grid": true, "indices": true,
+        });
+        let png = render_png(&request.to_string()).expect("renders");
+        assert_eq!(
+            &png[..8],
+            b"\x89PNG\r\n\x1a\n",
+            "first bytes: {:?}",
+            &png[..8]
+        );
+    }
+
+    #[test]
+    fn kinds_list_all_ten_types() {
+        let kinds = curve_kinds().expect("lists");
+        let value: Vec<serde_json::Value> = serde_json::from_str(&kinds).expect("JSON");
+        assert_eq!(value.len(), 10, "kinds: {kinds}");
+        assert_eq!(value[0]["hasVectors"], true, "kinds: {kinds}");
+    }
+}
