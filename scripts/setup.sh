@@ -12,7 +12,8 @@ say() { printf 'setup: %s\n' "$*"; }
 
 app_packages=(libwebkit2gtk-4.1-dev build-essential curl wget file libxdo-dev libssl-dev
   libayatana-appindicator3-dev librsvg2-dev)
-test_packages=(xvfb xauth webkit2gtk-driver xdotool)
+# chromium: the web build's tests (tests/web) drive Debian's headless Chromium.
+test_packages=(xvfb xauth webkit2gtk-driver xdotool chromium)
 
 packages=("${app_packages[@]}")
 $want_test && packages+=("${test_packages[@]}")
@@ -67,5 +68,9 @@ if $want_test; then
   if ! command -v tauri-driver >/dev/null 2>&1 && [ ! -x "$HOME/.cargo/bin/tauri-driver" ]; then
     say "installing tauri-driver (cargo install tauri-driver --locked)"
     cargo install tauri-driver --locked --quiet
+  fi
+  if command -v rustup >/dev/null 2>&1 && ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
+    say "adding the Rust target wasm32-unknown-unknown (the web build)"
+    rustup target add wasm32-unknown-unknown
   fi
 fi

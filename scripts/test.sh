@@ -22,6 +22,8 @@ npx biome ci ui tests
 step "actionlint (.github/workflows)"; bash scripts/actionlint.sh
 step "Vitest (UI unit tests)"
 npm run test:unit --silent
+step "the web build: headless Chromium, and the WebAssembly core against the native one"
+bash scripts/test-web.sh
 step "fuzz pass (when a nightly toolchain is present)"
 if [ -f scripts/fuzz.sh ]; then bash scripts/fuzz.sh; fi
 step "Windows cross-compile check"; bash scripts/check-windows.sh

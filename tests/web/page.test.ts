@@ -160,7 +160,8 @@ describe("the web build with a mouse", () => {
     const [x1, y1] = await at(page, 300, 120);
     await page.mouse.move(x0, y0);
     await page.mouse.down();
-    for (let i = 1; i <= 8; i++) await page.mouse.move(x0 + ((x1 - x0) * i) / 8, y0 + ((y1 - y0) * i) / 8);
+    for (let i = 1; i <= 8; i++)
+      await page.mouse.move(x0 + ((x1 - x0) * i) / 8, y0 + ((y1 - y0) * i) / 8);
     await page.mouse.up();
     const { name, bytes } = await download(page, "#export");
     expect(name).toBe("curve.csv");
@@ -197,7 +198,11 @@ describe("the web build with a mouse", () => {
     await prepare(page);
     for (const [i, [x, y]] of HERMITE.entries()) await click(page, x, y, i % 2 ? "right" : "left");
     const [chooser] = await Promise.all([page.waitForEvent("filechooser"), page.click("#open")]);
-    await chooser.setFiles({ name: "bad.csv", mimeType: "text/csv", buffer: Buffer.from("x,y\n1,2\n3,zz\n") });
+    await chooser.setFiles({
+      name: "bad.csv",
+      mimeType: "text/csv",
+      buffer: Buffer.from("x,y\n1,2\n3,zz\n"),
+    });
     const text = await message(page, "bad.csv");
     expect(text, text).toMatch(/bad\.csv.*line 3/i);
     expect((await listCounts(page)).rows).toBeGreaterThanOrEqual(4);
@@ -222,8 +227,12 @@ describe("the web build with a mouse", () => {
           const dt = new DataTransfer();
           for (const name of names) dt.items.add(new File([text], name, { type: "text/csv" }));
           const canvas = document.getElementById("canvas") as HTMLCanvasElement;
-          canvas.dispatchEvent(new DragEvent("dragover", { dataTransfer: dt, bubbles: true, cancelable: true }));
-          canvas.dispatchEvent(new DragEvent("drop", { dataTransfer: dt, bubbles: true, cancelable: true }));
+          canvas.dispatchEvent(
+            new DragEvent("dragover", { dataTransfer: dt, bubbles: true, cancelable: true }),
+          );
+          canvas.dispatchEvent(
+            new DragEvent("drop", { dataTransfer: dt, bubbles: true, cancelable: true }),
+          );
         },
         [csv, files] as [string, string[]],
       );
@@ -253,7 +262,8 @@ describe("the web build with a mouse", () => {
           },
         });
         w.showOpenFilePicker = async () => [handle("task3.csv", (w.__csv as string) ?? "")];
-        w.showSaveFilePicker = async (o: { suggestedName: string }) => handle(`new-${o.suggestedName}`, "");
+        w.showSaveFilePicker = async (o: { suggestedName: string }) =>
+          handle(`new-${o.suggestedName}`, "");
       },
     });
     await page.evaluate((text) => {
@@ -265,7 +275,9 @@ describe("the web build with a mouse", () => {
     await message(page, "Exported to task3.csv");
     await page.keyboard.press("Control+Shift+S");
     await message(page, "Exported to new-task3.csv");
-    const writes = await page.evaluate(() => (window as unknown as { __writes: string[] }).__writes);
+    const writes = await page.evaluate(
+      () => (window as unknown as { __writes: string[] }).__writes,
+    );
     expect(writes.map((w) => w.split("\n")[0])).toEqual(["task3.csv", "new-task3.csv"]);
     expect(placed(writes[0]?.slice(writes[0].indexOf("\n") + 1) ?? "")).toEqual(placed(csv));
   });
@@ -301,7 +313,8 @@ describe("the web build with a finger", () => {
     const [x0, y0] = await at(page, 600, 400);
     const [x1, y1] = await at(page, 500, 500);
     const path: [number, number][] = [];
-    for (let i = 0; i <= 8; i++) path.push([x0 + 16 + ((x1 - x0) * i) / 8, y0 + ((y1 - y0) * i) / 8]);
+    for (let i = 0; i <= 8; i++)
+      path.push([x0 + 16 + ((x1 - x0) * i) / 8, y0 + ((y1 - y0) * i) / 8]);
     await finger(cdp, path);
     expect(await page.evaluate(() => window.scrollY)).toBe(0);
     const { bytes } = await download(page, "#export");

@@ -50,7 +50,10 @@ export async function serve(dir, options = {}) {
     });
     if (options.gzip) {
       res.writeHead(200, { ...headers, "content-encoding": "gzip" });
-      createReadStream(file).pipe(createGzip({ level: 9 })).pipe(count).pipe(res);
+      createReadStream(file)
+        .pipe(createGzip({ level: 9 }))
+        .pipe(count)
+        .pipe(res);
     } else {
       res.writeHead(200, headers);
       createReadStream(file).pipe(count).pipe(res);

@@ -102,9 +102,11 @@ export const en = {
   "msg.noCurveImage": "Place all the points first: there is no curve to save yet",
   "msg.exported": "Exported to {path}",
   "msg.imageSaved": "Image saved to {path}",
-  "web.openPath": "A file cannot be opened by its path in a browser: use Open, or drop the file on the page",
+  "web.openPath":
+    "A file cannot be opened by its path in a browser: use Open, or drop the file on the page",
   "web.unknownCommand": "The browser version of CurveLab cannot do {name}",
-  "web.coreFailed": "The curve core stopped unexpectedly ({error}); export your work and reload the page",
+  "web.coreFailed":
+    "The curve core stopped unexpectedly ({error}); export your work and reload the page",
   "web.readFailed": "{name} could not be read: {error}",
   "web.fileFailed": "The browser refused the {type} file: {error}",
   "web.dropMany": "{n} files were dropped; drop one CSV file at a time.",

@@ -108,9 +108,11 @@ export const hu: Catalog = {
   "msg.noCurveImage": "Előbb rakja le az összes pontot: még nincs menthető görbe",
   "msg.exported": "Exportálva ide: {path}",
   "msg.imageSaved": "A kép mentve ide: {path}",
-  "web.openPath": "Böngészőben a fájl nem nyitható meg az elérési útja alapján: használja a Megnyitás gombot, vagy húzza a fájlt az oldalra",
+  "web.openPath":
+    "Böngészőben a fájl nem nyitható meg az elérési útja alapján: használja a Megnyitás gombot, vagy húzza a fájlt az oldalra",
   "web.unknownCommand": "A CurveLab böngészős változata nem tudja ezt: {name}",
-  "web.coreFailed": "A görbék magja váratlanul leállt ({error}); exportálja a munkáját, és töltse újra az oldalt",
+  "web.coreFailed":
+    "A görbék magja váratlanul leállt ({error}); exportálja a munkáját, és töltse újra az oldalt",
   "web.readFailed": "A(z) {name} nem olvasható: {error}",
   "web.fileFailed": "A böngésző elutasította a(z) {type} fájlt: {error}",
   "web.dropMany": "{n} fájlt húzott ide; egyszerre egy CSV-fájlt húzzon.",

@@ -107,9 +107,11 @@ export const sk: Catalog = {
     "Najprv umiestnite všetky body: zatiaľ nie je krivka, ktorú by bolo možné uložiť",
   "msg.exported": "Exportované do {path}",
   "msg.imageSaved": "Obrázok uložený do {path}",
-  "web.openPath": "V prehliadači sa súbor nedá otvoriť podľa cesty: použite Otvoriť alebo súbor pustite na stránku",
+  "web.openPath":
+    "V prehliadači sa súbor nedá otvoriť podľa cesty: použite Otvoriť alebo súbor pustite na stránku",
   "web.unknownCommand": "Verzia CurveLab v prehliadači nevie vykonať {name}",
-  "web.coreFailed": "Jadro kriviek sa nečakane zastavilo ({error}); exportujte prácu a znova načítajte stránku",
+  "web.coreFailed":
+    "Jadro kriviek sa nečakane zastavilo ({error}); exportujte prácu a znova načítajte stránku",
   "web.readFailed": "Súbor {name} sa nedal prečítať: {error}",
   "web.fileFailed": "Prehliadač odmietol súbor {type}: {error}",
   "web.dropMany": "Počet pustených súborov: {n}; púšťajte naraz jeden súbor CSV.",
