@@ -1,6 +1,7 @@
 //! The ten curve types of the paper and the rules for reading placed points.
 
 use std::fmt;
+use std::ops::Range;
 use std::str::FromStr;
 
 use crate::Error;
@@ -163,6 +164,20 @@ impl CurveKind {
         }
     }
 
+    /// The arcs whose shape depends on control point `point` of a curve of
+    /// `points` control points (empty if it has no arcs): a Hermite arc j joins
+    /// P(j) and P(j+1), a Coons arc j is shaped by P(j) … P(j+3), and the one
+    /// Bézier arc by all of them. Moving that point changes only these arcs.
+    pub fn arcs_shaped_by(self, point: usize, points: usize) -> Range<usize> {
+        let arcs = self.arcs_for(points);
+        let (first, last) = match self.family() {
+            CurveFamily::Hermite => (point.saturating_sub(1), point),
+            CurveFamily::Bezier => (0, 0),
+            CurveFamily::Coons => (point.saturating_sub(3), point),
+        };
+        first.min(arcs)..(last + 1).min(arcs)
+    }
+
     /// Parses an id; `hermite`, `bezier` and `coons` (any case) are taken as
     /// the n-variants.
     ///
@@ -229,5 +244,27 @@ mod tests {
         assert_eq!(CurveKind::BezierN.arcs_for(10), 1, "a Bézier is one arc");
         assert_eq!(CurveKind::CoonsN.arcs_for(20), 17, "Coons: n - 3 arcs");
         assert_eq!(CurveKind::CoonsN.arcs_for(3), 0, "too few for Coons");
+    }
+
+    #[test]
+    fn a_moved_point_reshapes_only_its_arcs() {
+        use CurveKind::*;
+        let cases = [
+            (HermiteN, 0, 5, 0..1),
+            (HermiteN, 2, 5, 1..3),
+            (HermiteN, 4, 5, 3..4),
+            (Hermite1, 1, 2, 0..1),
+            (CoonsN, 0, 8, 0..1),
+            (CoonsN, 4, 8, 1..5),
+            (CoonsN, 7, 8, 4..5),
+            (Coons4, 2, 4, 0..1),
+            (BezierN, 7, 9, 0..1),
+            (CoonsN, 2, 3, 0..0),
+            (HermiteN, 9, 5, 4..4),
+        ];
+        for (kind, point, points, want) in cases {
+            let got = kind.arcs_shaped_by(point, points);
+            assert_eq!(got, want, "{kind:?}, P{point} of {points}");
+        }
     }
 }

@@ -42,5 +42,6 @@ pub use render::{
     MAX_SCALE, MIN_SCALE,
 };
 pub use sample::{
-    sample, sample_into, step_ts, step_ts_from, ArcSampling, Sample, Step, MAX_SAMPLES,
+    sample, sample_arcs_into, sample_into, step_ts, step_ts_from, ArcSampling, Sample, Step,
+    MAX_SAMPLES,
 };

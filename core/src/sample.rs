@@ -1,5 +1,7 @@
 //! Sampling arcs at `t_k = k·Δt`, ending at exactly t = 1.
 
+use std::ops::Range;
+
 use crate::curve::check_t;
 use crate::{Curve, Error, Point, Result};
 
@@ -192,6 +194,32 @@ pub fn sample_into(curve: &Curve, sampling: &[ArcSampling], out: &mut Vec<f64>) 
     Ok(count)
 }
 
+/// Like [`sample_into`], but writes only the samples of the arcs in `arcs`
+/// (clamped to the curve's arcs): after one point moved, the arcs
+/// [`CurveKind::arcs_shaped_by`](crate::CurveKind::arcs_shaped_by) it are all
+/// that need sampling again. The whole request is validated as for
+/// [`sample_into`]. Returns the number of samples written.
+///
+/// # Errors
+/// As [`sample_into`].
+pub fn sample_arcs_into(
+    curve: &Curve,
+    sampling: &[ArcSampling],
+    arcs: Range<usize>,
+    out: &mut Vec<f64>,
+) -> Result<usize> {
+    out.clear();
+    let sampling = resolve(sampling);
+    total(curve, sampling)?;
+    let arcs = arcs.start.min(curve.arc_count())..arcs.end.min(curve.arc_count());
+    for_arcs(curve, sampling, arcs, |arc, ts, pts| {
+        for (&t, p) in ts.iter().zip(pts) {
+            out.extend_from_slice(&[arc as f64, t, p.x, p.y]);
+        }
+    });
+    Ok(out.len() / 4)
+}
+
 const DEFAULT_SAMPLING: [ArcSampling; 1] = [ArcSampling::Step(Step::DEFAULT)];
 
 /// The sampling list with the empty case replaced by the default.
@@ -235,11 +263,21 @@ fn total(curve: &Curve, sampling: &[ArcSampling]) -> Result<usize> {
 fn for_each_arc(
     curve: &Curve,
     sampling: &[ArcSampling],
+    emit: impl FnMut(usize, &[f64], &[Point]),
+) {
+    for_arcs(curve, sampling, 0..curve.arc_count(), emit);
+}
+
+/// [`for_each_arc`] for the arcs in `arcs` only.
+fn for_arcs(
+    curve: &Curve,
+    sampling: &[ArcSampling],
+    arcs: Range<usize>,
     mut emit: impl FnMut(usize, &[f64], &[Point]),
 ) {
     let mut cached: Option<(Step, Vec<f64>)> = None;
     let mut pts = Vec::new();
-    for arc in 0..curve.arc_count() {
+    for arc in arcs {
         let ts: &[f64] = match pick(sampling, arc) {
             ArcSampling::Step(step) => {
                 if cached.as_ref().is_none_or(|(s, _)| s != step) {
@@ -424,5 +462,39 @@ mod tests {
             let row = &flat[4 * k..4 * k + 4];
             assert_eq!(row, [x.arc as f64, x.t, x.point.x, x.point.y], "row {k}");
         }
+    }
+
+    #[test]
+    fn sampling_some_arcs_gives_exactly_their_part_of_the_whole() {
+        let curve = figure8();
+        let sampling = [
+            ArcSampling::Step(Step::new(0.05).unwrap()),
+            ArcSampling::Ts(vec![0.0, 0.3, 1.0]),
+            ArcSampling::Step(Step::DEFAULT),
+        ];
+        let mut whole = Vec::new();
+        sample_into(&curve, &sampling, &mut whole).unwrap();
+        for arcs in [0..1, 1..3, 2..5, 4..5, 3..3, 4..9] {
+            let mut part = Vec::new();
+            let n = sample_arcs_into(&curve, &sampling, arcs.clone(), &mut part).unwrap();
+            let want: Vec<f64> = whole
+                .chunks(4)
+                .filter(|s| arcs.contains(&(s[0] as usize)))
+                .flatten()
+                .copied()
+                .collect();
+            assert_eq!(n * 4, part.len(), "count for arcs {arcs:?}");
+            assert!(
+                part == want,
+                "arcs {arcs:?}: {} values, want {}",
+                part.len(),
+                want.len()
+            );
+        }
+        let bad = [ArcSampling::Ts(vec![0.5, 2.0])];
+        assert!(
+            sample_arcs_into(&curve, &bad, 3..4, &mut Vec::new()).is_err(),
+            "the whole request is validated, not only the arcs asked for"
+        );
     }
 }

@@ -19,6 +19,10 @@ pub(crate) struct CurveDto {
     /// One sampling per arc (`{"step": Δt}` or `{"ts": [...]}`); the last repeats; empty means Δt 0.01.
     #[serde(default)]
     pub(crate) arcs: Vec<ArcSampling>,
+    /// The one entry that moved since the last sampling, if only one did: then only the arcs it
+    /// shapes are sampled (a dragged point of a 200-point Coons curve reshapes four of 197).
+    #[serde(default)]
+    pub(crate) moved: Option<usize>,
 }
 
 impl CurveDto {

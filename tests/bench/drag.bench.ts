@@ -11,6 +11,23 @@ import { answerDialog, planeToScreen, setInput, waitForSim, xdo } from "../e2e/u
 
 const repo = resolve(fileURLToPath(new URL("../..", import.meta.url)));
 const results: string[] = [];
+const parts: string[] = [];
+
+/** Median and 95th percentile of each timed part of the frames (ui/src/marks.ts `timed`). */
+async function timedParts(b: Browser): Promise<Map<string, number[]>> {
+  const raw = await b.execute(() => {
+    const t = (globalThis as { curvelabTimings?: [string, number][] }).curvelabTimings ?? [];
+    return JSON.stringify(t);
+  });
+  const by = new Map<string, number[]>();
+  for (const [name, ms] of JSON.parse(raw) as [string, number][]) {
+    const list = by.get(name) ?? [];
+    list.push(ms);
+    by.set(name, list);
+  }
+  for (const list of by.values()) list.sort((p, q) => p - q);
+  return by;
+}
 
 /** A CSV with `n` control points on a wide zigzag. */
 function zigzag(curve: string, n: number): string {
@@ -52,6 +69,7 @@ describe("dragging a point of a 200-point curve", () => {
       await b().execute(() => {
         performance.clearMarks("drag-move");
         performance.clearMarks("curve-drawn");
+        (globalThis as { curvelabTimings?: unknown }).curvelabTimings = [];
       });
       const x = 50 + (900 * 100) / 199;
       const [sx, sy] = await planeToScreen(b(), x, 150 + (100 % 7) * 10);
@@ -68,6 +86,14 @@ describe("dragging a point of a 200-point curve", () => {
       const row = `| ${curve}, 200 points | ${ms.length} | ${percentile(ms, 50).toFixed(1)} | ${percentile(ms, 95).toFixed(1)} | ${(ms.at(-1) as number).toFixed(1)} |`;
       console.log(row);
       results.push(row);
+      for (const [name, list] of [...(await timedParts(b()))].sort()) {
+        parts.push(
+          `| ${curve} | \`${name}\` | ${list.length} | ${percentile(list, 50).toFixed(1)} | ${percentile(list, 95).toFixed(1)} |`,
+        );
+      }
+      await b().execute(() => {
+        delete (globalThis as { curvelabTimings?: unknown }).curvelabTimings;
+      });
       await b().$("#reset").click();
     });
   }
@@ -90,6 +116,14 @@ describe("dragging a point of a 200-point curve", () => {
       "| curve | pointer events | median ms | p95 ms | max ms |",
       "| --- | ---: | ---: | ---: | ---: |",
       ...results,
+      "",
+      "Where the time goes (`globalThis.curvelabTimings`, filled by `timed` in `ui/src/marks.ts`",
+      "while the benchmark runs): `drag.*` is the pointer handler, `frame.*` the parts of an",
+      "animation frame, `ipc.*` a command's round trip as the page sees it.",
+      "",
+      "| curve | part | calls | median ms | p95 ms |",
+      "| --- | --- | ---: | ---: | ---: |",
+      ...parts,
       end,
     ].join("\n");
     const text = readFileSync(doc, "utf8");

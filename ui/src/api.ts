@@ -1,6 +1,7 @@
 // The only module that talks to Rust: one typed async wrapper per command, plus the two events.
 import { invoke } from "@tauri-apps/api/core";
 import { listen, type UnlistenFn } from "@tauri-apps/api/event";
+import { record } from "./marks";
 
 /** A point of the logical plane: x to the right, y up, default view 0..1000 × 0..700. */
 export type Xy = [number, number];
@@ -110,10 +111,13 @@ export function toApiError(e: unknown): ApiError {
 }
 
 async function call<T>(cmd: string, args?: Record<string, unknown>): Promise<T> {
+  const t0 = performance.now();
   try {
     return await invoke<T>(cmd, args);
   } catch (e) {
     throw toApiError(e);
+  } finally {
+    record(`ipc.${cmd}`, performance.now() - t0);
   }
 }
 
@@ -132,9 +136,10 @@ export async function sampleCurve(
   curve: CurveId,
   points: Xy[],
   arcs: ArcSampling[],
+  moved?: number,
 ): Promise<Float64Array> {
   const raw = await call<ArrayBuffer | number[] | Uint8Array>("sample_curve", {
-    request: { curve, points, arcs },
+    request: moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved },
   });
   return toFloat64(raw);
 }

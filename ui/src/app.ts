@@ -6,6 +6,7 @@ import { mountGuidance } from "./help/guide";
 import { decimalComma, onLanguage, playAria, playLabel, t, translateSentence } from "./i18n";
 import { mountCanvasKeys, mountShortcuts, parseNumber } from "./input/keyboard";
 import { mountPointer } from "./input/pointer";
+import { timed } from "./marks";
 import { errorText } from "./model/edit";
 import { isVariable } from "./model/kinds";
 import { Model } from "./model/project";
@@ -75,6 +76,7 @@ class Ui {
         indices: this.indices,
         label: (i) => m.label(i),
         rPoints: m.kind.family === "coons" ? this.rPoints() : [],
+        moving: m.dragging ? m.selected : null,
       }),
       samples: () => ({ samples: m.samples, plotted: m.plotted }),
       overlay: () => {
@@ -90,9 +92,9 @@ class Ui {
     const list = this.list;
     const sink: FrameSink = {
       frame: () => {
-        scene.frame();
-        list.frame();
-        this.readouts();
+        timed("frame.scene", () => scene.frame());
+        timed("frame.list", () => list.frame());
+        timed("frame.readouts", () => this.readouts());
       },
       get needsFrame() {
         return scene.needsFrame || list.needsFrame;
@@ -152,6 +154,7 @@ class Ui {
       this.updateHint();
       this.updateControls();
     });
+    model.events.on("drag", redrawPoints);
     model.events.on("selection", () => {
       redrawPoints();
       this.updateControls();

@@ -1,4 +1,8 @@
 //! Curve commands: the kinds, sampling and evaluation.
+//!
+//! The commands that compute are `async`: Tauri runs those on its worker threads, while a plain
+//! command runs on the main thread, where the window's input events wait for it. A dragged point
+//! re-samples the curve on every pointer move.
 
 use curvelab_core::{basis, step_ts_from, Construction, CurveFamily, CurveKind, Step};
 use serde::{Deserialize, Serialize};
@@ -41,13 +45,27 @@ pub(crate) fn curve_kinds() -> Vec<KindInfo> {
         .collect()
 }
 
-/// Every sample of the curve as raw little-endian f64 quadruples `[arc, t, x, y]`.
+/// Every sample of the curve as raw little-endian f64 quadruples `[arc, t, x, y]`; with
+/// `moved`, only those of the arcs that entry shapes.
 #[tauri::command]
-pub(crate) fn sample_curve(request: CurveDto) -> CmdResult<Response> {
+pub(crate) async fn sample_curve(request: CurveDto) -> CmdResult<Response> {
     let curve = request.curve()?;
     let mut flat = Vec::new();
-    curvelab_core::sample_into(&curve, &request.arcs, &mut flat)?;
-    let bytes: Vec<u8> = flat.iter().flat_map(|v| v.to_le_bytes()).collect();
+    match request.moved {
+        Some(entry) => {
+            let kind = request.kind()?;
+            let per = kind.entries_per_point();
+            let arcs = kind.arcs_shaped_by(entry / per, request.points.len() / per);
+            curvelab_core::sample_arcs_into(&curve, &request.arcs, arcs, &mut flat)?;
+        }
+        None => {
+            curvelab_core::sample_into(&curve, &request.arcs, &mut flat)?;
+        }
+    }
+    let mut bytes = Vec::with_capacity(8 * flat.len());
+    for v in &flat {
+        bytes.extend_from_slice(&v.to_le_bytes());
+    }
     Ok(Response::new(bytes))
 }
 
@@ -60,7 +78,7 @@ pub(crate) struct StepFrom {
 
 /// `from, from + Δt, from + 2Δt, …` ending at exactly 1.
 #[tauri::command]
-pub(crate) fn step_ts(request: StepFrom) -> CmdResult<Vec<f64>> {
+pub(crate) async fn step_ts(request: StepFrom) -> CmdResult<Vec<f64>> {
     Ok(step_ts_from(request.from, Step::new(request.step)?)?)
 }
 
@@ -97,11 +115,12 @@ pub(crate) struct Evaluation {
 
 /// The point, derivative, basis weights and construction of one arc at t.
 #[tauri::command]
-pub(crate) fn eval_curve(request: EvalRequest) -> CmdResult<Evaluation> {
+pub(crate) async fn eval_curve(request: EvalRequest) -> CmdResult<Evaluation> {
     let dto = CurveDto {
         curve: request.curve,
         points: request.points,
         arcs: Vec::new(),
+        moved: None,
     };
     let curve = dto.curve()?;
     let eval = curve.eval(request.arc, request.t)?;
@@ -173,7 +192,7 @@ pub(crate) struct BasisTable {
 
 /// Tabulates the basis functions of a curve type at `samples` evenly spaced t (2 ..= 1001).
 #[tauri::command]
-pub(crate) fn basis_table(request: BasisRequest) -> CmdResult<BasisTable> {
+pub(crate) async fn basis_table(request: BasisRequest) -> CmdResult<BasisTable> {
     let samples = request.samples.clamp(2, 1001);
     let step = Step::new(1.0 / (samples - 1) as f64)?;
     let ts = curvelab_core::step_ts(step);

@@ -40,7 +40,7 @@ pub(crate) struct ImportText {
 
 /// Reads a CSV project given as text (the built-in examples); nothing is read from disk.
 #[tauri::command]
-pub(crate) fn import_text(request: ImportText) -> CmdResult<OpenedProject> {
+pub(crate) async fn import_text(request: ImportText) -> CmdResult<OpenedProject> {
     if request.text.len() > MAX_CSV_BYTES {
         return Err(AppError::new(
             ErrorKind::InvalidInput,

@@ -4,7 +4,7 @@ import type { CurveId, Evaluation, Xy } from "../api";
 import { decimalComma, fmtNumber, language, type MessageKey, t as tr } from "../i18n";
 import { BasisSampler, type Evaluate } from "./basis";
 import { setMath, setSubscriptedText } from "./math";
-import { drawBasis } from "./plot";
+import { drawBasis, plotCache } from "./plot";
 import {
   arcRangeTex,
   basisNames,
@@ -20,6 +20,8 @@ export interface FormulaSource {
   readonly complete: boolean;
   readonly curvePoints: Xy[];
   readonly arcTotal: number;
+  /** True while a point is dragged: the panel waits for the release (it would only flicker). */
+  readonly dragging?: boolean;
   current(): { arc: number; t: number } | null;
 }
 
@@ -43,6 +45,8 @@ export class FormulaPanel {
   private busy = false;
   private evaluation: { key: string; ev: Evaluation; arc: number; t: number } | null = null;
   private table: { key: string; rows: number[][] } | null = null;
+  private readonly plotCache = plotCache();
+  private plotted = "";
 
   constructor(
     private readonly doc: Document,
@@ -66,6 +70,7 @@ export class FormulaPanel {
   /** Redraws everything (after a language change). */
   relabel(): void {
     this.shownCurve = "";
+    this.plotted = "";
     this.evalKey = "";
     this.update();
   }
@@ -73,6 +78,7 @@ export class FormulaPanel {
   /** Brings the panel up to date; cheap when nothing changed. */
   update(): void {
     const s = this.src;
+    if (s.dragging) return;
     const shapeKey = `${s.curve}:${s.curvePoints.length}:${s.arcTotal}`;
     if (shapeKey !== this.shownCurve) {
       this.shownCurve = shapeKey;
@@ -187,6 +193,10 @@ export class FormulaPanel {
 
   private drawPlot(t: number | null): void {
     if (!this.table) return;
+    const dpr = this.doc.defaultView?.devicePixelRatio || 1;
+    const shown = `${this.table.key}:${t}:${this.plot.clientWidth}x${this.plot.clientHeight}@${dpr}`;
+    if (shown === this.plotted && this.plotCache.table === this.table.rows) return;
+    this.plotted = shown;
     const cs = this.doc.defaultView?.getComputedStyle(this.doc.documentElement);
     const v = (n: string, d: string) => cs?.getPropertyValue(n).trim() || d;
     const s = this.src;
@@ -194,11 +204,19 @@ export class FormulaPanel {
       n.replace(/[{}]/g, "").replace("(t)", "").replace("_", ""),
     );
     try {
-      drawBasis(this.plot, this.table.rows, familyOf(s.curve), names, t, {
-        text: v("--muted", "#57606a"),
-        grid: v("--border", "#d0d7de"),
-        marker: v("--text", "#1f2328"),
-      });
+      drawBasis(
+        this.plot,
+        this.table.rows,
+        familyOf(s.curve),
+        names,
+        t,
+        {
+          text: v("--muted", "#57606a"),
+          grid: v("--border", "#d0d7de"),
+          marker: v("--text", "#1f2328"),
+        },
+        this.plotCache,
+      );
     } catch {
       // a canvas without a 2D context (tests): nothing to draw
     }

@@ -20,6 +20,18 @@ export interface PlotTheme {
   marker: string;
 }
 
+/** The drawn functions of the last call, kept so that moving the marker redraws only it. */
+export interface PlotCache {
+  key: string;
+  table: BasisTable | null;
+  image: HTMLCanvasElement | null;
+}
+
+/** An empty cache for `drawBasis`. */
+export function plotCache(): PlotCache {
+  return { key: "", table: null, image: null };
+}
+
 /**
  * Draws `table` (rows = t grid, columns = functions) into `canvas` at `t`, labelling each
  * function at its maximum with `names[i]`.
@@ -31,6 +43,7 @@ export function drawBasis(
   names: string[],
   t: number | null,
   theme: PlotTheme,
+  cache: PlotCache = plotCache(),
 ): void {
   const ctx = canvas.getContext("2d");
   if (!ctx) return;
@@ -41,6 +54,8 @@ export function drawBasis(
   if (canvas.height !== Math.round(h * dpr)) canvas.height = Math.round(h * dpr);
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.clearRect(0, 0, w, h);
+  const key = `${family}|${names.join(",")}|${canvas.width}x${canvas.height}|${theme.text}|${theme.grid}`;
+  const reuse = cache.table === table && cache.key === key && cache.image !== null;
   const left = 26;
   const right = 8;
   const top = 16;
@@ -49,58 +64,75 @@ export function drawBasis(
   const ph = h - top - bottom;
   const sx = (x: number) => left + x * pw;
   const sy = (y: number) => top + (1 - y) * ph;
-  const lo = Math.min(0, ...table.flat());
-  const hi = Math.max(1, ...table.flat());
-  const vy = (v: number) => sy((v - lo) / (hi - lo));
-
-  ctx.font = "12px system-ui, sans-serif";
-  ctx.strokeStyle = theme.grid;
-  ctx.fillStyle = theme.text;
-  ctx.lineWidth = 1;
-  ctx.beginPath();
-  for (const v of [0, 1]) {
-    ctx.moveTo(sx(0), vy(v));
-    ctx.lineTo(sx(1), vy(v));
-  }
-  ctx.moveTo(sx(0), sy(0));
-  ctx.lineTo(sx(0), sy(1));
-  ctx.stroke();
-  ctx.textAlign = "right";
-  ctx.textBaseline = "middle";
-  ctx.fillText("0", left - 4, vy(0));
-  ctx.fillText("1", left - 4, vy(1));
-  ctx.textAlign = "center";
-  ctx.textBaseline = "top";
-  ctx.fillText("0", sx(0), h - bottom + 3);
-  ctx.fillText("t", sx(0.5), h - bottom + 3);
-  ctx.fillText("1", sx(1), h - bottom + 3);
-
+  let lo = 0;
+  let hi = 1;
+  for (const row of table)
+    for (const v of row) {
+      if (v < lo) lo = v;
+      if (v > hi) hi = v;
+    }
   const count = table[0]?.length ?? 0;
   const last = Math.max(table.length - 1, 1);
-  for (let i = 0; i < count; i++) {
-    ctx.strokeStyle = basisColor(family, i, count);
-    ctx.lineWidth = 2;
+  const vy = (v: number) => sy((v - lo) / (hi - lo));
+
+  if (reuse && cache.image) {
+    ctx.save();
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(cache.image, 0, 0);
+    ctx.restore();
+  } else {
+    ctx.font = "12px system-ui, sans-serif";
+    ctx.strokeStyle = theme.grid;
+    ctx.fillStyle = theme.text;
+    ctx.lineWidth = 1;
     ctx.beginPath();
-    let best = 0;
-    let bestK = 0;
-    table.forEach((row, k) => {
-      const v = row[i] ?? 0;
-      const x = sx(k / last);
-      if (k === 0) ctx.moveTo(x, vy(v));
-      else ctx.lineTo(x, vy(v));
-      if (Math.abs(v) > Math.abs(best)) {
-        best = v;
-        bestK = k;
-      }
-    });
-    ctx.stroke();
-    if (count <= 8) {
-      ctx.fillStyle = basisColor(family, i, count);
-      ctx.textAlign = "center";
-      ctx.textBaseline = best >= 0 ? "bottom" : "top";
-      const lx = Math.min(Math.max(sx(bestK / last), left + 12), w - right - 12);
-      ctx.fillText(names[i] ?? "", lx, vy(best) + (best >= 0 ? -2 : 2));
+    for (const v of [0, 1]) {
+      ctx.moveTo(sx(0), vy(v));
+      ctx.lineTo(sx(1), vy(v));
     }
+    ctx.moveTo(sx(0), sy(0));
+    ctx.lineTo(sx(0), sy(1));
+    ctx.stroke();
+    ctx.textAlign = "right";
+    ctx.textBaseline = "middle";
+    ctx.fillText("0", left - 4, vy(0));
+    ctx.fillText("1", left - 4, vy(1));
+    ctx.textAlign = "center";
+    ctx.textBaseline = "top";
+    ctx.fillText("0", sx(0), h - bottom + 3);
+    ctx.fillText("t", sx(0.5), h - bottom + 3);
+    ctx.fillText("1", sx(1), h - bottom + 3);
+
+    for (let i = 0; i < count; i++) {
+      ctx.strokeStyle = basisColor(family, i, count);
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      let best = 0;
+      let bestK = 0;
+      table.forEach((row, k) => {
+        const v = row[i] ?? 0;
+        const x = sx(k / last);
+        if (k === 0) ctx.moveTo(x, vy(v));
+        else ctx.lineTo(x, vy(v));
+        if (Math.abs(v) > Math.abs(best)) {
+          best = v;
+          bestK = k;
+        }
+      });
+      ctx.stroke();
+      if (count <= 8) {
+        ctx.fillStyle = basisColor(family, i, count);
+        ctx.textAlign = "center";
+        ctx.textBaseline = best >= 0 ? "bottom" : "top";
+        const lx = Math.min(Math.max(sx(bestK / last), left + 12), w - right - 12);
+        ctx.fillText(names[i] ?? "", lx, vy(best) + (best >= 0 ? -2 : 2));
+      }
+    }
+    const image = cache.image ?? canvas.ownerDocument.createElement("canvas");
+    image.width = canvas.width;
+    image.height = canvas.height;
+    image.getContext("2d")?.drawImage(canvas, 0, 0);
+    Object.assign(cache, { key, table, image });
   }
   if (t !== null) {
     ctx.strokeStyle = theme.marker;

@@ -1,4 +1,5 @@
 // Mounts the guidance: formula panel, walkthrough and its offer, examples menu, hints, language.
+import { timed } from "../marks";
 import "./guidance.css";
 import * as api from "../api";
 import { FormulaPanel } from "../formula/panel";
@@ -31,8 +32,9 @@ export function mountGuidance(doc: Document, win: Window, model: Model): Guidanc
   mountHintsToggle(doc, storage);
 
   const formula = new FormulaPanel(doc, model, api.evalPoint);
-  const refresh = () => formula.update();
-  for (const ev of ["project", "samples", "plotted", "sim"] as const) model.events.on(ev, refresh);
+  const refresh = () => timed("formula.update", () => formula.update());
+  for (const ev of ["project", "samples", "plotted", "sim", "drag"] as const)
+    model.events.on(ev, refresh);
   formula.update();
 
   const tour = new Tour(doc, storage);

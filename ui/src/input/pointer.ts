@@ -1,6 +1,6 @@
 // Mouse/pen on the canvas: place P (left) and V (right), drag entries, follow the cursor.
 import type { Xy } from "../api";
-import { mark } from "../marks";
+import { mark, timed } from "../marks";
 import type { Model } from "../model/project";
 import { POINT_R } from "../render/points";
 import { clampToPlane, snap, type View } from "../render/view";
@@ -80,8 +80,8 @@ export function mountPointer(canvas: HTMLCanvasElement, model: Model, host: Poin
       const p = planeAt(px + grab[0], py + grab[1]);
       // For the drag benchmark: from this pointer event to the next "curve-drawn" mark.
       mark("drag-move", e.timeStamp);
-      model.moveLive(dragging, p);
-      host.cursor(p, px, py);
+      timed("drag.move", () => model.moveLive(dragging as number, p));
+      timed("drag.cursor", () => host.cursor(p, px, py));
       return;
     }
     host.cursor(planeAt(px, py), px, py);

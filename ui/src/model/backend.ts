@@ -4,7 +4,13 @@ import type { ArcSampling, CurveId, Evaluation, Xy } from "../api";
 /** The core's curve services, as the model uses them. */
 export interface Backend {
   /** Flat [arc, t, x, y] quadruples of every sample, arcs in order. */
-  sampleCurve(curve: CurveId, points: Xy[], arcs: ArcSampling[]): Promise<Float64Array>;
+  /** Every sample; with `moved`, only those of the arcs that entry shapes. */
+  sampleCurve(
+    curve: CurveId,
+    points: Xy[],
+    arcs: ArcSampling[],
+    moved?: number,
+  ): Promise<Float64Array>;
   /** from, from+step, … ending at exactly 1. */
   stepTs(from: number, step: number): Promise<number[]>;
   /** One arc evaluated at t with its construction. */

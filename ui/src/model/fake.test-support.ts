@@ -98,18 +98,25 @@ export function tsOf(a: ArcSampling): number[] {
 
 /** A backend that records its calls; arc j runs straight from entry j to entry j+1. */
 export class FakeBackend implements Backend {
-  calls: { curve: CurveId; points: Xy[]; arcs: ArcSampling[] }[] = [];
+  calls: { curve: CurveId; points: Xy[]; arcs: ArcSampling[]; moved?: number }[] = [];
   stepCalls: [number, number][] = [];
   fail: string | null = null;
 
-  async sampleCurve(curve: CurveId, points: Xy[], arcs: ArcSampling[]): Promise<Float64Array> {
-    this.calls.push({ curve, points, arcs });
+  async sampleCurve(
+    curve: CurveId,
+    points: Xy[],
+    arcs: ArcSampling[],
+    moved?: number,
+  ): Promise<Float64Array> {
+    this.calls.push(moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved });
     if (this.fail) throw { kind: "invalid-input", message: this.fail };
     const kind = kindById(KINDS, curve);
     const per = kind.hasVectors ? 2 : 1;
     const n = arcCount(kind, points.length / per);
     const out: number[] = [];
     for (let j = 0; j < n; j++) {
+      // This fake's arc j runs from entry j to entry j + 1.
+      if (moved !== undefined && (j < moved - 1 || j > moved)) continue;
       const a = arcs[Math.min(j, arcs.length - 1)] ?? { step: 0.01 };
       const p = points[j] ?? [0, 0];
       const q = points[j + 1] ?? p;

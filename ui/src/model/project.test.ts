@@ -333,3 +333,36 @@ describe("editing and undo", () => {
     expect(m.target).toBe(6);
   });
 });
+
+describe("dragging re-samples only the arcs the moved entry shapes", () => {
+  it("asks for the moved entry and keeps the other arcs' samples", async () => {
+    const backend = new FakeBackend();
+    const m = new Model(backend, KINDS, "coons-n");
+    expect(m.setTarget(6)).toBeNull();
+    const pts: Xy[] = [
+      [100, 100],
+      [200, 300],
+      [300, 100],
+      [400, 300],
+      [500, 100],
+      [600, 300],
+    ];
+    for (const p of pts) m.place("P", p);
+    await flush();
+    m.advance(m.total);
+    expect(m.simState).toBe("done");
+    const before = m.samples.slice();
+    m.beginMove(4);
+    m.moveLive(4, [510, 120]);
+    await m.endMove();
+    const last = backend.calls.at(-1);
+    expect(last?.moved, `calls: ${JSON.stringify(backend.calls.map((c) => c.moved))}`).toBe(4);
+    expect(m.samples.length, "same number of samples").toBe(before.length);
+    // This fake's arc j runs from entry j to entry j + 1: arcs 0…2 are untouched by entry 4.
+    const arc2End = 3 * 101 * 4;
+    expect(Array.from(m.samples.subarray(0, arc2End))).toEqual(
+      Array.from(before.subarray(0, arc2End)),
+    );
+    expect(m.points[4]).toEqual([510, 120]);
+  });
+});

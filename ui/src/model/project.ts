@@ -23,6 +23,7 @@ import {
   fitArcs,
   sampleAt,
   sampleCount,
+  spliceArcs,
 } from "./sampling";
 
 /** Where the simulation is. */
@@ -58,6 +59,8 @@ export interface ModelEvents {
   selection: number | null;
   /** Unsaved changes appeared or were saved. */
   dirty: boolean;
+  /** A drag started (true) or ended and its last re-plot is on screen (false). */
+  drag: boolean;
   /** A placement was refused; the payload says why. */
   refused: string;
 }
@@ -100,6 +103,8 @@ export class Model {
   private resampling = false;
   private dragBefore: Snapshot | null = null;
   private livePending = false;
+  /** The entry moved since the live re-plot last asked the core, or "many". */
+  private liveMoved: number | "many" | null = null;
   private liveInFlight: Promise<void> | null = null;
   private stepChain: Promise<void> = Promise.resolve();
 
@@ -272,11 +277,17 @@ export class Model {
     this.events.emit("selection", s);
   }
 
+  /** True while an entry is being dragged. */
+  get dragging(): boolean {
+    return this.dragBefore !== null;
+  }
+
   /** Starts dragging entry `i`: the whole drag is one undo step. */
   beginMove(i: number): void {
     if (i < 0 || i >= this.points.length) return;
     this.dragBefore = this.snapshot();
     this.select(i);
+    this.events.emit("drag", true);
   }
 
   /** Moves entry `i` while dragging; the curve re-plots at once, one request in flight. */
@@ -284,6 +295,7 @@ export class Model {
     const p = this.points[i];
     if (!p || (p[0] === xy[0] && p[1] === xy[1])) return;
     this.points[i] = [xy[0], xy[1]];
+    this.liveMoved = this.liveMoved === null || this.liveMoved === i ? i : "many";
     this.changed();
     this.requestLive();
   }
@@ -294,6 +306,7 @@ export class Model {
     this.dragBefore = null;
     if (before && !sameXyList(before.points, this.points)) this.history.push(before);
     await this.settleLive();
+    if (before) this.events.emit("drag", false);
   }
 
   /** Moves entry `i` to `xy` as one undoable step (keyboard, typed coordinates). */
@@ -469,6 +482,34 @@ export class Model {
     return this.startWith(fitArcs(this.arcs, this.arcTotal, this.step), true);
   }
 
+  /**
+   * After only entry `i` moved: asks the core for the arcs it shapes and puts them in place of
+   * the old ones (a 200-point Coons curve has 197 arcs; one point shapes four).
+   */
+  private async replotMoved(i: number): Promise<void> {
+    const old = this.samples;
+    if (!this.complete || this.simState !== "done" || old.length === 0) return this.replot();
+    const gen = ++this.generation;
+    this.resampling = false;
+    try {
+      const part = await this.backend.sampleCurve(
+        this.curve,
+        this.curvePoints,
+        this.arcs.map(copyArc),
+        i,
+      );
+      if (gen !== this.generation) return;
+      this.samples = spliceArcs(old, part);
+    } catch (e) {
+      if (gen !== this.generation) return;
+      this.say(errorText(e), "error");
+      this.clearSimulation();
+      return;
+    }
+    this.plotted = this.total;
+    this.events.emit("samples", undefined);
+  }
+
   /** Asks the core for samples; false when the answer is stale or an error (then said). */
   private async fetch(gen: number): Promise<boolean> {
     try {
@@ -495,7 +536,9 @@ export class Model {
     this.liveInFlight = (async () => {
       while (this.livePending) {
         this.livePending = false;
-        await this.replot();
+        const moved = this.liveMoved;
+        this.liveMoved = null;
+        await (typeof moved === "number" ? this.replotMoved(moved) : this.replot());
       }
       this.liveInFlight = null;
     })();

@@ -25,6 +25,27 @@ export function sampleAt(samples: Float64Array, i: number): SampleRow {
   };
 }
 
+/**
+ * `samples` with the samples of the arcs that `part` holds replaced by `part` (the core's answer
+ * for the arcs one moved point shapes). Both are flat [arc, t, x, y] buffers ordered by arc.
+ */
+export function spliceArcs(samples: Float64Array, part: Float64Array): Float64Array {
+  const n = sampleCount(part);
+  if (n === 0) return samples;
+  const first = part[0] as number;
+  const last = part[(n - 1) * 4] as number;
+  const total = sampleCount(samples);
+  let from = 0;
+  while (from < total && (samples[from * 4] as number) < first) from++;
+  let to = from;
+  while (to < total && (samples[to * 4] as number) <= last) to++;
+  const out = new Float64Array(samples.length - (to - from) * 4 + n * 4);
+  out.set(samples.subarray(0, from * 4), 0);
+  out.set(part.subarray(0, n * 4), from * 4);
+  out.set(samples.subarray(to * 4), (from + n) * 4);
+  return out;
+}
+
 /** Makes `arcs` exactly `n` long: cut, or padded with a uniform `step`. */
 export function fitArcs(arcs: readonly ArcSampling[], n: number, step: number): ArcSampling[] {
   const out = arcs.slice(0, n).map(copyArc);

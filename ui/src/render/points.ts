@@ -15,22 +15,37 @@ export interface PointsState {
   label: (i: number) => string;
   /** Coons R(j) points (arc starts and the last arc's end). */
   rPoints: readonly Xy[];
+  /** The entry being dragged, if any. */
+  moving?: number | null;
 }
+
+/**
+ * Which part of the layer to draw: everything, or while an entry is dragged, what stays put
+ * ("still", drawn once) or what moves with it ("moving", drawn on every pointer move).
+ */
+export type PointsPart = "all" | "still" | "moving";
 
 /** Point radius in CSS pixels. */
 export const POINT_R = 6;
 
-/** Draws the points layer. `ctx` is in CSS pixels. */
+/** Draws the points layer, or one part of it. `ctx` is in CSS pixels. */
 export function drawPoints(
   ctx: CanvasRenderingContext2D,
   v: View,
   s: PointsState,
   th: Theme,
+  part: PointsPart = "all",
 ): void {
   const k = v.k;
   const R = POINT_R * k;
   const per = s.kind.hasVectors ? 2 : 1;
   const pts = s.points;
+  const m = s.moving ?? null;
+  const wanted = (moves: boolean) => part === "all" || (part === "moving") === moves;
+  // A Hermite point and its vector tip move together (the arrow joins them).
+  const entryIn = (i: number) => wanted(m !== null && (per === 2 ? i >> 1 === m >> 1 : i === m));
+  // R(j) = (P(j) + 4 P(j+1) + P(j+2)) / 6 moves with P(j), P(j+1) and P(j+2).
+  const rIn = (j: number) => wanted(m !== null && j >= m - 2 && j <= m);
   ctx.lineJoin = "round";
   ctx.lineCap = "round";
 
@@ -39,17 +54,22 @@ export function drawPoints(
     ctx.setLineDash([6 * k, 5 * k]);
     ctx.strokeStyle = ROLE.polygon;
     ctx.lineWidth = 1.5 * k;
+    // One subpath per side: the dashes start afresh on each, whichever part draws it.
     ctx.beginPath();
-    pts.forEach((p, i) => {
-      if (i === 0) ctx.moveTo(v.sx(p[0]), v.sy(p[1]));
-      else ctx.lineTo(v.sx(p[0]), v.sy(p[1]));
-    });
+    for (let i = 1; i < pts.length; i++) {
+      if (!wanted(m !== null && (i === m || i - 1 === m))) continue;
+      const a = pts[i - 1] as Xy;
+      const b = pts[i] as Xy;
+      ctx.moveTo(v.sx(a[0]), v.sy(a[1]));
+      ctx.lineTo(v.sx(b[0]), v.sy(b[1]));
+    }
     ctx.stroke();
     ctx.restore();
   }
 
   if (per === 2) {
     for (let i = 1; i < pts.length; i += 2) {
+      if (!entryIn(i)) continue;
       const p = pts[i - 1] as Xy;
       const tip = pts[i] as Xy;
       ctx.globalAlpha = i < s.used ? 1 : 0.35;
@@ -60,6 +80,7 @@ export function drawPoints(
 
   const many = pts.length > 2000;
   for (let i = 0; i < pts.length; i++) {
+    if (!entryIn(i)) continue;
     const p = pts[i] as Xy;
     const isV = per === 2 && i % 2 === 1;
     const x = v.sx(p[0]);
@@ -95,6 +116,7 @@ export function drawPoints(
   ctx.globalAlpha = 1;
 
   for (const [j, r] of s.rPoints.entries()) {
+    if (!rIn(j)) continue;
     const x = v.sx(r[0]);
     const y = v.sy(r[1]);
     ctx.beginPath();
@@ -116,6 +138,7 @@ export function drawPoints(
 
   if (s.indices && pts.length <= 1000) {
     for (let i = 0; i < pts.length; i++) {
+      if (!entryIn(i)) continue;
       const p = pts[i] as Xy;
       const isV = per === 2 && i % 2 === 1;
       ctx.globalAlpha = i < s.used ? 1 : 0.5;

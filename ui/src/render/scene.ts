@@ -1,6 +1,6 @@
 // Composes the layers onto the visible canvas: grid, plotted curve, points, overlay.
 
-import { mark } from "../marks";
+import { mark, timed } from "../marks";
 import { CurvePainter } from "./curve";
 import { drawGrid } from "./grid";
 import { Layer } from "./layer";
@@ -23,6 +23,10 @@ export class Scene {
   private readonly grid: Layer;
   private readonly curve: Layer;
   private readonly pts: Layer;
+  /** While an entry is dragged: what moves with it, over `pts` holding what stays put. */
+  private readonly live: Layer;
+  /** The entry whose "still" part `pts` holds, or null when `pts` holds everything. */
+  private stillFor: number | null = null;
   private readonly painter = new CurvePainter();
   private theme: Theme;
   private gridDirty = true;
@@ -42,6 +46,7 @@ export class Scene {
     this.grid = new Layer(doc);
     this.curve = new Layer(doc);
     this.pts = new Layer(doc);
+    this.live = new Layer(doc);
     this.theme = readTheme(doc);
   }
 
@@ -52,7 +57,8 @@ export class Scene {
     this.view.resize(cssW, cssH, dpr);
     this.canvas.width = pxW;
     this.canvas.height = pxH;
-    for (const l of [this.grid, this.curve, this.pts]) l.resize(pxW, pxH, dpr);
+    for (const l of [this.grid, this.curve, this.pts, this.live]) l.resize(pxW, pxH, dpr);
+    this.stillFor = null;
     this.painter.invalidate();
     this.gridDirty = this.pointsDirty = this.overlayDirty = this.curveDirty = true;
     // For tests: page x = canvas left + ox + x·scale, page y = canvas top + oy + (700 − y)·scale.
@@ -67,6 +73,7 @@ export class Scene {
     this.theme = readTheme(this.canvas.ownerDocument);
     this.painter.invalidate();
     this.curve.clear();
+    this.stillFor = null;
     this.gridDirty = this.pointsDirty = this.overlayDirty = this.curveDirty = true;
   }
 
@@ -90,35 +97,62 @@ export class Scene {
     return this.gridDirty || this.pointsDirty || this.overlayDirty || this.curveDirty;
   }
 
+  /**
+   * Redraws the points. While an entry is dragged, what stays put is drawn once and only what
+   * moves is drawn again on each pointer move: 200 points with their labels take far longer to
+   * draw than one frame lasts on a canvas without a GPU.
+   */
+  private drawPointLayers(): void {
+    const v = this.view;
+    const state = this.source.points();
+    const m = state.moving ?? null;
+    if (m === null) {
+      this.pts.clear();
+      drawPoints(this.pts.ctx, v, state, this.theme);
+      if (this.stillFor !== null) this.live.clear();
+      this.stillFor = null;
+      return;
+    }
+    if (this.stillFor !== m) {
+      this.pts.clear();
+      drawPoints(this.pts.ctx, v, state, this.theme, "still");
+      this.stillFor = m;
+    }
+    this.live.clear();
+    drawPoints(this.live.ctx, v, state, this.theme, "moving");
+  }
+
   /** Draws what changed and composes the picture; returns false when nothing changed. */
   frame(): boolean {
     if (!this.needsFrame) return false;
     const v = this.view;
     if (this.gridDirty) {
       this.grid.clear();
-      drawGrid(this.grid.ctx, v, this.theme);
+      timed("scene.grid", () => drawGrid(this.grid.ctx, v, this.theme));
       this.gridDirty = false;
     }
     let curveDrawn = false;
     if (this.curveDirty) {
       const s = this.source.samples();
-      this.painter.sync(this.curve.ctx, v, s.samples, s.plotted);
+      timed("scene.curve", () => this.painter.sync(this.curve.ctx, v, s.samples, s.plotted));
       const total = Math.floor(s.samples.length / 4);
       curveDrawn = total > 0 && s.plotted === total;
       this.curveDirty = false;
     }
     if (this.pointsDirty) {
-      this.pts.clear();
-      drawPoints(this.pts.ctx, v, this.source.points(), this.theme);
+      timed("scene.points", () => this.drawPointLayers());
       this.pointsDirty = false;
     }
     const ctx = this.ctx;
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.drawImage(this.grid.canvas, 0, 0);
-    ctx.drawImage(this.curve.canvas, 0, 0);
-    ctx.drawImage(this.pts.canvas, 0, 0);
+    timed("scene.compose", () => {
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.drawImage(this.grid.canvas, 0, 0);
+      ctx.drawImage(this.curve.canvas, 0, 0);
+      ctx.drawImage(this.pts.canvas, 0, 0);
+      if (this.stillFor !== null) ctx.drawImage(this.live.canvas, 0, 0);
+    });
     ctx.setTransform(v.dpr, 0, 0, v.dpr, 0, 0);
-    drawOverlay(ctx, v, this.source.overlay(), this.theme);
+    timed("scene.overlay", () => drawOverlay(ctx, v, this.source.overlay(), this.theme));
     this.overlayDirty = false;
     if (!this.painted) {
       this.painted = true;
