@@ -43,11 +43,20 @@ pub(crate) fn curve_kinds() -> Vec<KindInfo> {
         .collect()
 }
 
-/// Every sample of the curve as flat quadruples `[arc, t, x, y]`.
+/// Every sample of the curve as flat quadruples `[arc, t, x, y]`; with `moved`, only those of
+/// the arcs that entry shapes.
 pub(crate) fn sample_flat(request: &CurveDto) -> CmdResult<Vec<f64>> {
     let curve = request.curve()?;
     let mut flat = Vec::new();
-    curvelab_core::sample_into(&curve, &request.arcs, &mut flat)?;
+    match request.moved {
+        Some(entry) => {
+            let kind = request.kind()?;
+            let per = kind.entries_per_point();
+            let arcs = kind.arcs_shaped_by(entry / per, request.points.len() / per);
+            curvelab_core::sample_arcs_into(&curve, &request.arcs, arcs, &mut flat)?;
+        }
+        None => curvelab_core::sample_into(&curve, &request.arcs, &mut flat)?,
+    }
     Ok(flat)
 }
 
@@ -100,6 +109,7 @@ pub(crate) fn eval_curve(request: EvalRequest) -> CmdResult<Evaluation> {
         curve: request.curve,
         points: request.points,
         arcs: Vec::new(),
+        moved: None,
     };
     let curve = dto.curve()?;
     let eval = curve.eval(request.arc, request.t)?;

@@ -4,6 +4,7 @@
 // the desktop bundle). Nothing outside this module knows which one it runs on.
 import { invoke as tauriInvoke } from "@tauri-apps/api/core";
 import { listen as tauriListen, type UnlistenFn } from "@tauri-apps/api/event";
+import { record } from "./marks";
 
 /** True in the web build: the browser's backend answers the commands. */
 const IN_BROWSER = import.meta.env.MODE === "web";
@@ -126,10 +127,13 @@ export function toApiError(e: unknown): ApiError {
 }
 
 async function call<T>(cmd: string, args?: Record<string, unknown>): Promise<T> {
+  const t0 = performance.now();
   try {
     return await invoke<T>(cmd, args);
   } catch (e) {
     throw toApiError(e);
+  } finally {
+    record(`ipc.${cmd}`, performance.now() - t0);
   }
 }
 
@@ -148,9 +152,10 @@ export async function sampleCurve(
   curve: CurveId,
   points: Xy[],
   arcs: ArcSampling[],
+  moved?: number,
 ): Promise<Float64Array> {
   const raw = await call<ArrayBuffer | number[] | Uint8Array | Float64Array>("sample_curve", {
-    request: { curve, points, arcs },
+    request: moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved },
   });
   return toFloat64(raw);
 }

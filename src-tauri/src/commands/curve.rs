@@ -1,4 +1,8 @@
 //! Curve commands: the kinds, sampling and evaluation (the work is in `ops.rs`).
+//!
+//! The commands that compute are `async`: Tauri runs those on its worker threads, while a plain
+//! command runs on the main thread, where the window's input events wait for it. A dragged point
+//! re-samples the curve on every pointer move.
 
 use tauri::ipc::Response;
 
@@ -18,28 +22,32 @@ pub(crate) fn curve_kinds() -> Vec<KindInfo> {
     ops::curve_kinds()
 }
 
-/// Every sample of the curve as raw little-endian f64 quadruples `[arc, t, x, y]`.
+/// Every sample of the curve as raw little-endian f64 quadruples `[arc, t, x, y]`; with
+/// `moved`, only those of the arcs that entry shapes.
 #[tauri::command]
-pub(crate) fn sample_curve(request: CurveDto) -> CmdResult<Response> {
+pub(crate) async fn sample_curve(request: CurveDto) -> CmdResult<Response> {
     let flat = ops::sample_flat(&request)?;
-    let bytes: Vec<u8> = flat.iter().flat_map(|v| v.to_le_bytes()).collect();
+    let mut bytes = Vec::with_capacity(8 * flat.len());
+    for v in &flat {
+        bytes.extend_from_slice(&v.to_le_bytes());
+    }
     Ok(Response::new(bytes))
 }
 
 /// `from, from + Δt, from + 2Δt, …` ending at exactly 1.
 #[tauri::command]
-pub(crate) fn step_ts(request: StepFrom) -> CmdResult<Vec<f64>> {
+pub(crate) async fn step_ts(request: StepFrom) -> CmdResult<Vec<f64>> {
     ops::step_ts(request)
 }
 
 /// The point, derivative, basis weights and construction of one arc at t.
 #[tauri::command]
-pub(crate) fn eval_curve(request: EvalRequest) -> CmdResult<Evaluation> {
+pub(crate) async fn eval_curve(request: EvalRequest) -> CmdResult<Evaluation> {
     ops::eval_curve(request)
 }
 
 /// Tabulates the basis functions of a curve type at `samples` evenly spaced t (2 ..= 1001).
 #[tauri::command]
-pub(crate) fn basis_table(request: BasisRequest) -> CmdResult<BasisTable> {
+pub(crate) async fn basis_table(request: BasisRequest) -> CmdResult<BasisTable> {
     ops::basis_table(request)
 }

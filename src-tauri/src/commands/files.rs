@@ -23,7 +23,7 @@ pub(crate) fn read_project(path: &Path) -> CmdResult<OpenedProject> {
 
 /// Reads a CSV project given as text (the built-in examples); nothing is read from disk.
 #[tauri::command]
-pub(crate) fn import_text(request: ImportText) -> CmdResult<OpenedProject> {
+pub(crate) async fn import_text(request: ImportText) -> CmdResult<OpenedProject> {
     ops::import_text(request)
 }
 
