@@ -55,7 +55,9 @@ pub(crate) fn sample_flat(request: &CurveDto) -> CmdResult<Vec<f64>> {
             let arcs = kind.arcs_shaped_by(entry / per, request.points.len() / per);
             curvelab_core::sample_arcs_into(&curve, &request.arcs, arcs, &mut flat)?;
         }
-        None => curvelab_core::sample_into(&curve, &request.arcs, &mut flat)?,
+        None => {
+            curvelab_core::sample_into(&curve, &request.arcs, &mut flat)?;
+        }
     }
     Ok(flat)
 }

@@ -16,7 +16,7 @@ const CLI = join(
 
 interface Core {
   initSync(o: { module: BufferSource }): unknown;
-  import_text(request: string): string;
+  open_bytes(name: string, bytes: Uint8Array): string;
   sample_curve(request: string): Float64Array;
 }
 let core: Core;
@@ -56,8 +56,8 @@ function bits(values: ArrayLike<number>): bigint[] {
 describe("the WebAssembly core against the native one", () => {
   const cases = [...files(), highDegree()];
   it.each(cases)("samples %s bit for bit", (file) => {
-    const text = readFileSync(file.startsWith("/") ? file : join(REPO, file), "utf8");
-    const opened = JSON.parse(core.import_text(JSON.stringify({ name: file, text }))) as {
+    const bytes = readFileSync(file.startsWith("/") ? file : join(REPO, file));
+    const opened = JSON.parse(core.open_bytes(file, bytes)) as {
       curve: string | null;
       points: [number, number][];
       replay: number[][];
