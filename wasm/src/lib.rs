@@ -3,7 +3,7 @@
 //! The request and reply shapes are the desktop shell's own: `dto.rs`, `error.rs` and `ops.rs`
 //! of `src-tauri` are compiled into this crate as they are (they do not use Tauri), so the
 //! UI's `api.ts` sends the same JSON to either backend. Requests and replies cross as JSON
-//! text (serde_json with `float_roundtrip`: every f64 arrives exactly as sent); samples and
+//! text (`serde_json` with `float_roundtrip`: every f64 arrives exactly as sent); samples and
 //! PNG files cross as typed arrays. A failure is thrown as the JSON of the shell's
 //! `AppError` `{ kind, message, line?, column? }`.
 
