@@ -12,6 +12,8 @@ import { answerDialog, planeToScreen, setInput, waitForSim, xdo } from "../e2e/u
 const repo = resolve(fileURLToPath(new URL("../..", import.meta.url)));
 const results: string[] = [];
 const parts: string[] = [];
+const simRows: string[] = [];
+const simParts: string[] = [];
 
 /** Median and 95th percentile of each timed part of the frames (ui/src/marks.ts `timed`). */
 async function timedParts(b: Browser): Promise<Map<string, number[]>> {
@@ -98,6 +100,56 @@ describe("dragging a point of a 200-point curve", () => {
     });
   }
 
+  it("keeps the frame rate of a simulation with 100 000 plotted samples", async () => {
+    // 103 Coons points make 100 arcs; at Δt 0.001 that is 100 100 samples.
+    const dir = mkdtempSync(join(tmpdir(), "curvelab-bench-"));
+    const file = join(dir, "coons-n-103.csv");
+    writeFileSync(file, zigzag("coons-n", 103));
+    await setInput(b(), "dt", "0.001");
+    await setInput(b(), "speed", "99"); // 10 000 points a second
+    await b().$("#open").click();
+    await answerDialog(b(), file, "open");
+    await waitForSim(b(), "running");
+    await b().execute(() => {
+      (globalThis as { curvelabTimings?: unknown }).curvelabTimings = [];
+    });
+    // From 90 000 plotted samples to the end: the interval between animation frames.
+    const raw = await b().executeAsync((done: (json: string) => void) => {
+      const list = document.getElementById("list") as HTMLElement;
+      const plotted = () => Number(list.dataset.samples ?? 0);
+      const frames: number[] = [];
+      let last = 0;
+      const tick = (t: number) => {
+        const state = document.body.dataset.simState;
+        if (plotted() >= 90_000) {
+          if (last > 0) frames.push(t - last);
+          last = t;
+        }
+        if (state === "running") requestAnimationFrame(tick);
+        else done(JSON.stringify({ frames, plotted: plotted() }));
+      };
+      requestAnimationFrame(tick);
+    });
+    const { frames, plotted } = JSON.parse(raw) as { frames: number[]; plotted: number };
+    expect(plotted, "samples plotted at the end").toBeGreaterThanOrEqual(100_000);
+    expect(frames.length, "frames seen after 90 000 samples").toBeGreaterThan(2);
+    const ms = [...frames].sort((p, q) => p - q);
+    const row = `| coons-n, 103 points, Δt 0.001 (${plotted} samples), 10 000 samples/s | ${ms.length} | ${percentile(ms, 50).toFixed(1)} | ${percentile(ms, 95).toFixed(1)} | ${(1000 / percentile(ms, 50)).toFixed(0)} |`;
+    console.log(row);
+    simRows.push(row);
+    for (const [name, list] of [...(await timedParts(b()))].sort()) {
+      simParts.push(
+        `| \`${name}\` | ${list.length} | ${percentile(list, 50).toFixed(1)} | ${percentile(list, 95).toFixed(1)} |`,
+      );
+    }
+    console.log(simParts.join("\n"));
+    await b().execute(() => {
+      delete (globalThis as { curvelabTimings?: unknown }).curvelabTimings;
+    });
+    await setInput(b(), "dt", "0.01");
+    await b().$("#reset").click();
+  });
+
   it("records the table in docs/performance.md", () => {
     const doc = join(repo, "docs", "performance.md");
     const begin = "<!-- drag:begin -->";
@@ -124,6 +176,22 @@ describe("dragging a point of a 200-point curve", () => {
       "| curve | part | calls | median ms | p95 ms |",
       "| --- | --- | ---: | ---: | ---: |",
       ...parts,
+      "",
+      "### The simulation with 100 000 plotted samples",
+      "",
+      "The interval between animation frames (requestAnimationFrame in the page) from the",
+      "90 000th plotted sample to the last, while the simulation runs: each frame draws only the",
+      "new samples. Same build and display as above.",
+      "",
+      "| simulation | frames | median ms | p95 ms | frames/s (median) |",
+      "| --- | ---: | ---: | ---: | ---: |",
+      ...simRows,
+      "",
+      "Its parts over the whole simulation:",
+      "",
+      "| part | calls | median ms | p95 ms |",
+      "| --- | ---: | ---: | ---: |",
+      ...simParts,
       end,
     ].join("\n");
     const text = readFileSync(doc, "utf8");

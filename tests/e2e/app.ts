@@ -23,7 +23,8 @@ export async function openApp(): Promise<Browser> {
       "tauri:options": { application: APP_BINARY },
     } as WebdriverIO.Capabilities,
   });
-  await browser.$("#app").waitForExist({ timeout: 30_000 });
+  // The app is ready when its guidance (loaded after the first frame) is mounted.
+  await browser.$("body[data-ready]").waitForExist({ timeout: 30_000 });
   return browser;
 }
 

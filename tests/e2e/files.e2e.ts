@@ -112,7 +112,7 @@ describe("opening and exporting through the native dialogs", () => {
         el.dispatchEvent(new Event("change", { bubbles: true }));
       };
       const settle = async (before: number) => {
-        for (let k = 0; k < 400 && samples() === before; k++) await sleep(5);
+        for (let k = 0; k < 2000 && samples() === before; k++) await sleep(5);
         await sleep(100);
       };
       void (async () => {

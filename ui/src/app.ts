@@ -1,12 +1,15 @@
 // Puts the pieces together: model, scene, list, panels, input and the animation loop.
 
+// The panels' styles load with the page; their code follows the first frame (see `start`).
+import "./formula/formula.css";
+import "./help/guidance.css";
 import type { Evaluation, Xy } from "./api";
 import * as api from "./api";
-import { mountGuidance } from "./help/guide";
+import { mountHintsToggle, mountLanguage } from "./help/hints";
 import { decimalComma, onLanguage, playAria, playLabel, t, translateSentence } from "./i18n";
 import { mountCanvasKeys, mountShortcuts, parseNumber } from "./input/keyboard";
 import { mountPointer } from "./input/pointer";
-import { timed } from "./marks";
+import { mark, timed } from "./marks";
 import { errorText } from "./model/edit";
 import { isVariable } from "./model/kinds";
 import { Model } from "./model/project";
@@ -24,8 +27,14 @@ import { pointsPerSecond, speedText } from "./sim/speed";
 export async function start(doc: Document): Promise<void> {
   const win = doc.defaultView ?? window;
   let kinds: api.KindInfo[];
+  mark("start");
+  // The language first, so that the first frame already speaks it.
+  const storage = storageOf(win);
+  mountLanguage(doc, storage, win.navigator.language);
+  mountHintsToggle(doc, storage);
   try {
     kinds = await api.curveKinds();
+    mark("kinds");
   } catch (e) {
     req(doc, "message").textContent = t("msg.kindsFailed", { error: errorText(e) });
     return;
@@ -37,7 +46,25 @@ export async function start(doc: Document): Promise<void> {
   );
   const ui = new Ui(doc, win, model);
   ui.mount();
-  mountGuidance(doc, win, model);
+  mark("mounted");
+  // The formula panel (with its typesetting), the tour and the examples are loaded after the
+  // first frame is on screen: start-up is what a student waits for.
+  win.requestAnimationFrame(() => {
+    win.setTimeout(async () => {
+      const { mountGuidance } = await import("./help/guide");
+      mountGuidance(doc, win, model, storage);
+      mark("guidance");
+      doc.body.dataset.ready = "true";
+    }, 0);
+  });
+}
+
+function storageOf(win: Window): Storage | undefined {
+  try {
+    return win.localStorage;
+  } catch {
+    return undefined;
+  }
 }
 
 /** The view-side state (toggles, cursor, construction) and the wiring. */
@@ -206,6 +233,8 @@ class Ui {
     this.updateHint();
     this.updateControls();
     this.cursor(null, 0, 0);
+    // The canvas is drawn now, not at the next animation frame: it is there at the first paint.
+    this.scene.frame();
   }
 
   // ---- hint and cursor -----------------------------------------------------------------------

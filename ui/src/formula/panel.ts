@@ -1,7 +1,7 @@
 // The formula panel (F): the general form, the same formula with the numbers at t, the basis plot.
-import "./formula.css";
 import type { CurveId, Evaluation, Xy } from "../api";
 import { decimalComma, fmtNumber, language, type MessageKey, t as tr } from "../i18n";
+import { timed } from "../marks";
 import { BasisSampler, type Evaluate } from "./basis";
 import { setMath, setSubscriptedText } from "./math";
 import { drawBasis, plotCache } from "./plot";
@@ -22,6 +22,8 @@ export interface FormulaSource {
   readonly arcTotal: number;
   /** True while a point is dragged: the panel waits for the release (it would only flicker). */
   readonly dragging?: boolean;
+  /** "running" while the simulation plays: the live numbers then follow a few times a second. */
+  readonly simState?: string;
   current(): { arc: number; t: number } | null;
 }
 
@@ -32,6 +34,9 @@ export function numberStyle(): NumberStyle {
 }
 
 /** Keeps the formula panel in step with the project and the current t. */
+/** How often the live numbers follow a playing simulation. */
+const RUNNING_UPDATE_MS = 250;
+
 export class FormulaPanel {
   private readonly general: HTMLElement;
   private readonly degreeNote: HTMLElement;
@@ -46,6 +51,8 @@ export class FormulaPanel {
   private evaluation: { key: string; ev: Evaluation; arc: number; t: number } | null = null;
   private table: { key: string; rows: number[][] } | null = null;
   private readonly plotCache = plotCache();
+  private lastUpdate = Number.NEGATIVE_INFINITY;
+  private timer: ReturnType<typeof setTimeout> | undefined;
   private plotted = "";
 
   constructor(
@@ -79,6 +86,20 @@ export class FormulaPanel {
   update(): void {
     const s = this.src;
     if (s.dragging) return;
+    // While the simulation plays fast, typesetting every sample would cost more than a frame
+    // and nobody can read numbers that change 60 times a second: a few updates a second.
+    if (s.simState === "running") {
+      const wait = this.lastUpdate + RUNNING_UPDATE_MS - performance.now();
+      if (wait > 0) {
+        if (this.timer === undefined)
+          this.timer = setTimeout(() => {
+            this.timer = undefined;
+            this.update();
+          }, wait);
+        return;
+      }
+    }
+    this.lastUpdate = performance.now();
     const shapeKey = `${s.curve}:${s.curvePoints.length}:${s.arcTotal}`;
     if (shapeKey !== this.shownCurve) {
       this.shownCurve = shapeKey;
@@ -137,7 +158,7 @@ export class FormulaPanel {
       .then((ev) => {
         if (this.evalKey !== key) return;
         this.evaluation = { key, ev, arc, t };
-        this.showLive();
+        timed("formula.live", () => this.showLive());
       })
       .catch(() => {
         this.evalKey = "";

@@ -1,12 +1,11 @@
 // Mounts the guidance: formula panel, walkthrough and its offer, examples menu, hints, language.
-import { timed } from "../marks";
-import "./guidance.css";
+
 import * as api from "../api";
 import { FormulaPanel } from "../formula/panel";
 import { applyStatic, language, onLanguage, t } from "../i18n";
+import { timed } from "../marks";
 import type { Model } from "../model/project";
 import { countEntries, EXAMPLES, type Example, exampleTitle } from "./examples";
-import { mountHintsToggle, mountLanguage } from "./hints";
 import { readMemory, TOUR, Tour } from "./tour";
 
 /** What the guidance gives the rest of the app. */
@@ -17,20 +16,13 @@ export interface Guidance {
   loadExample(id: string): Promise<void>;
 }
 
-function storageOf(win: Window): Storage | undefined {
-  try {
-    return win.localStorage;
-  } catch {
-    return undefined;
-  }
-}
-
 /** Mounts every guidance part into `doc`; call once, after the model and panels exist. */
-export function mountGuidance(doc: Document, win: Window, model: Model): Guidance {
-  const storage = storageOf(win);
-  mountLanguage(doc, storage, win.navigator.language);
-  mountHintsToggle(doc, storage);
-
+export function mountGuidance(
+  doc: Document,
+  win: Window,
+  model: Model,
+  storage: Storage | undefined,
+): Guidance {
   const formula = new FormulaPanel(doc, model, api.evalPoint);
   const refresh = () => timed("formula.update", () => formula.update());
   for (const ev of ["project", "samples", "plotted", "sim", "drag"] as const)
