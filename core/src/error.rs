@@ -130,6 +130,15 @@ pub enum Error {
         /// Why it cannot be drawn.
         reason: &'static str,
     },
+    /// A tolerance for checking an answer that is not a finite number ≥ 0.
+    #[error("the tolerance {0} must be a number of canvas units, 0 or more")]
+    BadTolerance(f64),
+    /// A sketch (a project without a curve type) of fewer than two points.
+    #[error("a sketched curve needs at least 2 points, but {got} {} given", if *got == 1 { "was" } else { "were" })]
+    TooFewSketchPoints {
+        /// How many points the sketch has.
+        got: usize,
+    },
     /// The PNG encoder failed.
     #[error("the PNG image could not be written: {0}")]
     ImageEncoding(String),

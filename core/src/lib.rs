@@ -9,6 +9,7 @@
 
 mod bernstein;
 mod bezier;
+mod compare;
 mod coons;
 mod csv_io;
 mod cubic;
@@ -24,6 +25,7 @@ mod project;
 mod render;
 mod sample;
 
+pub use compare::{compare, Comparison, DEFAULT_TOLERANCE};
 pub use csv_io::{
     read_csv, write_csv, write_samples_csv, CsvPreset, MAX_CSV_BYTES, MAX_CSV_ENTRIES,
     MAX_CSV_LINES,
