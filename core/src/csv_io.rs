@@ -50,6 +50,12 @@ pub fn read_csv(bytes: &[u8]) -> Result<Project> {
     read::read(&text)
 }
 
+/// As [`read_csv`], with the line (from 1) of each entry of [`Project::metadata`].
+pub(crate) fn read_csv_located(bytes: &[u8]) -> Result<(Project, Vec<usize>)> {
+    let text = decode::decode(bytes)?;
+    read::read_located(&text)
+}
+
 /// Writes a project file, with `samples` as its `C` rows (in the given order).
 ///
 /// `P` and `V` rows are written in the order of [`Project::entries`] and

@@ -139,6 +139,20 @@ pub enum Error {
         /// How many points the sketch has.
         got: usize,
     },
+    /// An exercise task number that is not one of the paper's four.
+    #[error("\"{0}\" is not an exercise task; expected 1, 2, 3 or 4 (or custom for an exercise made from a curve)")]
+    UnknownTask(String),
+    /// An exercise that asks nothing, or asks for what the curve does not have.
+    #[error("{0}")]
+    BadExercise(String),
+    /// An answer with not one point for each thing the exercise asks to place.
+    #[error("the answer has {got} points, but this exercise asks for {expected}")]
+    AnswerCount {
+        /// How many points the exercise asks for.
+        expected: usize,
+        /// How many the answer has.
+        got: usize,
+    },
     /// The PNG encoder failed.
     #[error("the PNG image could not be written: {0}")]
     ImageEncoding(String),

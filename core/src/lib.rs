@@ -17,6 +17,7 @@ mod curve;
 mod dd;
 mod document;
 mod error;
+mod exercise;
 mod hermite;
 mod kind;
 mod point;
@@ -35,6 +36,10 @@ pub use curve::{
 };
 pub use document::export_csv;
 pub use error::{Error, Result};
+pub use exercise::{
+    generate, is_exercise, read_exercise, score, write_exercise, Exercise, Task, Verdict,
+    SKETCH_TOLERANCE,
+};
 pub use kind::{CurveFamily, CurveKind};
 pub use point::{Point, Vec2};
 pub use project::{Entry, EntryKind, Project};

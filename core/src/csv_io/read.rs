@@ -75,6 +75,11 @@ pub(super) type Marks = Vec<(Mark, usize)>;
 
 /// Reads a decoded project file.
 pub(super) fn read(text: &str) -> Result<Project> {
+    read_located(text).map(|(project, _)| project)
+}
+
+/// As [`read`], with the line of each metadata entry.
+pub(super) fn read_located(text: &str) -> Result<(Project, Vec<usize>)> {
     let Some(shape) = detect(text)? else {
         if text.trim().is_empty() {
             return Err(csv_error(
@@ -91,7 +96,7 @@ pub(super) fn read(text: &str) -> Result<Project> {
                 builder.comment(n, &comment)?;
             }
         }
-        return builder.finish();
+        return builder.finish_located();
     };
     let mut builder = Builder::default();
     for (n, line) in lines(text) {
@@ -110,7 +115,7 @@ pub(super) fn read(text: &str) -> Result<Project> {
             builder.row(n, row, &marks)?;
         }
     }
-    builder.finish()
+    builder.finish_located()
 }
 
 fn too_many_lines(line: usize) -> Error {

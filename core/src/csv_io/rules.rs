@@ -10,6 +10,7 @@ use crate::{CurveKind, Entry, Point, Project, Result};
 pub(super) struct Builder {
     curve: Option<(CurveKind, usize)>,
     metadata: Vec<(String, String)>,
+    metadata_lines: Vec<usize>,
     points: Vec<Point>,
     point_lines: Vec<usize>,
     vectors: Vec<Point>,
@@ -56,6 +57,7 @@ impl Builder {
         };
         if !key.eq_ignore_ascii_case("curve") {
             self.metadata.push((key, value));
+            self.metadata_lines.push(n);
             return Ok(());
         }
         if let Some((_, first)) = self.curve {
@@ -254,8 +256,9 @@ impl Builder {
         }
     }
 
-    /// Checks the file as a whole and builds the project.
-    pub(super) fn finish(self) -> Result<Project> {
+    /// Checks the file as a whole and builds the project, with the line of
+    /// each metadata entry.
+    pub(super) fn finish_located(self) -> Result<(Project, Vec<usize>)> {
         self.check_arc_end()?;
         let (p, v) = (self.points.len(), self.vectors.len());
         if v > 0 && v + 1 < p {
@@ -277,12 +280,13 @@ impl Builder {
                 entries.push(Entry::v(i, tip));
             }
         }
-        Ok(Project {
+        let project = Project {
             curve: self.curve.map(|(kind, _)| kind),
             entries,
             recorded_ts: self.ts,
             metadata: self.metadata,
-        })
+        };
+        Ok((project, self.metadata_lines))
     }
 }
 
@@ -354,7 +358,7 @@ mod tests {
         for (n, row) in [p(0.0), p(1.0), v(0.0), v(1.0)].into_iter().enumerate() {
             builder.row(n + 1, row, &[]).unwrap();
         }
-        let project = builder.finish().unwrap();
+        let (project, _) = builder.finish_located().unwrap();
         let xs: Vec<f64> = project.placed().iter().map(|q| q.x + 10.0 * q.y).collect();
         assert_eq!(xs, [0.0, 10.0, 1.0, 11.0], "P0 V0 P1 V1: {project:?}");
     }
