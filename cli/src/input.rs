@@ -39,6 +39,21 @@ impl InputError {
             message: message.into(),
         }
     }
+
+    /// The line of the file, when the problem is on one.
+    pub(crate) fn line(&self) -> Option<usize> {
+        self.line
+    }
+
+    /// What is wrong, without the file and line.
+    pub(crate) fn message(&self) -> &str {
+        &self.message
+    }
+
+    /// Puts `text` in front of the message.
+    pub(crate) fn prefix(&mut self, text: &str) {
+        self.message.insert_str(0, text);
+    }
 }
 
 impl fmt::Display for InputError {
@@ -70,7 +85,8 @@ pub(crate) fn load(path: &Path, choice: CurveChoice) -> Result<Loaded, InputErro
     Ok(Loaded { curve, sampling })
 }
 
-fn read_bounded(path: &Path) -> Result<Vec<u8>, InputError> {
+/// The bytes of `path`, at most one byte more than an import reads.
+pub(crate) fn read_bounded(path: &Path) -> Result<Vec<u8>, InputError> {
     let file = File::open(path).map_err(|e| InputError::new(path, None, io_message(&e)))?;
     let mut bytes = Vec::new();
     file.take(MAX_CSV_BYTES as u64 + 1)

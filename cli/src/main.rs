@@ -1,5 +1,6 @@
-//! The `curvelab` command: sample and render CurveLab CSV files without opening the app.
+//! The `curvelab` command: sample, render and check CurveLab CSV files without opening the app.
 
+mod check;
 mod input;
 mod progress;
 mod render;
@@ -11,12 +12,12 @@ use clap::{Parser, Subcommand};
 
 use crate::input::Failure;
 
-/// Sample and render CurveLab CSV files (the files the app exports).
+/// Sample, render and check CurveLab CSV files (the files the app exports).
 #[derive(Debug, Parser)]
 #[command(
     name = "curvelab",
     version,
-    after_help = "Examples:\n  curvelab sample task1.csv\n  curvelab sample points.csv --curve bezier --step 0.05 > samples.csv\n  curvelab render submissions/*.csv --out-dir pictures\n\nExit status: 0 on success, 2 when an input could not be used (one line on stderr:\nFILE:LINE: message)."
+    after_help = "Examples:\n  curvelab sample task1.csv\n  curvelab sample points.csv --curve bezier --step 0.05 > samples.csv\n  curvelab render submissions/*.csv --out-dir pictures\n  curvelab check key.csv submissions/*.csv --summary results.csv\n\nExit status: 0 on success, 2 when an input could not be used (one line on stderr:\nFILE:LINE: message). `check`: 0 when every submission passes, 1 when any fails\nor could not be read, 2 when the key or the arguments cannot be used."
 )]
 struct Cli {
     #[command(subcommand)]
@@ -27,16 +28,19 @@ struct Cli {
 enum Command {
     Sample(sample::SampleArgs),
     Render(render::RenderArgs),
+    Check(check::CheckArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Sample(args) => sample::run(&args),
-        Command::Render(args) => render::run(&args),
+        Command::Sample(args) => sample::run(&args).map(|()| true),
+        Command::Render(args) => render::run(&args).map(|()| true),
+        Command::Check(args) => check::run(&args),
     };
     match result {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(true) => ExitCode::SUCCESS,
+        Ok(false) => ExitCode::from(1),
         Err(Failure::Reported) => ExitCode::from(2),
     }
 }

@@ -1,0 +1,207 @@
+//! `curvelab check`: score a class's submissions against a key (a project or an exercise file).
+
+use std::fmt::Write as _;
+use std::fs;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+
+use clap::Args;
+use curvelab_core::{Comparison, Project, DEFAULT_TOLERANCE};
+
+use crate::input::{self, Failure, InputError};
+use crate::progress::Progress;
+
+/// Compare the curve of each SUBMISSION with the curve of KEY and say pass or fail.
+#[derive(Debug, Args)]
+#[command(after_help = AFTER_HELP)]
+pub(crate) struct CheckArgs {
+    /// The solution: a project file, or an exercise file (its tolerance is then the default).
+    #[arg(value_name = "KEY.csv")]
+    key: PathBuf,
+    /// The students' files.
+    #[arg(required = true, value_name = "SUBMISSION.csv")]
+    submissions: Vec<PathBuf>,
+    /// The largest distance (canvas units) a submission's curve may have from the key's:
+    /// the exercise's own, else 10.
+    #[arg(long, value_name = "D", value_parser = parse_tolerance)]
+    tolerance: Option<f64>,
+    /// Also write the results as CSV (file,verdict,max,mean,tolerance,line,error).
+    #[arg(long, value_name = "OUT.csv")]
+    summary: Option<PathBuf>,
+}
+
+const AFTER_HELP: &str = "\
+Examples:
+  curvelab check key.csv submissions/*.csv
+  curvelab check task3-seed17.csv submissions/*.csv --tolerance 15 --summary results.csv
+
+Each SUBMISSION is one line on stdout, in the order given:
+  FILE: pass (max 2.31, mean 0.84)
+  FILE: fail (max 48.12, mean 20.57)
+  FILE:LINE: message          (a file that could not be read or is not a curve)
+then a count on stderr. Both curves are sampled densely, whatever the files'
+own steps; max is the largest distance between them, mean the average, in
+units of the 1000 x 700 plane. A submission passes when max <= tolerance.
+The direction of a curve and its type do not matter, only its shape; a file
+without a \"# curve:\" line is taken as the polyline through its points.
+
+Exit status: 0 when every submission passes, 1 when any fails or could not be
+read, 2 when the key or the arguments cannot be used.";
+
+/// One submission's result.
+#[derive(Debug)]
+enum Outcome {
+    Scored(Comparison),
+    Broken(InputError),
+}
+
+/// Runs `curvelab check`.
+pub(crate) fn run(args: &CheckArgs) -> Result<bool, Failure> {
+    let (key, own_tolerance) = load_key(&args.key).map_err(|err| {
+        eprintln!("{err}");
+        Failure::Reported
+    })?;
+    let tolerance = args
+        .tolerance
+        .or(own_tolerance)
+        .unwrap_or(DEFAULT_TOLERANCE);
+    let mut progress = Progress::new(args.submissions.len());
+    let mut results = Vec::with_capacity(args.submissions.len());
+    let stdout = std::io::stdout();
+    let mut out = stdout.lock();
+    for file in &args.submissions {
+        let outcome = match check_one(&key, file, tolerance) {
+            Ok(c) => Outcome::Scored(c),
+            Err(e) => Outcome::Broken(e),
+        };
+        progress.clear();
+        let _ = writeln!(out, "{}", line(file, &outcome));
+        let _ = out.flush();
+        results.push((file.clone(), outcome));
+        progress.advance();
+    }
+    progress.finish();
+    let passed = results
+        .iter()
+        .filter(|(_, o)| matches!(o, Outcome::Scored(c) if c.pass))
+        .count();
+    let broken = results
+        .iter()
+        .filter(|(_, o)| matches!(o, Outcome::Broken(_)))
+        .count();
+    let failed = results.len() - passed - broken;
+    eprintln!(
+        "{} files: {passed} pass, {failed} fail, {broken} could not be read (tolerance {tolerance})",
+        results.len()
+    );
+    if let Some(path) = &args.summary {
+        fs::write(path, summary_csv(&results, tolerance)).map_err(|e| {
+            eprintln!("curvelab check: cannot write {}: {e}", path.display());
+            Failure::Reported
+        })?;
+    }
+    Ok(passed == results.len())
+}
+
+/// The key's project, and its own tolerance when it is an exercise.
+fn load_key(path: &Path) -> Result<(Project, Option<f64>), InputError> {
+    let bytes = input::read_bounded(path)?;
+    let project = curvelab_core::read_csv(&bytes).map_err(|e| input::core_error(path, &e))?;
+    let (key, tolerance) = if curvelab_core::is_exercise(&project) {
+        let exercise =
+            curvelab_core::read_exercise(&bytes).map_err(|e| input::core_error(path, &e))?;
+        (exercise.key, Some(exercise.tolerance))
+    } else {
+        (project, None)
+    };
+    // The key must make a curve of its own.
+    curvelab_core::compare(&key, &key, 0.0).map_err(|e| {
+        let mut err = input::core_error(path, &e);
+        err.prefix("the key is not a curve: ");
+        err
+    })?;
+    Ok((key, tolerance))
+}
+
+fn check_one(key: &Project, file: &Path, tolerance: f64) -> Result<Comparison, InputError> {
+    let bytes = input::read_bounded(file)?;
+    let submission = curvelab_core::read_csv(&bytes).map_err(|e| input::core_error(file, &e))?;
+    curvelab_core::compare(key, &submission, tolerance).map_err(|e| input::core_error(file, &e))
+}
+
+/// The report line of one file.
+fn line(file: &Path, outcome: &Outcome) -> String {
+    match outcome {
+        Outcome::Scored(c) => format!(
+            "{}: {} (max {:.2}, mean {:.2})",
+            file.display(),
+            if c.pass { "pass" } else { "fail" },
+            c.max,
+            c.mean
+        ),
+        Outcome::Broken(err) => err.to_string(),
+    }
+}
+
+/// `file,verdict,max,mean,tolerance,line,error`, one row per submission.
+fn summary_csv(results: &[(PathBuf, Outcome)], tolerance: f64) -> String {
+    let mut csv = String::from("file,verdict,max,mean,tolerance,line,error\n");
+    for (file, outcome) in results {
+        let name = quoted(&file.display().to_string());
+        let _ = match outcome {
+            Outcome::Scored(c) => writeln!(
+                csv,
+                "{name},{},{:.3},{:.3},{tolerance},,",
+                if c.pass { "pass" } else { "fail" },
+                c.max,
+                c.mean
+            ),
+            Outcome::Broken(err) => writeln!(
+                csv,
+                "{name},error,,,{tolerance},{},{}",
+                err.line().map_or_else(String::new, |l| l.to_string()),
+                quoted(err.message())
+            ),
+        };
+    }
+    csv
+}
+
+/// A CSV field, quoted when it holds a delimiter, a quote or a line break.
+fn quoted(field: &str) -> String {
+    if field.contains([',', '"', '\n', '\r', ';']) {
+        format!("\"{}\"", field.replace('"', "\"\""))
+    } else {
+        field.to_owned()
+    }
+}
+
+/// Parses `--tolerance`: a number of canvas units, 0 or more.
+fn parse_tolerance(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(d) if d.is_finite() && d >= 0.0 => Ok(d),
+        _ => Err(format!(
+            "\"{text}\" is not a tolerance; expected a number of canvas units, 0 or more (such as 10)"
+        )),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn summary_fields_with_commas_are_quoted() {
+        assert_eq!(quoted("a,b"), "\"a,b\"", "comma");
+        assert_eq!(quoted("say \"hi\""), "\"say \"\"hi\"\"\"", "quote");
+        assert_eq!(quoted("plain.csv"), "plain.csv", "plain");
+    }
+
+    #[test]
+    fn tolerances_are_numbers_of_zero_or_more() {
+        assert_eq!(parse_tolerance("12.5"), Ok(12.5), "a number");
+        for bad in ["-1", "NaN", "inf", "ten"] {
+            assert!(parse_tolerance(bad).is_err(), "{bad}");
+        }
+    }
+}
