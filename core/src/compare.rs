@@ -174,22 +174,80 @@ fn resample(poly: &[Point], count: usize) -> Vec<Point> {
 
 /// The largest and the mean distance from the `queries` to the polyline `poly`.
 fn directed(queries: &[Point], poly: &[Point]) -> (f64, f64) {
+    let chunks = Chunks::new(poly);
     let mut max: f64 = 0.0;
     let mut sum = 0.0;
+    let mut hint = 0;
     for &q in queries {
-        let d = distance_to_polyline(q, poly);
+        let (d2, chunk) = chunks.nearest(q, hint);
+        hint = chunk;
+        let d = d2.sqrt();
         max = max.max(d);
         sum += d;
     }
     (max, sum / queries.len() as f64)
 }
 
-/// The distance from `q` to the nearest point of the polyline (two or more points).
-fn distance_to_polyline(q: Point, poly: &[Point]) -> f64 {
-    poly.windows(2)
-        .map(|w| squared_distance_to_segment(q, w[0], w[1]))
-        .fold(f64::INFINITY, f64::min)
-        .sqrt()
+/// How many segments share one bounding box in [`Chunks`].
+const CHUNK: usize = 16;
+
+/// A polyline's segments in runs of [`CHUNK`], each with its bounding box, so
+/// that a nearest-segment search skips every run whose box is farther than
+/// the best distance found so far. The result is the same as checking every
+/// segment; only the work is less.
+struct Chunks<'a> {
+    poly: &'a [Point],
+    boxes: Vec<(Point, Point)>,
+}
+
+impl<'a> Chunks<'a> {
+    fn new(poly: &'a [Point]) -> Self {
+        let segments = poly.len() - 1;
+        let boxes = (0..segments.div_ceil(CHUNK))
+            .map(|c| {
+                let run = &poly[c * CHUNK..=((c + 1) * CHUNK).min(segments)];
+                let mut lo = run[0];
+                let mut hi = run[0];
+                for p in run {
+                    lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
+                    hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
+                }
+                (lo, hi)
+            })
+            .collect();
+        Self { poly, boxes }
+    }
+
+    /// The squared distance from `q` to the polyline, and the run that holds
+    /// the nearest segment (start the next search there: neighbouring queries
+    /// are near each other).
+    fn nearest(&self, q: Point, hint: usize) -> (f64, usize) {
+        let mut best = (self.run_distance(q, hint), hint);
+        for (c, &(lo, hi)) in self.boxes.iter().enumerate() {
+            if c == hint {
+                continue;
+            }
+            let dx = (lo.x - q.x).max(q.x - hi.x).max(0.0);
+            let dy = (lo.y - q.y).max(q.y - hi.y).max(0.0);
+            if dx * dx + dy * dy >= best.0 {
+                continue;
+            }
+            let d = self.run_distance(q, c);
+            if d < best.0 {
+                best = (d, c);
+            }
+        }
+        best
+    }
+
+    /// The squared distance from `q` to the segments of run `c`.
+    fn run_distance(&self, q: Point, c: usize) -> f64 {
+        let segments = self.poly.len() - 1;
+        self.poly[c * CHUNK..=((c + 1) * CHUNK).min(segments)]
+            .windows(2)
+            .map(|w| squared_distance_to_segment(q, w[0], w[1]))
+            .fold(f64::INFINITY, f64::min)
+    }
 }
 
 /// The squared distance from `q` to the segment `a`–`b` (a point when `a = b`).
@@ -426,6 +484,33 @@ mod tests {
             (c.max - 4.0).abs() < 1e-9 && (c.mean - 4.0).abs() < 1e-9,
             "{c:?}"
         );
+    }
+
+    #[test]
+    fn the_pruned_search_finds_the_nearest_segment() {
+        // A zigzag polyline and queries all over: the same as checking every segment.
+        let poly: Vec<Point> = (0..300)
+            .map(|i| {
+                Point::new(
+                    f64::from(i) * 3.0,
+                    if i % 3 == 0 {
+                        0.0
+                    } else {
+                        40.0 + f64::from(i % 7)
+                    },
+                )
+            })
+            .collect();
+        let chunks = Chunks::new(&poly);
+        for k in 0..500u32 {
+            let q = Point::new(f64::from(k * 37 % 1000), f64::from(k * 53 % 300) - 100.0);
+            let brute = poly
+                .windows(2)
+                .map(|w| squared_distance_to_segment(q, w[0], w[1]))
+                .fold(f64::INFINITY, f64::min);
+            let (got, _) = chunks.nearest(q, k as usize % chunks.boxes.len());
+            assert_eq!(got, brute, "{q:?}");
+        }
     }
 
     #[test]
