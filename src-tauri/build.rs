@@ -23,5 +23,10 @@ const fn curvelab_commands() -> &'static [&'static str] {
         "export_project",
         "save_image",
         "set_dirty",
+        "generate_exercise",
+        "check_answer",
+        "make_exercise",
+        "save_exercise",
+        "open_exercise",
     ]
 }

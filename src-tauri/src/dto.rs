@@ -62,4 +62,7 @@ pub(crate) struct OpenedProject {
     pub(crate) points: Vec<Xy>,
     /// Per arc, the t values of the file's C rows (empty when it had none).
     pub(crate) replay: Vec<Vec<f64>>,
+    /// The exercise, when the file is an exercise file (its solution is the project above).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) exercise: Option<crate::commands::ExerciseDto>,
 }

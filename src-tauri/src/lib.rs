@@ -40,6 +40,11 @@ pub fn run() {
             commands::export_project,
             commands::save_image,
             commands::set_dirty,
+            commands::generate_exercise,
+            commands::check_answer,
+            commands::make_exercise,
+            commands::save_exercise,
+            commands::open_exercise,
         ])
         .run(tauri::generate_context!())
         .expect("CurveLab could not start its window");

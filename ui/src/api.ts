@@ -74,6 +74,51 @@ export interface OpenedProject {
   points: Xy[];
   /** Per arc t values, [] when the file had no C rows. */
   replay: number[][];
+  /** Set when the file is an exercise file (its solution is the project above). */
+  exercise?: ExerciseDto;
+}
+
+/** An exercise: the whole solution and what of it the student supplies. */
+export interface ExerciseDto {
+  /** The paper's task 1..4, or null for one made from a curve. */
+  task: 1 | 2 | 3 | 4 | null;
+  seed: number | null;
+  /** The solution's curve type. */
+  curve: CurveId;
+  /** The solution's placed points (Hermite: P0, V0 tip, P1, V1 tip). */
+  points: Xy[];
+  /** Indices into points of what the student places, in order ([] for a sketch). */
+  hidden: number[];
+  /** Whether the curve is hidden and the answer is a freehand sketch. */
+  sketch: boolean;
+  /** The largest distance (canvas units) an answer's curve may have from the solution's. */
+  tolerance: number;
+  /** The names of what is asked, e.g. ["V0", "V1"]. */
+  asked: string[];
+}
+
+/** How close an answer's curve is to the solution's, in canvas units. */
+export interface Verdict {
+  pass: boolean;
+  max: number;
+  mean: number;
+  tolerance: number;
+}
+
+/** The verdict with the answer's own curve, to draw it over the solution. */
+export interface Checked {
+  verdict: Verdict;
+  /** The answer's curve type; null for a sketch (a polyline). */
+  curve: CurveId | null;
+  /** The answer's placed points (the solution's with the answer in place), or the sketch. */
+  points: Xy[];
+}
+
+/** An exercise file that was read. */
+export interface OpenedExercise {
+  path: string;
+  name: string;
+  exercise: ExerciseDto;
 }
 
 /** The project as the core needs it for export and images. */
@@ -218,6 +263,36 @@ export function saveImage(
 /** Tells the shell whether there are unsaved changes (closing then asks first). */
 export async function setDirty(dirty: boolean): Promise<void> {
   await call<null>("set_dirty", { request: { dirty } });
+}
+
+/** The paper's task (1..4) for a seed: the same on every machine. */
+export function generateExercise(task: number, seed: number): Promise<ExerciseDto> {
+  return call<ExerciseDto>("generate_exercise", { request: { task, seed } });
+}
+
+/** Scores an answer: the hidden points in order, or the sketch's polyline. */
+export function checkAnswer(exercise: ExerciseDto, answer: Xy[]): Promise<Checked> {
+  return call<Checked>("check_answer", { request: { exercise, answer } });
+}
+
+/** An exercise from a curve, hiding the chosen entries (or the curve, for a sketch). */
+export function makeExercise(
+  project: ProjectDto,
+  hidden: number[],
+  sketch: boolean,
+  tolerance: number | null,
+): Promise<ExerciseDto> {
+  return call<ExerciseDto>("make_exercise", { request: { project, hidden, sketch, tolerance } });
+}
+
+/** Saves an exercise file where the user chooses; the path, or null when cancelled. */
+export function saveExercise(exercise: ExerciseDto, preset: CsvPreset): Promise<string | null> {
+  return call<string | null>("save_exercise", { request: { exercise, preset } });
+}
+
+/** Shows the open dialog for an exercise file; null when cancelled. */
+export function openExercise(): Promise<OpenedExercise | null> {
+  return call<OpenedExercise | null>("open_exercise");
 }
 
 /** Calls back when a CSV dropped on the window was read. */

@@ -2,6 +2,8 @@
 
 import type { Evaluation, Xy } from "./api";
 import * as api from "./api";
+import { mountMakeExercise } from "./exercise/make";
+import { ExerciseMode } from "./exercise/mode";
 import { mountGuidance } from "./help/guide";
 import { decimalComma, onLanguage, playAria, playLabel, t, translateSentence } from "./i18n";
 import { mountCanvasKeys, mountShortcuts, parseNumber } from "./input/keyboard";
@@ -35,7 +37,13 @@ export async function start(doc: Document): Promise<void> {
     kinds.some((k) => k.id === "hermite-1") ? "hermite-1" : undefined,
   );
   const ui = new Ui(doc, win, model);
+  const exercises = new ExerciseMode(doc, win, (text, level) => model.say(text, level));
+  ui.openExercise = (p) => {
+    if (p.exercise) void exercises.enter(p.exercise).then(() => model.say(`Opened ${p.name}`));
+  };
   ui.mount();
+  exercises.mount();
+  mountMakeExercise(doc, model, exercises);
   mountGuidance(doc, win, model);
 }
 
@@ -57,6 +65,8 @@ class Ui {
   private messageTimer: number | undefined;
   private readoutKey = "";
   private rCache: { buffer: Float64Array | null; points: Xy[] } = { buffer: null, points: [] };
+  /** Opens an exercise file that was opened or dropped (set by `start`). */
+  openExercise: ((p: api.OpenedProject) => void) | null = null;
 
   constructor(
     private readonly doc: Document,
@@ -119,7 +129,7 @@ class Ui {
   mount(): void {
     const { doc, model } = this;
     mountChooser(doc, model);
-    const files = mountToolbar(doc, model);
+    const files = mountToolbar(doc, model, (p) => this.openExercise?.(p));
     mountPointer(this.canvas, model, {
       view: this.scene.view,
       snapUnit: () => (this.snapGrid ? 10 : 1),

@@ -9,6 +9,7 @@ use serde::Deserialize;
 use tauri::{AppHandle, Manager, Runtime, State};
 use tauri_plugin_dialog::DialogExt;
 
+use super::ExerciseDto;
 use crate::dto::{xy, CurveDto, OpenedProject};
 use crate::error::{AppError, CmdResult, ErrorKind};
 use crate::save::{io_error, write_atomically};
@@ -22,7 +23,16 @@ pub(crate) fn read_project(path: &Path) -> CmdResult<OpenedProject> {
 
 fn parse_project(bytes: &[u8], name: &str, path: String) -> CmdResult<OpenedProject> {
     let project = curvelab_core::read_csv(bytes).map_err(|err| AppError::from_file(name, &err))?;
+    // An exercise file opens as its exercise (its solution is the project).
+    let exercise = if curvelab_core::is_exercise(&project) {
+        let exercise =
+            curvelab_core::read_exercise(bytes).map_err(|err| AppError::from_file(name, &err))?;
+        Some(ExerciseDto::from_core(&exercise))
+    } else {
+        None
+    };
     Ok(OpenedProject {
+        exercise,
         path,
         name: name.to_owned(),
         curve: project.curve.map(|k| k.id()),
@@ -51,7 +61,7 @@ pub(crate) fn import_text(request: ImportText) -> CmdResult<OpenedProject> {
 }
 
 /// Reads at most one byte more than a project file may have, so a huge file costs no memory.
-fn read_bounded(path: &Path) -> CmdResult<Vec<u8>> {
+pub(super) fn read_bounded(path: &Path) -> CmdResult<Vec<u8>> {
     let file = File::open(path).map_err(|e| io_error("open", path, &e))?;
     let mut bytes = Vec::new();
     file.take(MAX_CSV_BYTES as u64 + 1)
@@ -60,7 +70,7 @@ fn read_bounded(path: &Path) -> CmdResult<Vec<u8>> {
     Ok(bytes)
 }
 
-fn file_name(path: &Path) -> String {
+pub(super) fn file_name(path: &Path) -> String {
     path.file_name().map_or_else(
         || path.display().to_string(),
         |n| n.to_string_lossy().into_owned(),
@@ -190,7 +200,7 @@ pub(crate) async fn save_image<R: Runtime>(
     Ok(Some(target.display().to_string()))
 }
 
-fn ask_save_path<R: Runtime>(
+pub(super) fn ask_save_path<R: Runtime>(
     app: &AppHandle<R>,
     title: &str,
     default_name: &str,
@@ -231,7 +241,7 @@ pub(crate) fn is_dirty<R: Runtime>(app: &AppHandle<R>) -> bool {
 
 impl AppError {
     /// A core error about the file `name`, with the file's line and column when there are.
-    fn from_file(name: &str, err: &curvelab_core::Error) -> Self {
+    pub(crate) fn from_file(name: &str, err: &curvelab_core::Error) -> Self {
         let kind = match err {
             curvelab_core::Error::FileTooLarge { .. } => ErrorKind::Io,
             _ => ErrorKind::Csv,

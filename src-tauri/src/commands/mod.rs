@@ -1,7 +1,9 @@
 //! The commands the web view may call; each is a few lines over `curvelab-core`.
 
 mod curve;
+mod exercise;
 mod files;
 
 pub(crate) use curve::*;
+pub(crate) use exercise::*;
 pub(crate) use files::*;

@@ -162,6 +162,53 @@ export const en = {
   "tour.reset.title": "12. Reset",
   "tour.reset.body":
     "Clears the canvas and the simulation at any moment. Examples shows ready-made curves; Help starts this tour again.",
+  "ex.enter": "Exercises",
+  "ex.enter.title": "Practise the paper's four exam tasks",
+  "ex.make": "Make an exercise…",
+  "ex.make.title": "Make an exercise from this curve",
+  "ex.task": "Task",
+  "ex.task1": "1: Hermite vectors",
+  "ex.task2": "2: sketch a Hermite arc",
+  "ex.task3": "3: Bézier points",
+  "ex.task4": "4: Coons points",
+  "ex.seed": "Seed",
+  "ex.new": "New task",
+  "ex.openFile": "Open exercise file…",
+  "ex.check": "Check",
+  "ex.solution": "Show solution",
+  "ex.hideSolution": "Hide solution",
+  "ex.clear": "Clear answer",
+  "ex.save": "Save exercise…",
+  "ex.leave": "Leave exercises",
+  "ex.prompt1":
+    "Task 1: the Hermite arc is shown without its vectors. Place the tips of V0 and V1 (click, then drag to adjust).",
+  "ex.prompt2":
+    "Task 2: P0, P1 and the vectors V0, V1 are given. Sketch the Hermite arc with the mouse: press, draw, release.",
+  "ex.prompt3":
+    "Task 3: the Bézier curve is shown without its points. Place P0, P1, P2, P3 and P4.",
+  "ex.prompt4": "Task 4: the Coons curve is shown with R(0) and R(1). Place P0, P1, P2 and P3.",
+  "ex.promptCustom": "Place {names} so that your curve matches the one shown.",
+  "ex.promptCustomSketch":
+    "Sketch the curve of the given points with the mouse: press, draw, release.",
+  "ex.progress": "{done} of {total} placed",
+  "ex.pass": "Right! Largest distance {max}, mean {mean} (tolerance {tol}).",
+  "ex.fail": "Not yet: largest distance {max}, mean {mean}, but the tolerance is {tol}.",
+  "ex.incomplete": "Place all of {names} first.",
+  "ex.noSketch": "Draw the curve first.",
+  "ex.saved": "Exercise saved to {path}",
+  "ex.opened": "Opened the exercise {name}",
+  "ex.legend": "Red: the given curve · green: your answer · dashed: the solution",
+  "ex.canvas":
+    "Exercise canvas: click to place the asked points, drag to move them; for a sketch, press and draw.",
+  "ex.seedBad": "The seed is a whole number from 0 to {max}.",
+  "ex.makeTitle": "Make an exercise from this curve",
+  "ex.makeHide": "What the student places:",
+  "ex.makeSketch": "Hide the curve instead: the student sketches it",
+  "ex.makeTolerance": "Tolerance (canvas units)",
+  "ex.makeOk": "Make exercise",
+  "ex.makeCancel": "Cancel",
+  "ex.makeNeedCurve": "Finish the curve first: an exercise is made from a complete curve.",
+  "ex.toleranceBad": "The tolerance is a number of canvas units, 0 or more (for example 10).",
 } as const;
 
 /** A key of the message catalog. */

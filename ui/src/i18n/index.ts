@@ -190,6 +190,25 @@ const STATIC: [string, MessageKey, "text" | "title" | "label"][] = [
   ["speed", "ui.speed", "label"],
   ["dt", "ui.dt", "label"],
   ["language", "ui.language", "label"],
+  ["exercise-enter", "ex.enter", "text"],
+  ["exercise-enter", "ex.enter.title", "title"],
+  ["make-exercise", "ex.make", "text"],
+  ["make-exercise", "ex.make.title", "title"],
+  ["ex-task-label", "ex.task", "text"],
+  ["ex-seed-label", "ex.seed", "text"],
+  ["ex-new", "ex.new", "text"],
+  ["ex-open", "ex.openFile", "text"],
+  ["ex-check", "ex.check", "text"],
+  ["ex-clear", "ex.clear", "text"],
+  ["ex-save", "ex.save", "text"],
+  ["ex-leave", "ex.leave", "text"],
+  ["ex-legend", "ex.legend", "text"],
+  ["make-title", "ex.makeTitle", "text"],
+  ["make-hide", "ex.makeHide", "text"],
+  ["make-sketch", "ex.makeSketch", "label"],
+  ["make-tolerance-label", "ex.makeTolerance", "text"],
+  ["make-ok", "ex.makeOk", "text"],
+  ["make-cancel", "ex.makeCancel", "text"],
 ];
 
 /** Writes the static labels of `doc` in the current language. */
@@ -229,6 +248,10 @@ export function applyStatic(doc: Document): void {
     el.textContent = ` ${t("ui.step")}`;
   for (const el of doc.querySelectorAll("#step-forward .step-word"))
     el.textContent = `${t("ui.step")} `;
+  for (const opt of doc.querySelectorAll<HTMLOptionElement>("#ex-task option")) {
+    opt.textContent = t(`ex.task${opt.value}` as MessageKey);
+  }
+  doc.getElementById("exercise-canvas")?.setAttribute("aria-label", t("ex.canvas"));
   const preset = doc.getElementById("csv-preset");
   for (const opt of preset?.querySelectorAll("option") ?? []) {
     if (opt.value === "canonical") opt.textContent = t("ui.preset.canonical");

@@ -18,8 +18,15 @@ export function prefersDecimalComma(): boolean {
   return new Intl.NumberFormat().format(1.5).includes(",");
 }
 
-/** Wires the toolbar and list buttons; listens to "curvelab://opened" and "…/open-failed". */
-export function mountToolbar(doc: Document, model: Model): FileActions {
+/**
+ * Wires the toolbar and list buttons; listens to "curvelab://opened" and "…/open-failed".
+ * An exercise file goes to `openExercise` instead of replacing the project.
+ */
+export function mountToolbar(
+  doc: Document,
+  model: Model,
+  openExercise?: (p: api.OpenedProject) => void,
+): FileActions {
   const preset = req(doc, "csv-preset") as HTMLSelectElement;
   preset.value = prefersDecimalComma() ? "spreadsheet" : "canonical";
   let busy = false;
@@ -37,6 +44,11 @@ export function mountToolbar(doc: Document, model: Model): FileActions {
   };
 
   const opened = (p: api.OpenedProject) => {
+    if (p.exercise && openExercise) {
+      // An exercise file opens in exercise mode; the student's own curve stays as it was.
+      openExercise(p);
+      return;
+    }
     model.load(p);
     model.markSaved();
     model.say(`Opened ${p.name}`);

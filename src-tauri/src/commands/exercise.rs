@@ -1,0 +1,295 @@
+//! Exercise commands: generate a task, check an answer, make an exercise from a curve, save and open exercise files.
+
+use std::path::Path;
+
+use curvelab_core::{CsvPreset, Exercise, Project, Task, Verdict, DEFAULT_TOLERANCE};
+use serde::{Deserialize, Serialize};
+use tauri::{AppHandle, Runtime};
+use tauri_plugin_dialog::DialogExt;
+
+use super::files::{ask_save_path, file_name, read_bounded, Preset};
+use crate::dto::{to_points, xy, CurveDto, Xy};
+use crate::error::{AppError, CmdResult};
+use crate::save::write_atomically;
+
+/// An exercise as the UI holds it. `points` is the whole solution (the UI hides
+/// the `hidden` entries, or the curve for a sketch, until asked to show it).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub(crate) struct ExerciseDto {
+    /// The paper's task 1 … 4, or `None` for one made from a curve.
+    task: Option<u8>,
+    /// The seed of a generated task. Read leniently: a seed beyond 2^53 comes back from
+    /// JavaScript rounded, and is then dropped rather than refused.
+    #[serde(default, deserialize_with = "lenient_seed")]
+    seed: Option<u64>,
+    /// The solution's curve id.
+    curve: String,
+    /// The solution's placed points (Hermite: P0, V0 tip, P1, V1 tip).
+    points: Vec<Xy>,
+    /// Indices into `points` of what the student places, in order.
+    hidden: Vec<usize>,
+    /// Whether the answer is a freehand sketch of the (hidden) curve.
+    sketch: bool,
+    /// The largest distance (canvas units) an answer may have.
+    tolerance: f64,
+    /// The names of what is asked, e.g. `["V0", "V1"]` (filled in by the shell).
+    #[serde(default)]
+    asked: Vec<String>,
+}
+
+impl ExerciseDto {
+    pub(crate) fn from_core(exercise: &Exercise) -> Self {
+        Self {
+            task: exercise.task.map(Task::number),
+            seed: exercise.seed,
+            curve: exercise
+                .key
+                .curve
+                .map_or_else(String::new, |k| k.id().to_owned()),
+            points: exercise.key.placed().into_iter().map(xy).collect(),
+            hidden: exercise.hidden.clone(),
+            sketch: exercise.sketch,
+            tolerance: exercise.tolerance,
+            asked: exercise.asked(),
+        }
+    }
+
+    fn to_core(&self) -> CmdResult<Exercise> {
+        let curve = CurveDto {
+            curve: self.curve.clone(),
+            points: self.points.clone(),
+            arcs: Vec::new(),
+        }
+        .curve()?;
+        let key = Project::from_curve(&curve);
+        let mut exercise = Exercise::new(key, self.hidden.clone(), self.sketch, self.tolerance)?;
+        exercise.task = self.task.map(Task::from_number).transpose()?;
+        exercise.seed = self.seed;
+        Ok(exercise)
+    }
+}
+
+fn lenient_seed<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<u64>, D::Error> {
+    let n: Option<serde_json::Number> = Option::deserialize(d)?;
+    Ok(n.and_then(|n| n.as_u64()))
+}
+
+/// The request of `generate_exercise`.
+#[derive(Debug, Clone, Copy, Deserialize)]
+pub(crate) struct GenerateRequest {
+    task: u8,
+    seed: u64,
+}
+
+/// The paper's task `task` (1 … 4) for `seed`: the same on every machine.
+#[tauri::command]
+pub(crate) fn generate_exercise(request: GenerateRequest) -> CmdResult<ExerciseDto> {
+    let task = Task::from_number(request.task)?;
+    Ok(ExerciseDto::from_core(&curvelab_core::generate(
+        task,
+        request.seed,
+    )))
+}
+
+/// The request of `check_answer`.
+#[derive(Debug, Clone, Deserialize)]
+pub(crate) struct CheckRequest {
+    exercise: ExerciseDto,
+    /// The points of the hidden entries in order, or the sketch's polyline.
+    answer: Vec<Xy>,
+}
+
+/// The verdict on an answer, with the answer's own curve for drawing it over the key's.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub(crate) struct Checked {
+    verdict: Verdict,
+    /// The curve id of the answer's curve; `None` for a sketch.
+    curve: Option<&'static str>,
+    /// The answer's placed points (the solution's with the answer in place), or the sketch.
+    points: Vec<Xy>,
+}
+
+/// Scores an answer: pass when its curve is nowhere farther than the tolerance from the key's.
+#[tauri::command]
+pub(crate) fn check_answer(request: CheckRequest) -> CmdResult<Checked> {
+    let exercise = request.exercise.to_core()?;
+    let answer = to_points(&request.answer);
+    let verdict = curvelab_core::score(&exercise, &answer)?;
+    let project = exercise.answer_project(&answer)?;
+    Ok(Checked {
+        verdict,
+        curve: project.curve.map(|k| k.id()),
+        points: project.placed().into_iter().map(xy).collect(),
+    })
+}
+
+/// The request of `make_exercise`.
+#[derive(Debug, Clone, Deserialize)]
+pub(crate) struct MakeRequest {
+    project: CurveDto,
+    hidden: Vec<usize>,
+    sketch: bool,
+    tolerance: Option<f64>,
+}
+
+/// An exercise from the user's curve, hiding the chosen points and vectors (or the curve, for a sketch).
+#[tauri::command]
+pub(crate) fn make_exercise(request: MakeRequest) -> CmdResult<ExerciseDto> {
+    let curve = request.project.curve()?;
+    let tolerance = request.tolerance.unwrap_or(if request.sketch {
+        curvelab_core::SKETCH_TOLERANCE
+    } else {
+        DEFAULT_TOLERANCE
+    });
+    let exercise = Exercise::new(
+        Project::from_curve(&curve),
+        request.hidden,
+        request.sketch,
+        tolerance,
+    )?;
+    Ok(ExerciseDto::from_core(&exercise))
+}
+
+/// The request of `save_exercise`.
+#[derive(Debug, Clone, Deserialize)]
+pub(crate) struct SaveExerciseRequest {
+    exercise: ExerciseDto,
+    preset: Preset,
+}
+
+/// Writes the exercise file where the user chooses; `None` when cancelled.
+#[tauri::command]
+pub(crate) async fn save_exercise<R: Runtime>(
+    app: AppHandle<R>,
+    request: SaveExerciseRequest,
+) -> CmdResult<Option<String>> {
+    let exercise = request.exercise.to_core()?;
+    let text = curvelab_core::write_exercise(&exercise, request.preset.into());
+    let name = match (exercise.task, exercise.seed) {
+        (Some(task), Some(seed)) => format!("task{}-seed{seed}.csv", task.number()),
+        _ => "exercise.csv".to_owned(),
+    };
+    let Some(target) = ask_save_path(&app, "Save the exercise", &name, "CSV files", "csv") else {
+        return Ok(None);
+    };
+    write_atomically(&target, text.as_bytes())?;
+    Ok(Some(target.display().to_string()))
+}
+
+/// An exercise read from a file.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub(crate) struct OpenedExercise {
+    path: String,
+    name: String,
+    exercise: ExerciseDto,
+}
+
+/// Reads the exercise file at `path`.
+pub(crate) fn read_exercise_file(path: &Path) -> CmdResult<OpenedExercise> {
+    let bytes = read_bounded(path)?;
+    let name = file_name(path);
+    let exercise =
+        curvelab_core::read_exercise(&bytes).map_err(|err| AppError::from_file(&name, &err))?;
+    Ok(OpenedExercise {
+        path: path.display().to_string(),
+        name,
+        exercise: ExerciseDto::from_core(&exercise),
+    })
+}
+
+/// Shows the open dialog and reads the chosen exercise file; `None` when cancelled.
+#[tauri::command]
+pub(crate) async fn open_exercise<R: Runtime>(
+    app: AppHandle<R>,
+) -> CmdResult<Option<OpenedExercise>> {
+    let picked = app
+        .dialog()
+        .file()
+        .set_title("Open a CurveLab exercise")
+        .add_filter("CSV files", &["csv", "txt"])
+        .blocking_pick_file();
+    let Some(path) = picked.and_then(|p| p.into_path().ok()) else {
+        return Ok(None);
+    };
+    read_exercise_file(&path).map(Some)
+}
+
+impl From<Preset> for CsvPreset {
+    fn from(preset: Preset) -> Self {
+        match preset {
+            Preset::Canonical => Self::Canonical,
+            Preset::Spreadsheet => Self::Spreadsheet,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_generated_exercise_survives_the_trip_through_the_ui() {
+        for task in 1..=4 {
+            let dto = generate_exercise(GenerateRequest { task, seed: 17 }).unwrap();
+            let json = serde_json::to_string(&dto).unwrap();
+            let back: ExerciseDto = serde_json::from_str(&json).unwrap();
+            let core = back.to_core().unwrap();
+            let expected = curvelab_core::generate(Task::from_number(task).unwrap(), 17);
+            assert_eq!(core, expected, "{json}");
+        }
+    }
+
+    #[test]
+    fn checking_the_solution_passes_and_a_wrong_answer_fails() {
+        let dto = generate_exercise(GenerateRequest { task: 1, seed: 3 }).unwrap();
+        let right: Vec<Xy> = dto.hidden.iter().map(|&h| dto.points[h]).collect();
+        let checked = check_answer(CheckRequest {
+            exercise: dto.clone(),
+            answer: right,
+        })
+        .unwrap();
+        assert!(checked.verdict.pass, "{checked:?}");
+        assert_eq!(checked.points, dto.points, "{checked:?}");
+        let wrong = vec![[500.0, 350.0], [500.0, 350.0]];
+        let checked = check_answer(CheckRequest {
+            exercise: dto,
+            answer: wrong,
+        })
+        .unwrap();
+        assert!(!checked.verdict.pass, "{checked:?}");
+    }
+
+    #[test]
+    fn a_sketch_answer_of_one_point_is_a_readable_error() {
+        let dto = generate_exercise(GenerateRequest { task: 2, seed: 3 }).unwrap();
+        let err = check_answer(CheckRequest {
+            exercise: dto,
+            answer: vec![[1.0, 2.0]],
+        })
+        .unwrap_err();
+        assert_eq!(
+            err.message, "A sketched curve needs at least 2 points, but 1 was given",
+            "{err:?}"
+        );
+    }
+
+    #[test]
+    fn a_seed_rounded_by_javascript_is_dropped() {
+        let json = r#"{"task":1,"seed":18446744073709552000,"curve":"hermite-1","points":[[1,2],[3,4],[500,6],[7,8]],"hidden":[1,3],"sketch":false,"tolerance":10}"#;
+        let dto: ExerciseDto = serde_json::from_str(json).unwrap();
+        assert_eq!(dto.seed, None, "{dto:?}");
+        assert_eq!(dto.to_core().unwrap().task, Some(Task::HermiteVectors), "{dto:?}");
+    }
+
+    #[test]
+    fn an_unknown_task_is_a_readable_error() {
+        let err = generate_exercise(GenerateRequest { task: 9, seed: 1 }).unwrap_err();
+        assert!(
+            err.message.starts_with("\"9\" is not an exercise task"),
+            "{err:?}"
+        );
+    }
+}
