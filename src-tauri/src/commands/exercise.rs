@@ -60,6 +60,7 @@ impl ExerciseDto {
             curve: self.curve.clone(),
             points: self.points.clone(),
             arcs: Vec::new(),
+            moved: None,
         }
         .curve()?;
         let key = Project::from_curve(&curve);
@@ -281,7 +282,11 @@ mod tests {
         let json = r#"{"task":1,"seed":18446744073709552000,"curve":"hermite-1","points":[[1,2],[3,4],[500,6],[7,8]],"hidden":[1,3],"sketch":false,"tolerance":10}"#;
         let dto: ExerciseDto = serde_json::from_str(json).unwrap();
         assert_eq!(dto.seed, None, "{dto:?}");
-        assert_eq!(dto.to_core().unwrap().task, Some(Task::HermiteVectors), "{dto:?}");
+        assert_eq!(
+            dto.to_core().unwrap().task,
+            Some(Task::HermiteVectors),
+            "{dto:?}"
+        );
     }
 
     #[test]
