@@ -1,6 +1,7 @@
 // Exercise mode with a real mouse: each of the paper's four tasks generated, answered once right
 // and once wrong by clicks (or a drawn sketch) on the exercise canvas, and the verdicts seen.
 
+import { mkdirSync } from "node:fs";
 import { join } from "node:path";
 import { describe, expect, it } from "vitest";
 import { type Browser, FIXTURES, invokeInPage, SCREENSHOT_DIR, useApp } from "./app";
@@ -119,6 +120,7 @@ describe("exercise mode", () => {
   const b = useApp();
 
   it("generates each task, passes a right answer and fails a wrong one", async () => {
+    mkdirSync(SCREENSHOT_DIR, { recursive: true });
     await b().$("#exercise-enter").click();
     await b().waitUntil(async () => (await b().$("body").getAttribute("data-exercise")) === "on");
     for (const task of [1, 2, 3, 4]) {
