@@ -212,6 +212,33 @@ function rowDifference(a, b) {
   return differ / SCREEN_H;
 }
 
+/**
+ * Fraction of 16 × 16 blocks whose mean brightness differs by more than 4 %: the same screen
+ * drawn twice can differ in the anti-aliasing of a few glyphs (WebKit paints in tiles, in the
+ * order its content arrives), which must not count as "not there yet".
+ */
+function blockDifference(a, b) {
+  if (!a || !b || a.pixels.length !== b.pixels.length) return 1;
+  const B = 16;
+  const bpp = Math.max(3, Math.floor(a.rowBytes / SCREEN_W));
+  const bw = Math.ceil(SCREEN_W / B);
+  const bh = Math.ceil(SCREEN_H / B);
+  const sums = new Float64Array(bw * bh);
+  for (let y = 0; y < SCREEN_H; y++) {
+    const row = y * a.rowBytes;
+    const by = Math.floor(y / B) * bw;
+    for (let x = 0; x < SCREEN_W; x++) {
+      const o = row + x * bpp;
+      const d =
+        a.pixels[o] - b.pixels[o] + a.pixels[o + 1] - b.pixels[o + 1] + a.pixels[o + 2] - b.pixels[o + 2];
+      sums[by + Math.floor(x / B)] += d;
+    }
+  }
+  let differ = 0;
+  for (const v of sums) if (Math.abs(v) / (B * B * 3) > 0.04 * 255) differ++;
+  return differ / sums.length;
+}
+
 /** True when a screenshot is one flat colour (nothing drawn yet). */
 function blank(shot) {
   const p = shot.pixels;
@@ -272,7 +299,7 @@ async function startOnce(reference) {
     polls++;
     const at = before - t0; // the screen was at least this far along when the shot began
     if (reference) {
-      if (rowDifference(shot, reference) <= 0.01) {
+      if (blockDifference(shot, reference) <= 0.002) {
         readyMs = at;
         reference = shot;
         break;
@@ -590,7 +617,7 @@ lines.push(
   "How start-up is measured: each run starts the release program with an empty `HOME`, then takes",
   `screenshots of the X screen (\`${HAVE_XWD ? "xwd -root" : "import -window root"}\`, ${lastRun.pollMs.toFixed(0)} ms each, which bounds the`,
   "resolution) from the moment the process is spawned until the screen matches the settled main",
-  "screen learnt in a first, uncounted run (at most 1 % of pixel rows may differ). The file cache is",
+  "screen learnt in a first, uncounted run (at most 0.2 % of its 16 × 16 blocks may differ in mean brightness by over 4 %, which allows for the anti-aliasing of a few glyphs). The file cache is",
   "warm; WebKit's caches are not (new `HOME`). Memory is the sum of `VmRSS` over the app's process",
   "and all its descendants (`/proc/*/status`) 1.5 s after the main screen appeared.",
   "",
