@@ -1,5 +1,6 @@
 //! The one error type of `curvelab-core`, with messages a student can read as they are.
 
+use crate::error_code::{Arg, Args, Code};
 use crate::CurveKind;
 
 /// A result whose error is [`Error`].
@@ -100,6 +101,10 @@ pub enum Error {
         column: Option<usize>,
         /// What is wrong and what was expected, without the location.
         message: String,
+        /// The stable code of what is wrong.
+        code: Code,
+        /// The arguments of the message, by name.
+        args: Args,
     },
     /// A file that is not UTF-8 text (a legacy code page, a workbook, an image).
     #[error("{}", match line { Some(line) => located(*line, None, message), None => message.clone() })]
@@ -108,6 +113,10 @@ pub enum Error {
         line: Option<usize>,
         /// What the file seems to be and how to save it as UTF-8.
         message: String,
+        /// The stable code of what is wrong.
+        code: Code,
+        /// The arguments of the message, by name.
+        args: Args,
     },
     /// A file over the size that an import reads.
     #[error("the file has {size} bytes, but at most {limit} bytes (32 MiB) can be imported")]
@@ -129,6 +138,8 @@ pub enum Error {
         index: usize,
         /// Why it cannot be drawn.
         reason: &'static str,
+        /// [`Code::UndrawableNonFinite`] or [`Code::UndrawableTooFar`].
+        code: Code,
     },
     /// The PNG encoder failed.
     #[error("the PNG image could not be written: {0}")]
@@ -142,6 +153,91 @@ impl Error {
             Self::Csv { line, .. } => Some(*line),
             Self::Encoding { line, .. } => *line,
             _ => None,
+        }
+    }
+
+    /// The stable code of this error, for a user interface to word it in its language.
+    pub fn code(&self) -> Code {
+        match self {
+            Self::UnknownCurve(_) => Code::UnknownCurve,
+            Self::TooFewPoints { .. } => Code::TooFewPoints,
+            Self::TooManyPoints { .. } => Code::TooManyPoints,
+            Self::NonFinite { .. } => Code::NonFinite,
+            Self::BadStep(_) => Code::BadStep,
+            Self::TooManySamples { .. } => Code::TooManySamples,
+            Self::NoCurveType => Code::NoCurveType,
+            Self::MissingVector { .. } => Code::MissingVector,
+            Self::CoordinateTooLarge { .. } => Code::CoordinateTooLarge,
+            Self::BadParameter(_) => Code::BadParameter,
+            Self::NoSuchArc { .. } => Code::NoSuchArc,
+            Self::NotCubic(_) => Code::NotCubic,
+            Self::ConstructionTooLarge { .. } => Code::ConstructionTooLarge,
+            Self::Csv { code, .. }
+            | Self::Encoding { code, .. }
+            | Self::Undrawable { code, .. } => *code,
+            Self::FileTooLarge { .. } => Code::FileTooLarge,
+            Self::BadScale(_) => Code::BadScale,
+            Self::ImageEncoding(_) => Code::ImageEncoding,
+        }
+    }
+
+    /// The arguments of the message, by name; a curve type is its id (`kind`),
+    /// what an undrawable point is one of `point`, `vector`, `sample`, `r-point` (`what`);
+    /// numbers the message writes grouped or in exponent form are text as it shows them.
+    pub fn args(&self) -> Args {
+        match self {
+            Self::UnknownCurve(value) => vec![("value", value.as_str().into())],
+            Self::TooFewPoints { kind, needed, got } => vec![
+                ("kind", kind.id().into()),
+                ("needed", (*needed).into()),
+                ("got", (*got).into()),
+            ],
+            Self::TooManyPoints { kind, allowed, got } => vec![
+                ("kind", kind.id().into()),
+                ("allowed", (*allowed).into()),
+                ("got", (*got).into()),
+            ],
+            Self::NonFinite { index } => vec![("index", (*index).into())],
+            Self::BadStep(dt) => vec![("dt", (*dt).into())],
+            Self::TooManySamples { requested, limit } => {
+                vec![
+                    ("requested", (*requested).into()),
+                    ("limit", (*limit).into()),
+                ]
+            }
+            Self::NoCurveType => vec![],
+            Self::MissingVector { point } => vec![("point", (*point).into())],
+            Self::CoordinateTooLarge { index, limit } => {
+                vec![
+                    ("index", (*index).into()),
+                    ("limit", format!("{limit:e}").into()),
+                ]
+            }
+            Self::BadParameter(t) => vec![("t", (*t).into())],
+            Self::NoSuchArc { arc, arcs } => vec![("arc", (*arc).into()), ("arcs", (*arcs).into())],
+            Self::NotCubic(degree) => vec![("degree", (*degree).into())],
+            Self::ConstructionTooLarge { points, limit } => {
+                vec![("points", (*points).into()), ("limit", (*limit).into())]
+            }
+            Self::Csv { args, .. } | Self::Encoding { args, .. } => args.clone(),
+            Self::FileTooLarge { size, limit } => {
+                vec![("size", (*size).into()), ("limit", (*limit).into())]
+            }
+            Self::BadScale(scale) => {
+                // As the message shows it: 0.1, not the f32's 0.10000000149.
+                let shown = scale.to_string().parse().unwrap_or(f64::from(*scale));
+                vec![("scale", Arg::Number(shown))]
+            }
+            Self::Undrawable { what, index, .. } => {
+                let what = match *what {
+                    "vector tip V" => "vector",
+                    "curve sample " => "sample",
+                    "point R" => "r-point",
+                    _ => "point",
+                };
+                vec![("what", Arg::from(what)), ("index", (*index).into())]
+            }
+            Self::ImageEncoding(reason) => vec![("reason", reason.as_str().into())],
         }
     }
 

@@ -16,6 +16,7 @@ mod curve;
 mod dd;
 mod document;
 mod error;
+mod error_code;
 mod hermite;
 mod kind;
 mod point;
@@ -33,6 +34,7 @@ pub use curve::{
 };
 pub use document::export_csv;
 pub use error::{Error, Result};
+pub use error_code::{Arg, Args, Code};
 pub use kind::{CurveFamily, CurveKind};
 pub use point::{Point, Vec2};
 pub use project::{Entry, EntryKind, Project};

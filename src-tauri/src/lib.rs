@@ -13,7 +13,7 @@ use serde::Serialize;
 use tauri::{DragDropEvent, Emitter, Manager, Runtime, Window, WindowEvent};
 use tauri_plugin_dialog::{DialogExt, MessageDialogButtons, MessageDialogKind};
 
-use crate::error::{AppError, ErrorKind};
+use crate::error::{AppError, ErrorKind, ShellCode};
 use crate::session::Session;
 
 /// The event that carries a project read from a dropped file.
@@ -65,23 +65,35 @@ struct OpenFailed {
 
 /// Opens one dropped CSV file; anything else is refused with the reason.
 fn on_drop<R: Runtime>(window: &Window<R>, paths: &[PathBuf]) {
-    let refuse = |file: String, message: String| {
-        let error = AppError::new(ErrorKind::InvalidInput, message);
+    let refuse = |file: String, error: AppError| {
         let _ = window.emit(OPEN_FAILED_EVENT, OpenFailed { file, error });
     };
     let [path] = paths else {
         refuse(
             String::new(),
-            format!(
-                "{} files were dropped; drop one CSV file at a time.",
-                paths.len()
+            AppError::shell(
+                ErrorKind::InvalidInput,
+                ShellCode::ManyFilesDropped,
+                [("count", paths.len().into())],
+                format!(
+                    "{} files were dropped; drop one CSV file at a time.",
+                    paths.len()
+                ),
             ),
         );
         return;
     };
     let shown = path.display().to_string();
     if path.is_dir() {
-        refuse(shown, "A folder was dropped; drop one CSV file.".into());
+        refuse(
+            shown,
+            AppError::shell(
+                ErrorKind::InvalidInput,
+                ShellCode::FolderDropped,
+                [],
+                "A folder was dropped; drop one CSV file.",
+            ),
+        );
         return;
     }
     match commands::read_project(path) {

@@ -4,7 +4,7 @@ use std::fs::{self, File};
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
-use crate::error::{AppError, ErrorKind};
+use crate::error::{AppError, ErrorKind, ShellCode};
 
 /// Writes `bytes` to `target` through a temporary file beside it: write, sync, rename.
 ///
@@ -36,25 +36,36 @@ fn temp_path(target: &Path) -> PathBuf {
 /// An I/O failure on `path` while doing `verb` ("open", "save"), in words a student can act on.
 pub(crate) fn io_error(verb: &str, path: &Path, err: &io::Error) -> AppError {
     let shown = path.display();
-    let message = if is_locked_by_other_program(err) {
-        format!("Could not {verb} {shown}: it is open in another program. Close it in the other program and try again.")
+    let (code, message) = if is_locked_by_other_program(err) {
+        (ShellCode::Locked, format!("Could not {verb} {shown}: it is open in another program. Close it in the other program and try again."))
     } else {
         match err.kind() {
-            io::ErrorKind::NotFound => {
-                format!("Could not {verb} {shown}: there is no such file or folder.")
-            }
-            io::ErrorKind::PermissionDenied => {
-                format!("Could not {verb} {shown}: permission denied. Choose another folder.")
-            }
-            io::ErrorKind::StorageFull => {
+            io::ErrorKind::NotFound => (
+                ShellCode::NotFound,
+                format!("Could not {verb} {shown}: there is no such file or folder."),
+            ),
+            io::ErrorKind::PermissionDenied => (
+                ShellCode::PermissionDenied,
+                format!("Could not {verb} {shown}: permission denied. Choose another folder."),
+            ),
+            io::ErrorKind::StorageFull => (
+                ShellCode::DiskFull,
                 format!(
                     "Could not {verb} {shown}: the disk is full. Free some space and try again."
-                )
-            }
-            _ => format!("Could not {verb} {shown}: {err}."),
+                ),
+            ),
+            _ => (
+                ShellCode::OtherIo,
+                format!("Could not {verb} {shown}: {err}."),
+            ),
         }
     };
-    AppError::new(ErrorKind::Io, message)
+    let args = [
+        ("action", verb.into()),
+        ("file", shown.to_string().into()),
+        ("reason", err.to_string().into()),
+    ];
+    AppError::shell(ErrorKind::Io, code, args, message)
 }
 
 /// Windows reports a file that Excel holds open as a sharing or lock violation.

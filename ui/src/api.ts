@@ -42,7 +42,12 @@ export type ErrorKind = "invalid-input" | "csv" | "io" | "internal";
 /** The error every command rejects with. */
 export interface ApiError {
   kind: ErrorKind;
+  /** The English sentence; the UI shows the catalog's wording of `code` (i18n/errors.ts). */
   message: string;
+  /** A stable code such as "csv.bad-number"; absent for errors the UI made itself. */
+  code?: string;
+  /** The arguments of the code's wording, by name. */
+  args?: Record<string, string | number | null>;
   line?: number;
   column?: number;
 }

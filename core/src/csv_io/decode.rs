@@ -3,7 +3,7 @@
 use std::borrow::Cow;
 
 use super::MAX_CSV_BYTES;
-use crate::{Error, Result};
+use crate::{Code, Error, Result};
 
 /// How to save a file as UTF-8, said once for every encoding refusal.
 const SAVE_AS_UTF8: &str =
@@ -32,9 +32,11 @@ pub(super) fn decode(bytes: &[u8]) -> Result<Cow<'_, str>> {
     if let Some(rest) = bytes.strip_prefix(b"\xFE\xFF") {
         return utf16(rest, u16::from_be_bytes).map(Cow::Owned);
     }
-    if let Some(what) = not_text(bytes) {
+    if let Some((what, code)) = not_text(bytes) {
         return Err(Error::Encoding {
             line: None,
+            code,
+            args: vec![],
             message: format!(
                 "this is {what}, not a CSV file. Save the points as CSV \
                  (in the spreadsheet: File, Save As, \"CSV UTF-8\") and import that file"
@@ -55,15 +57,18 @@ pub(super) fn decode(bytes: &[u8]) -> Result<Cow<'_, str>> {
 }
 
 /// Names the common non-text files people drop on the app by mistake.
-fn not_text(bytes: &[u8]) -> Option<&'static str> {
+fn not_text(bytes: &[u8]) -> Option<(&'static str, Code)> {
     if bytes.starts_with(b"PK\x03\x04") {
-        Some("a spreadsheet workbook (.xlsx or .ods) or another zip archive")
+        Some((
+            "a spreadsheet workbook (.xlsx or .ods) or another zip archive",
+            Code::Workbook,
+        ))
     } else if bytes.starts_with(b"\xD0\xCF\x11\xE0") {
-        Some("an old Excel workbook (.xls)")
+        Some(("an old Excel workbook (.xls)", Code::OldExcel))
     } else if bytes.starts_with(b"\x89PNG") {
-        Some("a PNG image")
+        Some(("a PNG image", Code::PngFile))
     } else if bytes.starts_with(b"%PDF") {
-        Some("a PDF document")
+        Some(("a PDF document", Code::PdfFile))
     } else {
         None
     }
@@ -76,6 +81,8 @@ fn utf8(bytes: &[u8]) -> Result<Cow<'_, str>> {
             if let Some(at) = text.find('\0') {
                 return Err(Error::Encoding {
                     line: Some(line_at(&bytes[..at])),
+                    code: Code::NulBytes,
+                    args: vec![],
                     message: format!(
                         "the file contains NUL bytes, so it is not plain text \
                          (or it is UTF-16 that could not be recognised). {SAVE_AS_UTF8}"
@@ -89,6 +96,8 @@ fn utf8(bytes: &[u8]) -> Result<Cow<'_, str>> {
             let byte = bytes.get(at).copied().unwrap_or(0);
             Err(Error::Encoding {
                 line: Some(line_at(&bytes[..at])),
+                code: Code::NotUtf8,
+                args: vec![("byte", format!("0x{byte:02X}").into())],
                 message: format!(
                     "the file is not UTF-8 text (byte 0x{byte:02X} cannot be read). \
                      It was probably saved in a regional encoding such as Windows-1250 \
@@ -105,6 +114,8 @@ fn utf16(bytes: &[u8], unit: fn([u8; 2]) -> u16) -> Result<String> {
     if bytes.len() % 2 != 0 {
         return Err(Error::Encoding {
             line: None,
+            code: Code::Utf16Odd,
+            args: vec![],
             message: format!(
                 "the file looks like UTF-16 text but has an odd number of bytes, \
                  so it is cut off or damaged. {SAVE_AS_UTF8}"
@@ -118,6 +129,8 @@ fn utf16(bytes: &[u8], unit: fn([u8; 2]) -> u16) -> Result<String> {
             Ok('\0') | Err(_) => {
                 return Err(Error::Encoding {
                     line: Some(line_at(text.as_bytes())),
+                    code: Code::Utf16Bad,
+                    args: vec![],
                     message: format!(
                         "the file looks like UTF-16 text but contains a character \
                          that cannot be read. {SAVE_AS_UTF8}"

@@ -2,7 +2,8 @@
 
 use std::borrow::Cow;
 
-use crate::{Error, Result};
+use super::read::{why, Why};
+use crate::{Code, Error, Result};
 
 /// The lines of a text with their numbers (from 1); CRLF, LF and a lone CR
 /// each end a line. A line break at the very end does not start a new line.
@@ -65,12 +66,8 @@ impl<'a> Fields<'a> {
         }
     }
 
-    fn error(&self, message: String) -> Error {
-        Error::Csv {
-            line: self.line,
-            column: Some(self.column),
-            message,
-        }
+    fn error(&self, why: Why) -> Error {
+        super::read::csv_error(self.line, Some(self.column), why)
     }
 
     fn next_field(&mut self, rest: &'a str) -> Result<Field<'a>> {
@@ -92,11 +89,12 @@ impl<'a> Fields<'a> {
         loop {
             match chars.next() {
                 None => {
-                    return Err(self.error(
+                    return Err(self.error(why(
+                        Code::UnclosedQuote,
+                        vec![],
                         "the quote that opens this field is not closed on this line; \
-                         expected a closing \""
-                            .to_owned(),
-                    ))
+                         expected a closing \"",
+                    )))
                 }
                 Some((at, '"')) => {
                     if quoted[at + 1..].starts_with('"') {
@@ -112,10 +110,29 @@ impl<'a> Fields<'a> {
                         self.rest = Some(next);
                     } else {
                         let shown: String = after.chars().take(20).collect();
-                        return Err(self.error(format!(
-                            "unexpected text \"{shown}\" after the closing quote; \
-                             expected the delimiter \"{}\" or the end of the line",
-                            shown_delimiter(self.delimiter)
+                        let (code, args) = if self.delimiter == '\t' {
+                            (
+                                Code::TextAfterQuoteTab,
+                                vec![("text", shown.as_str().into())],
+                            )
+                        } else {
+                            let delimiter = shown_delimiter(self.delimiter);
+                            (
+                                Code::TextAfterQuote,
+                                vec![
+                                    ("text", shown.as_str().into()),
+                                    ("delimiter", delimiter.into()),
+                                ],
+                            )
+                        };
+                        return Err(self.error(why(
+                            code,
+                            args,
+                            format!(
+                                "unexpected text \"{shown}\" after the closing quote; \
+                                 expected the delimiter \"{}\" or the end of the line",
+                                shown_delimiter(self.delimiter)
+                            ),
                         )));
                     }
                     break;

@@ -1,5 +1,8 @@
 //! Numbers as people and spreadsheets write them: decimal point or comma, never guessed.
 
+use super::read::{why, Why};
+use crate::Code;
+
 /// The decimal mark a number was written with.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum Mark {
@@ -26,38 +29,54 @@ impl Mark {
 /// Returns the value and the decimal mark it used, if any, or the message
 /// that says why `text` is refused (NaN, infinities, values that overflow,
 /// thousands separators, both marks in one number).
-pub(super) fn parse_number(text: &str, comma_allowed: bool) -> Result<(f64, Option<Mark>), String> {
-    let not_a_number = |why: &str| format!("\"{text}\" is not a number{why}");
+pub(super) fn parse_number(text: &str, comma_allowed: bool) -> Result<(f64, Option<Mark>), Why> {
+    let not_a_number = |code: Code, reason: &str| {
+        why(
+            code,
+            vec![("value", text.into())],
+            format!("\"{text}\" is not a number{reason}"),
+        )
+    };
     let lower = text.to_ascii_lowercase();
     let unsigned = lower.trim_start_matches(['+', '-']);
     if ["nan", "inf", "infinity", "∞"].contains(&unsigned) {
-        return Err(not_a_number(": coordinates must be finite numbers"));
+        return Err(not_a_number(
+            Code::NumberNotFinite,
+            ": coordinates must be finite numbers",
+        ));
     }
     let points = text.matches('.').count();
     let commas = text.matches(',').count();
     if points > 0 && commas > 0 {
         return Err(not_a_number(
+            Code::BothMarks,
             ": it has both a decimal point and a decimal comma (thousands separators are not allowed)",
         ));
     }
     if commas > 0 && !comma_allowed {
-        return Err(not_a_number(&format!(
-            ": in a comma-separated file the decimal mark is a point (write {})",
-            text.replacen(',', ".", 1)
-        )));
+        let fixed = text.replacen(',', ".", 1);
+        return Err(why(
+            Code::CommaInCommaFile,
+            vec![("value", text.into()), ("fixed", fixed.as_str().into())],
+            format!(
+                "\"{text}\" is not a number: in a comma-separated file the decimal mark is a point (write {fixed})"
+            ),
+        ));
     }
     if points > 1 || commas > 1 {
         return Err(not_a_number(
+            Code::ManyMarks,
             ": it has more than one decimal mark (thousands separators are not allowed)",
         ));
     }
     if text.contains(|c: char| c.is_whitespace() || c == '\'') {
         return Err(not_a_number(
+            Code::SpacesInNumber,
             ": spaces and thousands separators are not allowed inside a number",
         ));
     }
     if !well_formed(text.as_bytes()) {
-        return Err(not_a_number(""));
+        return Err(not_a_number(Code::NotANumber, ""));
     }
     let mark = if commas == 1 {
         Some(Mark::Comma)
@@ -69,10 +88,12 @@ pub(super) fn parse_number(text: &str, comma_allowed: bool) -> Result<(f64, Opti
     let value: f64 = text
         .replacen(',', ".", 1)
         .parse()
-        .map_err(|_| not_a_number(""))?;
+        .map_err(|_| not_a_number(Code::NotANumber, ""))?;
     if !value.is_finite() {
-        return Err(format!(
-            "\"{text}\" is too large: numbers must be finite (at most about 1.8e308)"
+        return Err(why(
+            Code::NumberTooLarge,
+            vec![("value", text.into())],
+            format!("\"{text}\" is too large: numbers must be finite (at most about 1.8e308)"),
         ));
     }
     Ok((value, mark))
@@ -112,14 +133,18 @@ fn well_formed(text: &[u8]) -> bool {
 }
 
 /// Reads an index: a whole number 0, 1, 2, … of at most nine digits.
-pub(super) fn parse_index(text: &str) -> Result<usize, String> {
+pub(super) fn parse_index(text: &str) -> Result<usize, Why> {
     if !text.is_empty() && text.len() <= 9 && text.bytes().all(|b| b.is_ascii_digit()) {
         if let Ok(index) = text.parse() {
             return Ok(index);
         }
     }
-    Err(format!(
-        "\"{text}\" is not an index; expected a whole number 0, 1, 2, … (at most 9 digits)"
+    Err(why(
+        Code::BadIndex,
+        vec![("value", text.into())],
+        format!(
+            "\"{text}\" is not an index; expected a whole number 0, 1, 2, … (at most 9 digits)"
+        ),
     ))
 }
 
@@ -199,7 +224,7 @@ mod tests {
         ];
         for (text, comma, expected) in cases {
             let err = parse_number(text, comma).unwrap_err();
-            assert!(err.contains(expected), "{text:?}: {err}");
+            assert!(err.message.contains(expected), "{text:?}: {}", err.message);
         }
     }
 

@@ -4,7 +4,7 @@ use super::fields::{lines, Field, Fields};
 use super::number::{grouped, parse_index, parse_number, Mark};
 use super::rules::Builder;
 use super::MAX_CSV_LINES;
-use crate::{Error, Point, Project, Result};
+use crate::{Args, Code, Error, Point, Project, Result};
 
 /// The delimiters tried when no `sep=` line names one, in this order.
 const DELIMITERS: [char; 3] = [',', ';', '\t'];
@@ -14,10 +14,29 @@ const HEADER: [&str; 6] = ["kind", "index", "x", "y", "arc", "t"];
 const KINDS: &str = "expected P (point), V (vector) or C (curve sample)";
 
 /// An [`Error::Csv`].
-pub(super) fn csv_error(line: usize, column: Option<usize>, message: impl Into<String>) -> Error {
+pub(super) fn csv_error(line: usize, column: Option<usize>, why: Why) -> Error {
     Error::Csv {
         line,
         column,
+        message: why.message,
+        code: why.code,
+        args: why.args,
+    }
+}
+
+/// What is wrong, before it is known where: the code, its arguments and the English message.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Why {
+    pub(super) code: Code,
+    pub(super) args: Args,
+    pub(super) message: String,
+}
+
+/// A [`Why`].
+pub(super) fn why(code: Code, args: Args, message: impl Into<String>) -> Why {
+    Why {
+        code,
+        args,
         message: message.into(),
     }
 }
@@ -80,8 +99,12 @@ pub(super) fn read(text: &str) -> Result<Project> {
             return Err(csv_error(
                 1,
                 None,
-                "the file is empty; expected a CurveLab project (kind,index,x,y,arc,t) \
-                 or a list of x,y points",
+                why(
+                    Code::CsvEmpty,
+                    vec![],
+                    "the file is empty; expected a CurveLab project (kind,index,x,y,arc,t) \
+                     or a list of x,y points",
+                ),
             ));
         }
         // Only comments and metadata: an empty project.
@@ -117,9 +140,13 @@ fn too_many_lines(line: usize) -> Error {
     csv_error(
         line,
         None,
-        format!(
-            "the file has more than {max} lines; CurveLab imports at most {max}",
-            max = grouped(MAX_CSV_LINES)
+        why(
+            Code::TooManyLines,
+            vec![("max", grouped(MAX_CSV_LINES).into())],
+            format!(
+                "the file has more than {max} lines; CurveLab imports at most {max}",
+                max = grouped(MAX_CSV_LINES)
+            ),
         ),
     )
 }
@@ -186,9 +213,13 @@ fn detect(text: &str) -> Result<Option<Shape>> {
             return Err(csv_error(
                 n,
                 None,
-                format!(
-                    "expected the header kind,index,x,y,arc,t (or x,y for a plain list of \
-                     points) or a first row such as P,0,120,80; found \"{shown}\""
+                why(
+                    Code::UnknownHeader,
+                    vec![("found", shown.as_str().into())],
+                    format!(
+                        "expected the header kind,index,x,y,arc,t (or x,y for a plain list of \
+                         points) or a first row such as P,0,120,80; found \"{shown}\""
+                    ),
                 ),
             ));
         };
@@ -299,7 +330,11 @@ fn parse_row(
             return Err(csv_error(
                 n,
                 column,
-                format!("{name} is missing; expected a number"),
+                why(
+                    Code::MissingNumber,
+                    vec![("name", name.into())],
+                    format!("{name} is missing; expected a number"),
+                ),
             ));
         }
         let (value, mark) = parse_number(field, comma).map_err(|m| csv_error(n, column, m))?;
@@ -321,13 +356,17 @@ fn parse_row(
                 "p" | "v" => {
                     for i in [4, 5] {
                         if !text(i).is_empty() {
+                            let row = kind.to_ascii_uppercase();
                             return Err(csv_error(
                                 n,
                                 Some(i + 1),
-                                format!(
-                                    "\"{}\" is not expected here: a {} row leaves arc and t empty",
-                                    text(i),
-                                    kind.to_ascii_uppercase()
+                                why(
+                                    Code::ArcOrTInPointRow,
+                                    vec![("value", text(i).into()), ("row", row.as_str().into())],
+                                    format!(
+                                        "\"{}\" is not expected here: a {row} row leaves arc and t empty",
+                                        text(i),
+                                    ),
                                 ),
                             ));
                         }
@@ -344,7 +383,11 @@ fn parse_row(
                             return Err(csv_error(
                                 n,
                                 Some(5),
-                                "arc is missing; a C row needs its arc number (0, 1, 2, …)",
+                                why(
+                                    Code::MissingArc,
+                                    vec![],
+                                    "arc is missing; a C row needs its arc number (0, 1, 2, …)",
+                                ),
                             ))
                         }
                         arc => parse_index(arc).map_err(|m| csv_error(n, Some(5), m))?,
@@ -356,28 +399,46 @@ fn parse_row(
                     return Err(csv_error(
                         n,
                         Some(1),
-                        format!("the kind is missing; {KINDS}"),
+                        why(
+                            Code::MissingKind,
+                            vec![],
+                            format!("the kind is missing; {KINDS}"),
+                        ),
                     ))
                 }
                 _ => {
                     return Err(csv_error(
                         n,
                         Some(1),
-                        format!("\"{}\" is not a row kind; {KINDS}", text(0)),
+                        why(
+                            Code::UnknownKind,
+                            vec![("value", text(0).into())],
+                            format!("\"{}\" is not a row kind; {KINDS}", text(0)),
+                        ),
                     ))
                 }
             }
         }
     };
     if let Some(field) = extra {
-        let what = match layout {
-            Layout::Kinds => "a row has at most 6 fields (kind,index,x,y,arc,t)",
-            Layout::Xy => "a plain list of points has two columns, x and y",
+        let (code, what) = match layout {
+            Layout::Kinds => (
+                Code::ExtraField,
+                "a row has at most 6 fields (kind,index,x,y,arc,t)",
+            ),
+            Layout::Xy => (
+                Code::ExtraColumn,
+                "a plain list of points has two columns, x and y",
+            ),
         };
         return Err(csv_error(
             n,
             Some(field.column),
-            format!("unexpected value \"{}\": {what}", field.text),
+            why(
+                code,
+                vec![("value", field.text.as_ref().into())],
+                format!("unexpected value \"{}\": {what}", field.text),
+            ),
         ));
     }
     Ok(Some((row, marks)))

@@ -1,9 +1,9 @@
 //! The rules between rows: P and V numbering, C rows arc by arc, one decimal mark, metadata lines.
 
 use super::number::{grouped, Mark};
-use super::read::{csv_error, strip_padding, Row};
+use super::read::{csv_error, strip_padding, why, Row};
 use super::MAX_CSV_ENTRIES;
-use crate::{CurveKind, Entry, Point, Project, Result};
+use crate::{Code, CurveKind, Entry, Point, Project, Result};
 
 /// Collects rows and metadata, checking each row against the ones before it.
 #[derive(Debug, Default)]
@@ -29,21 +29,33 @@ impl Builder {
                 Ok(v) if v > 1 => Err(csv_error(
                     n,
                     Some(1),
-                    format!(
-                        "this file is in CurveLab file format {v}, made by a newer CurveLab; \
-                         this version reads format 1"
+                    why(
+                        Code::NewerVersion,
+                        vec![("version", v.to_string().into())],
+                        format!(
+                            "this file is in CurveLab file format {v}, made by a newer CurveLab; \
+                             this version reads format 1"
+                        ),
                     ),
                 )),
                 _ if version.is_empty() => Err(csv_error(
                     n,
                     Some(1),
-                    "the file format version is missing; expected \"# curvelab 1\"",
+                    why(
+                        Code::MissingVersion,
+                        vec![],
+                        "the file format version is missing; expected \"# curvelab 1\"",
+                    ),
                 )),
                 _ => Err(csv_error(
                     n,
                     Some(1),
-                    format!(
-                        "\"{version}\" is not a file format version; expected \"# curvelab 1\""
+                    why(
+                        Code::BadVersion,
+                        vec![("value", version.into())],
+                        format!(
+                            "\"{version}\" is not a file format version; expected \"# curvelab 1\""
+                        ),
                     ),
                 )),
             };
@@ -62,22 +74,38 @@ impl Builder {
             return Err(csv_error(
                 n,
                 Some(1),
-                format!(
-                    "a second \"# curve:\" line; the curve type is already set on line {first}"
+                why(
+                    Code::SecondCurveLine,
+                    vec![("first", first.into())],
+                    format!(
+                        "a second \"# curve:\" line; the curve type is already set on line {first}"
+                    ),
                 ),
             ));
         }
         let ids: Vec<&str> = CurveKind::ALL.iter().map(|k| k.id()).collect();
         let kind = CurveKind::parse(&value).map_err(|_| {
-            let what = if value.is_empty() {
-                "the curve type is missing after \"# curve:\"".to_owned()
+            let ids = ids.join(", ");
+            let (code, args, what) = if value.is_empty() {
+                (
+                    Code::MissingCurveType,
+                    vec![("ids", ids.as_str().into())],
+                    "the curve type is missing after \"# curve:\"".to_owned(),
+                )
             } else {
-                format!("\"{value}\" is not a curve type")
+                (
+                    Code::UnknownCurveType,
+                    vec![
+                        ("value", value.as_str().into()),
+                        ("ids", ids.as_str().into()),
+                    ],
+                    format!("\"{value}\" is not a curve type"),
+                )
             };
             csv_error(
                 n,
                 Some(1),
-                format!("{what}; expected one of {}", ids.join(", ")),
+                why(code, args, format!("{what}; expected one of {ids}")),
             )
         })?;
         self.curve = Some((kind, n));
@@ -90,13 +118,21 @@ impl Builder {
             match self.mark {
                 None => self.mark = Some((mark, n)),
                 Some((first, line)) if first != mark => {
+                    let code = match mark {
+                        Mark::Comma => Code::CommaAfterPoint,
+                        Mark::Point => Code::PointAfterComma,
+                    };
                     return Err(csv_error(
                         n,
                         Some(column),
-                        format!(
-                            "this number has {} but line {line} has {}; use one decimal mark in the whole file",
-                            mark.name(),
-                            first.name()
+                        why(
+                            code,
+                            vec![("first", line.into())],
+                            format!(
+                                "this number has {} but line {line} has {}; use one decimal mark in the whole file",
+                                mark.name(),
+                                first.name()
+                            ),
                         ),
                     ));
                 }
@@ -122,9 +158,13 @@ impl Builder {
                     return Err(csv_error(
                         n,
                         Some(1),
-                        format!(
-                            "V {expected} comes before its point P {expected}; \
-                             put each V row after the P row with the same index"
+                        why(
+                            Code::VectorBeforePoint,
+                            vec![("index", expected.into())],
+                            format!(
+                                "V {expected} comes before its point P {expected}; \
+                                 put each V row after the P row with the same index"
+                            ),
                         ),
                     ));
                 }
@@ -148,21 +188,41 @@ impl Builder {
         if index == expected {
             return Ok(());
         }
-        let message = if index < expected && kind == "P" {
-            format!(
-                "P {index} is already on line {}; expected P {expected} here \
-                 ({kind} rows are numbered 0, 1, 2, … in order)",
-                self.point_lines[index]
+        let reason = if index < expected && kind == "P" {
+            let first = self.point_lines[index];
+            why(
+                Code::RepeatedPoint,
+                vec![
+                    ("index", index.into()),
+                    ("first", first.into()),
+                    ("expected", expected.into()),
+                ],
+                format!(
+                    "P {index} is already on line {first}; expected P {expected} here \
+                     ({kind} rows are numbered 0, 1, 2, … in order)"
+                ),
             )
         } else if index < expected {
-            format!("V {index} appears twice; expected V {expected} here (V rows are numbered 0, 1, 2, … in order)")
+            why(
+                Code::RepeatedVector,
+                vec![("index", index.into()), ("expected", expected.into())],
+                format!("V {index} appears twice; expected V {expected} here (V rows are numbered 0, 1, 2, … in order)"),
+            )
         } else {
-            format!(
-                "expected {kind} {expected} here, found {kind} {index}: \
-                 {kind} rows are numbered 0, 1, 2, … in order, without gaps"
+            why(
+                Code::IndexGap,
+                vec![
+                    ("row", kind.into()),
+                    ("expected", expected.into()),
+                    ("index", index.into()),
+                ],
+                format!(
+                    "expected {kind} {expected} here, found {kind} {index}: \
+                     {kind} rows are numbered 0, 1, 2, … in order, without gaps"
+                ),
             )
         };
-        Err(csv_error(n, Some(2), message))
+        Err(csv_error(n, Some(2), reason))
     }
 
     /// Refuses the entry that would go over [`MAX_CSV_ENTRIES`].
@@ -171,9 +231,13 @@ impl Builder {
             return Err(csv_error(
                 n,
                 None,
-                format!(
-                    "more than {max} points and vectors; CurveLab imports at most {max}",
-                    max = grouped(MAX_CSV_ENTRIES)
+                why(
+                    Code::TooManyEntries,
+                    vec![("max", grouped(MAX_CSV_ENTRIES).into())],
+                    format!(
+                        "more than {max} points and vectors; CurveLab imports at most {max}",
+                        max = grouped(MAX_CSV_ENTRIES)
+                    ),
                 ),
             ));
         }
@@ -183,7 +247,15 @@ impl Builder {
     /// Takes a `C` row: arcs in order from 0, each from t = 0 up to t = 1.
     fn sample(&mut self, n: usize, arc: usize, t: f64) -> Result<()> {
         if !(0.0..=1.0).contains(&t) {
-            return Err(csv_error(n, Some(6), format!("t = {t} is outside 0 … 1")));
+            return Err(csv_error(
+                n,
+                Some(6),
+                why(
+                    Code::TOutOfRange,
+                    vec![("t", t.into())],
+                    format!("t = {t} is outside 0 … 1"),
+                ),
+            ));
         }
         let current = self.ts.len().checked_sub(1);
         let new_arc = match current {
@@ -192,7 +264,11 @@ impl Builder {
                 return Err(csv_error(
                     n,
                     Some(5),
-                    format!("expected arc 0 here, found arc {arc}: C rows go arc by arc, from arc 0"),
+                    why(
+                        Code::FirstArcNotZero,
+                        vec![("arc", arc.into())],
+                        format!("expected arc 0 here, found arc {arc}: C rows go arc by arc, from arc 0"),
+                    ),
                 ))
             }
             Some(c) if arc == c => false,
@@ -201,9 +277,17 @@ impl Builder {
                 return Err(csv_error(
                     n,
                     Some(5),
-                    format!(
-                        "expected arc {c} or {} here, found arc {arc}: C rows go arc by arc, from arc 0",
-                        c + 1
+                    why(
+                        Code::ArcGap,
+                        vec![
+                            ("current", c.into()),
+                            ("next", (c + 1).into()),
+                            ("arc", arc.into()),
+                        ],
+                        format!(
+                            "expected arc {c} or {} here, found arc {arc}: C rows go arc by arc, from arc 0",
+                            c + 1
+                        ),
                     ),
                 ))
             }
@@ -214,7 +298,11 @@ impl Builder {
                 return Err(csv_error(
                     n,
                     Some(6),
-                    format!("arc {arc} starts at t = {t}; each arc's samples start at t = 0"),
+                    why(
+                        Code::ArcStart,
+                        vec![("arc", arc.into()), ("t", t.into())],
+                        format!("arc {arc} starts at t = {t}; each arc's samples start at t = 0"),
+                    ),
                 ));
             }
             self.ts.push(vec![t]);
@@ -224,9 +312,13 @@ impl Builder {
                 return Err(csv_error(
                     n,
                     Some(6),
-                    format!(
-                        "t = {t} does not come after the previous t = {previous}; \
-                         the samples of an arc go up in t"
+                    why(
+                        Code::TNotIncreasing,
+                        vec![("t", t.into()), ("previous", previous.into())],
+                        format!(
+                            "t = {t} does not come after the previous t = {previous}; \
+                             the samples of an arc go up in t"
+                        ),
                     ),
                 ));
             }
@@ -242,14 +334,18 @@ impl Builder {
             return Ok(());
         };
         match ts.last() {
-            Some(&last) if last != 1.0 => Err(csv_error(
-                self.last_c_line,
-                Some(6),
-                format!(
-                    "arc {} ends at t = {last}; each arc's samples end at t = 1",
-                    self.ts.len() - 1
-                ),
-            )),
+            Some(&last) if last != 1.0 => {
+                let arc = self.ts.len() - 1;
+                Err(csv_error(
+                    self.last_c_line,
+                    Some(6),
+                    why(
+                        Code::ArcEnd,
+                        vec![("arc", arc.into()), ("t", last.into())],
+                        format!("arc {arc} ends at t = {last}; each arc's samples end at t = 1"),
+                    ),
+                ))
+            }
             _ => Ok(()),
         }
     }
@@ -262,10 +358,18 @@ impl Builder {
             return Err(csv_error(
                 self.point_lines[v],
                 Some(1),
-                format!(
-                    "P {v} has no V row: the file has {p} P rows but only {v} V rows; \
+                why(
+                    Code::MissingVectorRow,
+                    vec![
+                        ("index", v.into()),
+                        ("points", p.into()),
+                        ("vectors", v.into()),
+                    ],
+                    format!(
+                        "P {v} has no V row: the file has {p} P rows but only {v} V rows; \
                      in a Hermite file every point has the V row of its vector \
                      (only the last point may be without one)"
+                    ),
                 ),
             ));
         }

@@ -16,7 +16,7 @@ mod view;
 
 pub use palette::{Palette, Rgb, Theme};
 
-use crate::{CurveFamily, CurveKind, Error, Point, Result, Sample};
+use crate::{Code, CurveFamily, CurveKind, Error, Point, Result, Sample};
 
 /// The smallest accepted [`RenderOptions::scale`].
 pub const MIN_SCALE: f32 = 0.25;
@@ -156,10 +156,16 @@ fn check_scene(scene: &Scene) -> Result<()> {
         .enumerate()
         .map(|(i, p)| (("point R", i), *p));
     for ((what, index), p) in placed.chain(samples).chain(r_points) {
-        let reason = if !p.is_finite() {
-            "a coordinate is not a finite number"
+        let (reason, code) = if !p.is_finite() {
+            (
+                "a coordinate is not a finite number",
+                Code::UndrawableNonFinite,
+            )
         } else if p.x.abs() > MAX_RENDER_COORDINATE || p.y.abs() > MAX_RENDER_COORDINATE {
-            "it lies more than 1 000 000 000 units from the origin"
+            (
+                "it lies more than 1 000 000 000 units from the origin",
+                Code::UndrawableTooFar,
+            )
         } else {
             continue;
         };
@@ -167,6 +173,7 @@ fn check_scene(scene: &Scene) -> Result<()> {
             what,
             index,
             reason,
+            code,
         });
     }
     Ok(())

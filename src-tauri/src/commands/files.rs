@@ -10,7 +10,7 @@ use tauri::{AppHandle, Manager, Runtime, State};
 use tauri_plugin_dialog::DialogExt;
 
 use crate::dto::{xy, CurveDto, OpenedProject};
-use crate::error::{AppError, CmdResult, ErrorKind};
+use crate::error::{AppError, CmdResult, ErrorKind, ShellCode};
 use crate::save::{io_error, write_atomically};
 use crate::session::Session;
 
@@ -42,8 +42,10 @@ pub(crate) struct ImportText {
 #[tauri::command]
 pub(crate) fn import_text(request: ImportText) -> CmdResult<OpenedProject> {
     if request.text.len() > MAX_CSV_BYTES {
-        return Err(AppError::new(
+        return Err(AppError::shell(
             ErrorKind::InvalidInput,
+            ShellCode::ImportTooLarge,
+            [("file", request.name.as_str().into())],
             format!("{} is too large to import.", request.name),
         ));
     }
@@ -236,11 +238,106 @@ impl AppError {
             curvelab_core::Error::FileTooLarge { .. } => ErrorKind::Io,
             _ => ErrorKind::Csv,
         };
+        let mut args: std::collections::BTreeMap<_, _> = err.args().into_iter().collect();
+        args.insert("source", name.into());
         Self {
             kind,
+            code: err.code().as_str(),
+            args,
             message: format!("{name}: {err}"),
             line: err.line(),
             column: err.column(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::io;
+
+    use curvelab_core::{CurveKind, Error};
+    use serde_json::{json, Value};
+
+    use super::*;
+    use crate::error::assert_checked_in;
+
+    /// One error of every sort the UI words, with the English it must reproduce.
+    fn samples() -> Vec<Value> {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures/bad");
+        let mut names: Vec<String> = std::fs::read_dir(&dir)
+            .expect("the bad fixtures")
+            .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        let mut samples = Vec::new();
+        for name in names {
+            let bytes = std::fs::read(dir.join(&name)).expect("fixture");
+            let err = parse_project(&bytes, &name, String::new()).expect_err(&name);
+            samples.push(json!({ "sample": name, "error": err }));
+        }
+        let core = [
+            Error::UnknownCurve("spline".into()),
+            Error::TooFewPoints {
+                kind: CurveKind::Bezier3,
+                needed: 4,
+                got: 2,
+            },
+            Error::TooManyPoints {
+                kind: CurveKind::Coons4,
+                allowed: 4,
+                got: 5,
+            },
+            Error::NonFinite { index: 3 },
+            Error::BadStep(1.5),
+            Error::TooManySamples {
+                requested: 2_000_000,
+                limit: 1_000_000,
+            },
+            Error::NoCurveType,
+            Error::MissingVector { point: 2 },
+            Error::CoordinateTooLarge {
+                index: 1,
+                limit: 1e12,
+            },
+            Error::BadParameter(1.25),
+            Error::NoSuchArc { arc: 3, arcs: 2 },
+            Error::NotCubic(5),
+            Error::ConstructionTooLarge {
+                points: 40,
+                limit: 32,
+            },
+            Error::FileTooLarge {
+                size: 40_000_000,
+                limit: MAX_CSV_BYTES,
+            },
+            Error::BadScale(0.1),
+        ];
+        for err in core {
+            let code = err.code().as_str();
+            samples.push(json!({ "sample": code, "error": AppError::from(err) }));
+        }
+        let path = Path::new("curve.csv");
+        for (verb, err) in [
+            ("open", io::Error::from(io::ErrorKind::NotFound)),
+            ("save", io::Error::from(io::ErrorKind::PermissionDenied)),
+            ("save", io::Error::from(io::ErrorKind::StorageFull)),
+        ] {
+            let err = crate::save::io_error(verb, &path, &err);
+            samples.push(json!({ "sample": err.code, "error": err }));
+        }
+        samples
+    }
+
+    #[test]
+    fn error_samples_for_the_catalogs_are_current() {
+        let samples = samples();
+        for sample in &samples {
+            let code = sample["error"]["code"].as_str().unwrap_or_default();
+            assert!(
+                crate::error::all_codes().contains(&code),
+                "{code} is not in the list of codes: {sample}"
+            );
+        }
+        assert_checked_in("ui/src/i18n/error-samples.json", &Value::Array(samples));
     }
 }

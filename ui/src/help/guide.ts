@@ -3,6 +3,7 @@ import "./guidance.css";
 import * as api from "../api";
 import { FormulaPanel } from "../formula/panel";
 import { applyStatic, language, onLanguage, t } from "../i18n";
+import { formatError } from "../i18n/errors";
 import type { Model } from "../model/project";
 import { countEntries, EXAMPLES, type Example, exampleTitle } from "./examples";
 import { mountHintsToggle, mountLanguage } from "./hints";
@@ -64,7 +65,7 @@ export function mountGuidance(doc: Document, win: Window, model: Model): Guidanc
       );
     } catch (e) {
       model.say(
-        t("msg.exampleFailed", { name: ex.file, error: api.toApiError(e).message }),
+        t("msg.exampleFailed", { name: ex.file, error: formatError(api.toApiError(e)) }),
         "error",
       );
     }

@@ -1,4 +1,5 @@
 // The English messages: the reference catalog; every other language has the same keys.
+import { errorsEn } from "./errors-en";
 
 /** Every user-visible text of the guidance parts and the static screen, in English. */
 export const en = {
@@ -162,6 +163,7 @@ export const en = {
   "tour.reset.title": "12. Reset",
   "tour.reset.body":
     "Clears the canvas and the simulation at any moment. Examples shows ready-made curves; Help starts this tour again.",
+  ...errorsEn,
 } as const;
 
 /** A key of the message catalog. */

@@ -1,5 +1,6 @@
 // Hungarian messages (magyar).
 import type { Catalog } from "./en";
+import { errorsHu } from "./errors-hu";
 
 /** Every user-visible text in Hungarian. */
 export const hu: Catalog = {
@@ -59,7 +60,7 @@ export const hu: Catalog = {
   "hint.allPlaced":
     "Minden pont a helyén van: egy pontot húzással mozgathat, vagy a Törlés gombbal újrakezdheti",
   "hint.noVectors":
-    "A(z) {kind} görbének nincsenek vektorai: a pontokat bal kattintással helyezze el",
+    "A „{kind}” görbének nincsenek vektorai: a pontokat bal kattintással helyezze el",
   "msg.opened": "Megnyitva: {name}",
   "msg.example": "{count} pont beolvasva innen: {name}; a szimuláció elindult",
   "msg.exampleVectors":
@@ -72,7 +73,8 @@ export const hu: Catalog = {
   "weights.at": "t = {t} esetén, {arc}. ív:",
   "weights.more": "+ … (összesen {n} tag)",
   "msg.kindsFailed": "A görbetípusokat nem sikerült betölteni: {error}",
-  "ui.listEmpty": "Itt jelennek meg a lerakott pontok, vektorok és a kirajzolt mintapontok.",
+  "ui.listEmpty":
+    "Itt jelennek meg az elhelyezett pontok és vektorok, valamint a kirajzolt mintapontok.",
   "ui.listLabel": "Pontok, vektorok és kirajzolt mintapontok",
   "count.pointsVectors.one": "{n} pont és vektor",
   "count.pointsVectors.few": "{n} pont és vektor",
@@ -90,22 +92,22 @@ export const hu: Catalog = {
   "speed.instant": "azonnali",
   "msg.typeCount": "Írja be, hány pontja legyen a görbének",
   "msg.maxProject": "Egy projekt legfeljebb {n} pontot tartalmazhat",
-  "msg.fixedCount": "{kind}: mindig {n} pontja van",
+  "msg.fixedCount": "A „{kind}” görbének mindig {n} pontja van",
   "msg.wholeNumber": "A pontok száma csak egész szám lehet",
   "msg.minPoints": "{family} legalább {n} pontot igényel",
   "msg.maxPoints": "{family} legfeljebb {n} pontból állhat",
   "msg.usesFirst":
     "{kind}: az első {n} pontot használja; a többi {extra} bejegyzés halványan a listában marad",
-  "msg.needsOne": "{kind}: még egy bejegyzés hiányzik, folytassa a lerakást",
-  "msg.needsPoints": "{kind}: még {n} pont hiányzik, folytassa a lerakást",
-  "msg.needsPointsVectors": "{kind}: még {n} pont és vektor hiányzik, folytassa a lerakást",
+  "msg.needsOne": "{kind}: még egy bejegyzés hiányzik, folytassa az elhelyezést",
+  "msg.needsPoints": "{kind}: még {n} pont hiányzik, folytassa az elhelyezést",
+  "msg.needsPointsVectors": "{kind}: még {n} pont és vektor hiányzik, folytassa az elhelyezést",
   "msg.insertFixed":
-    "Pontot csak az n pontos görbékbe lehet beszúrni; {kind}: a pontok száma rögzített",
+    "Pontot csak az n pontos görbékbe lehet beszúrni; a „{kind}” görbe pontjainak száma rögzített",
   "msg.insertSelect":
     "Válasszon ki egy pontot, amelyet egy másik követ, hogy közéjük szúrhasson be",
-  "msg.tooFew": "{name}: túl kevés pont a(z) {kind} típushoz, folytassa a lerakást",
-  "msg.noCurveExport": "Előbb rakja le az összes pontot: még nincs exportálható görbe",
-  "msg.noCurveImage": "Előbb rakja le az összes pontot: még nincs menthető görbe",
+  "msg.tooFew": "{name}: túl kevés pont a „{kind}” típushoz, folytassa az elhelyezést",
+  "msg.noCurveExport": "Előbb helyezze el az összes pontot: még nincs exportálható görbe",
+  "msg.noCurveImage": "Előbb helyezze el az összes pontot: még nincs menthető görbe",
   "msg.exported": "Exportálva ide: {path}",
   "msg.imageSaved": "A kép mentve ide: {path}",
   "msg.twoNumbers": "Írjon be két számot, például 120 vagy 120,5",
@@ -114,7 +116,8 @@ export const hu: Catalog = {
   "family.coons": "A Coons-görbe",
   "formula.general": "Általános alak",
   "formula.at": "t = {t} esetén, {arc}. ív (j = {j}):",
-  "formula.none": "Helyezze el az összes pontot, és indítsa el a szimulációt a számokhoz.",
+  "formula.none":
+    "Helyezze el az összes pontot, és indítsa el a szimulációt, hogy itt lássa a számokat.",
   "formula.degreeHermite":
     "n = {n} ív, mindegyik harmadfokú; a j. ív a P_j, P_{j+1}, V_j, V_{j+1} adatokat használja.",
   "formula.degreeBezier": "Fokszám n = {n}: {count} kontrollpont.",
@@ -124,7 +127,7 @@ export const hu: Catalog = {
   "about.hermite":
     "A Hermite-görbék interpolálnak: minden ív pontosan a P_j pontban kezdődik és pontosan a P_{j+1} pontban végződik. A vektorok nem a görbén fekszenek; V_j az ív elején vett érintő (a görbe ennek irányában hagyja el P_j-t), V_{j+1} a végén vett érintő, és a hosszabb vektor jobban maga felé húzza a görbét. A szomszédos ívek közös pontja és vektora miatt az ívek simán (C¹) csatlakoznak.",
   "about.bezier":
-    "A Bézier-görbék approximálnak: a görbe P_0-ban kezdődik és P_n-ben végződik, a többi pont csak maga felé húzza. A kontrollpoligon első és utolsó oldala a végpontokbeli érintő, és az egész görbe a pontjai konvex burkán belül marad. Minden pont az egész görbére hat: b_{n,i}(t) súlya t = i/n-nél a legnagyobb.",
+    "A Bézier-görbék approximálnak: a görbe P_0-ban kezdődik és P_n-ben végződik, a többi pont csak maga felé húzza. A kontrollpoligon első és utolsó oldala a végpontokbeli érintő, és az egész görbe a pontjai konvex burkán belül marad. Minden pont az egész görbére hat: a súlya, b_{n,i}(t), t = i/n-nél a legnagyobb.",
   "about.coons":
     "A Coons-féle harmadfokú görbék (egyenletes harmadfokú B-spline-ok) approximálnak: a görbe egyik kontrollponton sem halad át. A j. ív kezdőpontja R(0) = (P_j + 4P_{j+1} + P_{j+2})/6, végpontja R(1) = (P_{j+1} + 4P_{j+2} + P_{j+3})/6. R(0) a P_j P_{j+1} P_{j+2} háromszög P_{j+1}-ből induló súlyvonalán fekszik, félúton P_{j+1} és a háromszög súlypontja között (a P_{j+1}-től a P_j P_{j+2} szakasz felezőpontjáig vezető út harmadánál); R(1) ugyanígy adódik a P_{j+1} P_{j+2} P_{j+3} háromszögből. Minden ív csak négy ponttól függ, a szomszédos ívek C² folytonossággal csatlakoznak.",
   "help.offer": "Új a CurveLabban? A 12 lépéses bemutató a képernyő minden részét megmutatja.",
@@ -150,7 +153,7 @@ export const hu: Catalog = {
     "Ha minden pont a helyén van, a görbe pontról pontra rajzolódik ki. Az Indítás gomb megállítja és folytatja; a léptető gombok egy mintát lépnek vissza vagy előre.",
   "tour.speed.title": "5. Sebesség",
   "tour.speed.body": "Másodpercenként hány minta rajzolódik ki.",
-  "tour.dt.title": "6. Gyakoriság Δt",
+  "tour.dt.title": "6. Gyakoriság (Δt)",
   "tour.dt.body":
     "Két minta távolsága a t paraméterben. A szimuláció közben is módosítható: minden ív megtartja azt a Δt-t, amellyel kirajzolódott (a cikk 8. ábrája).",
   "tour.t.title": "7. A t paraméter",
@@ -169,4 +172,5 @@ export const hu: Catalog = {
   "tour.reset.title": "12. Törlés",
   "tour.reset.body":
     "Bármikor törli a rajzlapot és a szimulációt. A Példák menü kész görbéket mutat; a Súgó újra elindítja ezt a bemutatót.",
+  ...errorsHu,
 };

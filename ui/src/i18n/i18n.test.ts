@@ -194,7 +194,7 @@ describe("the texts outside the guidance", () => {
     }
     setLanguage("sk");
     expect(translateSentence("A Coons curve needs at least 4 points")).toBe(
-      "Coonsova krivka potrebuje aspoň 4 body",
+      "Coonsova krivka: najmenší počet bodov je 4",
     );
     setLanguage("en");
     expect(translateSentence("A Coons curve needs at least 4 points")).toBe(

@@ -1,5 +1,6 @@
 // Slovak messages (slovenčina).
 import type { Catalog } from "./en";
+import { errorsSk } from "./errors-sk";
 
 /** Every user-visible text in Slovak. */
 export const sk: Catalog = {
@@ -24,7 +25,7 @@ export const sk: Catalog = {
   "ui.indices": "Indexy bodov (G)",
   "ui.construction": "Konštrukcia",
   "ui.snap": "Prichytiť k mriežke (10)",
-  "ui.hints": "Rady",
+  "ui.hints": "Tipy",
   "ui.list": "Zoznam (B)",
   "ui.insert": "Vložiť za",
   "ui.delete": "Odstrániť bod",
@@ -59,7 +60,7 @@ export const sk: Catalog = {
   "hint.allPlaced":
     "Všetky body sú umiestnené: bod môžete posunúť ťahaním alebo začať odznova tlačidlom Vymazať",
   "hint.noVectors": "{kind} nemá vektory: body umiestňujte ľavým kliknutím",
-  "msg.opened": "Otvorený súbor {name}",
+  "msg.opened": "Súbor {name} je otvorený",
   "msg.example": "Zo súboru {name} načítaných bodov: {count}; simulácia sa spustila",
   "msg.exampleVectors":
     "Zo súboru {name} načítaných bodov: {count}, vektorov: {vectors}; simulácia sa spustila",
@@ -89,19 +90,19 @@ export const sk: Catalog = {
   "speed.instant": "okamžite",
   "msg.typeCount": "Zadajte, koľko bodov má krivka",
   "msg.maxProject": "Projekt môže mať najviac {n} bodov",
-  "msg.fixedCount": "{kind} má vždy {n} body",
+  "msg.fixedCount": "Typ „{kind}“ má vždy pevný počet bodov: {n}",
   "msg.wholeNumber": "Počet bodov musí byť celé číslo",
-  "msg.minPoints": "{family} potrebuje aspoň {n} body",
-  "msg.maxPoints": "{family} môže mať najviac {n} bodov",
+  "msg.minPoints": "{family}: najmenší počet bodov je {n}",
+  "msg.maxPoints": "{family}: najväčší počet bodov je {n}",
   "msg.usesFirst":
-    "{kind}: použité body: {n}; ostatné položky ({extra}) zostávajú v zozname stlmené",
+    "Typ „{kind}“ použije prvé body (počet: {n}); ostatné položky (počet: {extra}) zostanú v zozname sivé",
   "msg.needsOne": "{kind} potrebuje ešte jednu položku: pokračujte v umiestňovaní",
   "msg.needsPoints": "{kind} potrebuje ešte ďalšie body ({n}): pokračujte v umiestňovaní",
   "msg.needsPointsVectors":
     "{kind} potrebuje ešte ďalšie body a vektory ({n}): pokračujte v umiestňovaní",
   "msg.insertFixed": "Body sa dajú vkladať do kriviek s n bodmi; {kind} má pevný počet bodov",
   "msg.insertSelect": "Vyberte bod, za ktorým nasleduje ďalší bod, a vložte medzi ne nový",
-  "msg.tooFew": "{name} má málo bodov pre typ {kind}: pokračujte v umiestňovaní",
+  "msg.tooFew": "{name} má málo bodov pre typ „{kind}“: pokračujte v umiestňovaní",
   "msg.noCurveExport": "Najprv umiestnite všetky body: zatiaľ nie je čo exportovať",
   "msg.noCurveImage":
     "Najprv umiestnite všetky body: zatiaľ nie je krivka, ktorú by bolo možné uložiť",
@@ -113,10 +114,10 @@ export const sk: Catalog = {
   "family.coons": "Coonsova krivka",
   "formula.general": "Všeobecný tvar",
   "formula.at": "Pre t = {t}, oblúk {arc} (j = {j}):",
-  "formula.none": "Umiestnite všetky body a spustite simuláciu, aby ste videli čísla.",
+  "formula.none": "Umiestnite všetky body a spustite simuláciu, potom tu uvidíte čísla.",
   "formula.degreeHermite":
-    "n = {n} oblúkov, každý je kubika; oblúk j používa P_j, P_{j+1}, V_j, V_{j+1}.",
-  "formula.degreeBezier": "Stupeň n = {n}: {count} riadiacich bodov.",
+    "Počet oblúkov n = {n}, každý oblúk je kubika; oblúk j používa P_j, P_{j+1}, V_j, V_{j+1}.",
+  "formula.degreeBezier": "Stupeň n = {n}: počet riadiacich bodov je {count}.",
   "formula.degreeCoons": "Oblúkov: {arcs}; oblúk j používa P_j … P_{j+3}.",
   "formula.basis": "Bázové funkcie pre t ∈ [0, 1]",
   "formula.plotLabel": "Graf bázových funkcií; zvislá čiara označuje aktuálne t.",
@@ -126,7 +127,8 @@ export const sk: Catalog = {
     "Bézierove krivky aproximujú: krivka začína v P_0 a končí v P_n, ostatné body ju len priťahujú k sebe. Prvá a posledná strana riadiaceho polygónu sú dotyčnice v koncových bodoch a celá krivka leží v konvexnom obale svojich bodov. Každý bod ovplyvňuje celú krivku: jeho váha b_{n,i}(t) je najväčšia pri t = i/n.",
   "about.coons":
     "Coonsove kubiky (uniformné kubické B-spline krivky) aproximujú: krivka neprechádza žiadnym riadiacim bodom. Oblúk j začína v R(0) = (P_j + 4P_{j+1} + P_{j+2})/6 a končí v R(1) = (P_{j+1} + 4P_{j+2} + P_{j+3})/6. R(0) leží na ťažnici trojuholníka P_j P_{j+1} P_{j+2} z vrcholu P_{j+1}, v polovici medzi P_{j+1} a ťažiskom trojuholníka (v tretine cesty od P_{j+1} k stredu úsečky P_j P_{j+2}); R(1) sa nájde rovnako z P_{j+1} P_{j+2} P_{j+3}. Každý oblúk závisí len od štyroch bodov a susedné oblúky sa napájajú so spojitosťou C².",
-  "help.offer": "Ste v CurveLabe nový? Prehliadka v 12 krokoch ukáže každú časť obrazovky.",
+  "help.offer":
+    "Používate CurveLab prvýkrát? Prehliadka v 12 krokoch vám ukáže každú časť obrazovky.",
   "help.offerResume": "Pokračovať v prehliadke tam, kde ste skončili (krok {step} z 12)?",
   "help.start": "Spustiť prehliadku",
   "help.resume": "Pokračovať",
@@ -168,4 +170,5 @@ export const sk: Catalog = {
   "tour.reset.title": "12. Vymazanie",
   "tour.reset.body":
     "Kedykoľvek vymaže plátno aj simuláciu. Ponuka Príklady ukáže hotové krivky; Pomocník spustí túto prehliadku znova.",
+  ...errorsSk,
 };

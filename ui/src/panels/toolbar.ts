@@ -79,6 +79,6 @@ export function mountToolbar(doc: Document, model: Model): FileActions {
   req(doc, "save-image").addEventListener("click", actions.saveImage);
 
   api.onOpened(opened).catch(() => undefined);
-  api.onOpenFailed((f) => model.say(f.error.message, "error")).catch(() => undefined);
+  api.onOpenFailed((f) => model.say(errorText(f.error), "error")).catch(() => undefined);
   return actions;
 }

@@ -1,0 +1,82 @@
+// An error of the core or the shell in the current language: its code's catalog text with the
+// arguments filled in, numbers in the language's style, and the file, line and column placed as
+// the language puts them. An unknown code falls back to the English message the error carries.
+import { en, type MessageKey } from "./en";
+import { type Lang, language, t } from "./index";
+
+/** What the UI needs of an error a command rejected with. */
+export interface CodedError {
+  message: string;
+  code?: string;
+  args?: Record<string, string | number | null>;
+  line?: number;
+  column?: number;
+}
+
+/** Arguments that name a thing the catalog words: curve types, picture points, file actions. */
+const WORDED: Record<string, string> = {
+  kind: "kind.",
+  what: "error.what.",
+  action: "error.action.",
+};
+
+/**
+ * A number as the core writes it (shortest form), with the language's decimal mark; Slovak and
+ * Hungarian group the digits of large whole numbers (2 000 000), English keeps the core's form.
+ */
+export function errorNumber(x: number, lang: Lang = language()): string {
+  if (lang === "en") return String(x);
+  if (Number.isInteger(x) && Math.abs(x) >= 10000) return new Intl.NumberFormat(lang).format(x);
+  return String(x).replace(".", ",");
+}
+
+/** "az" when the Hungarian reading of `n` starts with a vowel (egy, öt, ötven, ezer, …), else "a". */
+export function hungarianArticleFor(n: number): "a" | "az" {
+  if (n >= 1000) return hungarianArticleFor(Math.floor(n / 1000));
+  const lead = Number(String(n)[0]);
+  if (n < 10) return n === 1 || n === 5 ? "az" : "a";
+  return lead === 5 ? "az" : "a";
+}
+
+/** Replaces each "a(z)" with "a" or "az" as the word after it is read. */
+export function hungarianArticles(text: string): string {
+  return text.replace(
+    /(^|[^\p{L}])([Aa])\(z\) ([^\s]+)/gu,
+    (_m, before: string, a: string, word: string) => {
+      const bare = word.replace(/^[„"“”'(]+/, "");
+      const digits = /^\d+/.exec(bare)?.[0];
+      const vowel = digits
+        ? hungarianArticleFor(Number(digits)) === "az"
+        : /^[aáeéiíoóöőuúüű]/i.test(bare);
+      return `${before}${a}${vowel ? "z" : ""} ${word}`;
+    },
+  );
+}
+
+/** The text of `e` in the current language. */
+export function formatError(e: CodedError): string {
+  const key = `error.${e.code ?? ""}`;
+  if (!e.code || !(key in en)) return e.message;
+  const vars: Record<string, string> = {};
+  const args = Object.entries(e.args ?? {});
+  for (const [name, value] of args) {
+    vars[name] = typeof value === "number" ? errorNumber(value) : (value ?? "");
+  }
+  // Worded arguments may use the others, e.g. "point P{index}".
+  for (const [name, value] of args) {
+    const worded = `${WORDED[name] ?? "\0"}${value}`;
+    if (typeof value === "string" && worded in en) vars[name] = t(worded as MessageKey, vars);
+  }
+  let text = t(key as MessageKey, vars);
+  if (e.line !== undefined) {
+    const at = { line: errorNumber(e.line), message: text };
+    text =
+      e.column !== undefined
+        ? t("error.at.lineColumn", { ...at, column: errorNumber(e.column) })
+        : t("error.at.line", at);
+  }
+  if (language() === "hu") text = hungarianArticles(text);
+  const source = e.args?.source;
+  if (typeof source === "string") return t("error.in", { source, message: text });
+  return text.charAt(0).toUpperCase() + text.slice(1);
+}
