@@ -84,6 +84,24 @@ describe("opening and exporting through the native dialogs", () => {
     expect(await listCounts(b())).toEqual(before);
   });
 
+  it("words the refusal of a bad file in Slovak, with its line and column", async () => {
+    const language = b().$("#language");
+    await language.selectByAttribute("value", "sk");
+    try {
+      await b().$("#open").click();
+      await answerDialog(b(), join(FIXTURES, "bad", "thousands-separator.csv"), "open");
+      await b().waitUntil(async () => /riadok 4, stĺpec 3/.test(await textOf(b(), "#message")), {
+        timeout: 10_000,
+        timeoutMsg: "no Slovak error message for the bad file",
+      });
+      expect(await textOf(b(), "#message")).toBe(
+        "thousands-separator.csv: riadok 4, stĺpec 3: „1.234,5“ nie je číslo: má desatinnú bodku aj desatinnú čiarku (oddeľovače tisícov nie sú povolené)",
+      );
+    } finally {
+      await language.selectByAttribute("value", "en");
+    }
+  });
+
   it("records the Δt of each arc as the slider moves (Figure 8) and saves it with Save as", {
     timeout: 120_000,
   }, async () => {
