@@ -17,6 +17,7 @@ mod curve;
 mod dd;
 mod document;
 mod error;
+mod error_code;
 mod exercise;
 mod hermite;
 mod kind;
@@ -36,6 +37,7 @@ pub use curve::{
 };
 pub use document::export_csv;
 pub use error::{Error, Result};
+pub use error_code::{Arg, Args, Code};
 pub use exercise::{
     generate, is_exercise, read_exercise, score, write_exercise, Exercise, Task, Verdict,
     SKETCH_TOLERANCE,

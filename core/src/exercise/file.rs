@@ -19,6 +19,7 @@
 
 use super::{Exercise, Task};
 use crate::csv_io::read_csv_located;
+use crate::error_code::Code;
 use crate::{write_csv, CsvPreset, Curve, EntryKind, Error, Project, Result, DEFAULT_TOLERANCE};
 
 /// The task number, or `custom`.
@@ -248,10 +249,13 @@ fn describe(task: Task) -> &'static str {
 }
 
 fn located(line: usize, message: impl Into<String>) -> Error {
+    let message = message.into();
     Error::Csv {
         line,
         column: None,
-        message: message.into(),
+        args: vec![("message", message.as_str().into())],
+        message,
+        code: Code::ExerciseFile,
     }
 }
 

@@ -1,4 +1,5 @@
 // The English messages: the reference catalog; every other language has the same keys.
+import { errorsEn } from "./errors-en";
 
 /** Every user-visible text of the guidance parts and the static screen, in English. */
 export const en = {
@@ -209,6 +210,7 @@ export const en = {
   "ex.makeCancel": "Cancel",
   "ex.makeNeedCurve": "Finish the curve first: an exercise is made from a complete curve.",
   "ex.toleranceBad": "The tolerance is a number of canvas units, 0 or more (for example 10).",
+  ...errorsEn,
 } as const;
 
 /** A key of the message catalog. */
