@@ -229,3 +229,104 @@ export function onOpened(cb: (p: OpenedProject) => void): Promise<UnlistenFn> {
 export function onOpenFailed(cb: (p: OpenFailed) => void): Promise<UnlistenFn> {
   return listen<OpenFailed>("curvelab://open-failed", (e) => cb(e.payload));
 }
+
+// ---- teacher review ----------------------------------------------------------------------------
+
+/** How close a submission's curve is to the key's, in canvas units. */
+export interface Comparison {
+  max: number;
+  mean: number;
+  tolerance: number;
+  pass: boolean;
+}
+
+/** What the review knows of one submitted file. */
+export interface Submission {
+  path: string;
+  name: string;
+  curve: CurveId | null;
+  /** Control points P. */
+  points: number;
+  /** Hermite vectors V. */
+  vectors: number;
+  /** Why it cannot be shown or scored (the import error, with line and column). */
+  error?: ApiError;
+  /** Its distance to the key, when a key is chosen. */
+  comparison?: Comparison;
+}
+
+/** The key file of a review. */
+export interface ReviewKey {
+  path: string;
+  name: string;
+  curve: CurveId | null;
+  points: number;
+  vectors: number;
+  /** The tolerance to check against: the one the key states, else the core's default. */
+  tolerance: number;
+}
+
+/** One line of the review summary, in the gallery's order. */
+export interface SummaryRow {
+  file: string;
+  curve: CurveId | null;
+  points: number;
+  max: number | null;
+  mean: number | null;
+  pass: boolean | null;
+  error: string | null;
+}
+
+/** The payload of "curvelab://review": the CSV files of a dropped set of files or folder. */
+export interface ReviewDrop {
+  paths: string[];
+}
+
+/** The native open dialog for several files; their paths, null when cancelled. */
+export function reviewPickFiles(): Promise<string[] | null> {
+  return call<string[] | null>("review_pick_files");
+}
+
+/** The native folder dialog; the folder's CSV files, null when cancelled. */
+export function reviewPickFolder(): Promise<string[] | null> {
+  return call<string[] | null>("review_pick_folder");
+}
+
+/** The CSV files of some files and folders (folders give their *.csv files). */
+export function reviewList(paths: string[]): Promise<string[]> {
+  return call<string[]>("review_list", { request: { paths } });
+}
+
+/** Reads a batch of submissions (at most 200), scored against the key when there is one. */
+export function reviewInspect(paths: string[], tolerance: number): Promise<Submission[]> {
+  return call<Submission[]>("review_inspect", { request: { paths, tolerance } });
+}
+
+/** A small PNG picture of a submission, drawn by the core. */
+export async function reviewThumbnail(path: string, scale: number, dark: boolean): Promise<Blob> {
+  const raw = await call<ArrayBuffer | number[] | Uint8Array>("review_thumbnail", {
+    request: { path, scale, dark },
+  });
+  const bytes = raw instanceof ArrayBuffer ? new Uint8Array(raw) : Uint8Array.from(raw);
+  return new Blob([bytes], { type: "image/png" });
+}
+
+/** The native open dialog for the key; null when cancelled (the key stays as it was). */
+export function reviewPickKey(): Promise<ReviewKey | null> {
+  return call<ReviewKey | null>("review_pick_key");
+}
+
+/** Uses the file at `path` as the key, or no key when null. */
+export function reviewSetKey(path: string | null): Promise<ReviewKey | null> {
+  return call<ReviewKey | null>("review_set_key", { request: { path } });
+}
+
+/** Writes the summary CSV through the save dialog; the path written, null when cancelled. */
+export function reviewExportSummary(rows: SummaryRow[]): Promise<string | null> {
+  return call<string | null>("review_export_summary", { request: { rows } });
+}
+
+/** Calls back when several files or a folder were dropped on the window. */
+export function onReview(cb: (d: ReviewDrop) => void): Promise<UnlistenFn> {
+  return listen<ReviewDrop>("curvelab://review", (e) => cb(e.payload));
+}

@@ -16,6 +16,7 @@ import { mountToolbar } from "./panels/toolbar";
 import { showWeights } from "./panels/weights";
 import { Scene } from "./render/scene";
 import { clampToPlane } from "./render/view";
+import { mountReview } from "./review/review";
 import { type FrameSink, Loop } from "./sim/loop";
 import { pointsPerSecond, speedText } from "./sim/speed";
 
@@ -37,6 +38,7 @@ export async function start(doc: Document): Promise<void> {
   const ui = new Ui(doc, win, model);
   ui.mount();
   mountGuidance(doc, win, model);
+  mountReview(doc, win, model);
 }
 
 /** The view-side state (toggles, cursor, construction) and the wiring. */
