@@ -39,7 +39,12 @@ mod size {
 /// Draws every layer of `scene` onto `pixmap` (which the caller sized).
 pub(super) fn draw(pixmap: &mut Pixmap, scene: &Scene, options: &RenderOptions) {
     let colors = options.theme.palette();
-    let s = options.scale;
+    let weight = if options.weight.is_finite() {
+        options.weight.clamp(0.5, 4.0)
+    } else {
+        1.0
+    };
+    let s = options.scale * weight;
     let all = scene
         .placed
         .iter()

@@ -66,6 +66,10 @@ pub struct RenderOptions {
     pub construction: bool,
     /// Light (default) or dark colours.
     pub theme: Theme,
+    /// How thick lines, dots and text are relative to `scale`: 1 is the
+    /// app's canvas; a small thumbnail reads better at 2 or 3. Clamped to
+    /// 0.5 ..= 4; a value that is not a finite number counts as 1.
+    pub weight: f32,
 }
 
 impl Default for RenderOptions {
@@ -77,6 +81,7 @@ impl Default for RenderOptions {
             caption: true,
             construction: false,
             theme: Theme::Light,
+            weight: 1.0,
         }
     }
 }
@@ -212,6 +217,43 @@ mod tests {
             let p = render_pixmap(&s, &options).expect("an empty scene draws");
             assert_eq!((p.width(), p.height()), (w, h), "scale {scale}");
         }
+    }
+
+    #[test]
+    fn weight_thickens_the_lines_at_the_same_size() {
+        // A horizontal line of samples across a small picture without the grid.
+        let mut s = scene(Vec::new());
+        s.kind = CurveKind::BezierN;
+        s.samples = (0..=10)
+            .map(|k| Sample {
+                arc: 0,
+                t: f64::from(k) / 10.0,
+                point: Point::new(100.0 + 80.0 * f64::from(k), 350.0),
+            })
+            .collect();
+        let inked = |weight: f32| {
+            let options = RenderOptions {
+                scale: 0.25,
+                grid: false,
+                caption: false,
+                weight,
+                ..RenderOptions::default()
+            };
+            let p = render_pixmap(&s, &options).expect("draws");
+            assert_eq!((p.width(), p.height()), (250, 175), "weight {weight}");
+            // How much darker than white the picture is, over all its pixels.
+            p.pixels()
+                .iter()
+                .map(|px| u32::from(255 - px.green()))
+                .sum::<u32>()
+        };
+        let (thin, thick) = (inked(1.0), inked(3.0));
+        assert!(
+            thick > 2 * thin && thin > 0,
+            "ink at weight 1: {thin}, at weight 3: {thick}"
+        );
+        assert_eq!(inked(f32::NAN), thin, "NaN counts as 1");
+        assert_eq!(inked(100.0), inked(4.0), "clamped to 4");
     }
 
     #[test]

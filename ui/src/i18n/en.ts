@@ -103,7 +103,7 @@ export const en = {
   "msg.exported": "Exported to {path}",
   "msg.imageSaved": "Image saved to {path}",
   "msg.twoNumbers": "Type two numbers, for example 120 or 120,5",
-  "review.show": "Review…",
+  "review.show": "Review submissions…",
   "review.show.title": "Review many submissions at once: a gallery of their curves",
   "review.title": "Review of submissions",
   "review.files": "Choose files…",

@@ -109,7 +109,7 @@ export const hu: Catalog = {
   "msg.exported": "Exportálva ide: {path}",
   "msg.imageSaved": "A kép mentve ide: {path}",
   "msg.twoNumbers": "Írjon be két számot, például 120 vagy 120,5",
-  "review.show": "Ellenőrzés…",
+  "review.show": "Munkák ellenőrzése…",
   "review.show.title": "Sok beadott fájl ellenőrzése egyszerre: a görbéik galériája",
   "review.title": "Beadott munkák ellenőrzése",
   "review.files": "Fájlok kiválasztása…",

@@ -108,7 +108,7 @@ export const sk: Catalog = {
   "msg.exported": "Exportované do {path}",
   "msg.imageSaved": "Obrázok uložený do {path}",
   "msg.twoNumbers": "Zadajte dve čísla, napríklad 120 alebo 120,5",
-  "review.show": "Kontrola…",
+  "review.show": "Kontrola prác…",
   "review.show.title": "Skontrolovať mnoho odovzdaných súborov naraz: galéria ich kriviek",
   "review.title": "Kontrola odovzdaných prác",
   "review.files": "Vybrať súbory…",
