@@ -23,5 +23,13 @@ const fn curvelab_commands() -> &'static [&'static str] {
         "export_project",
         "save_image",
         "set_dirty",
+        "review_pick_files",
+        "review_pick_folder",
+        "review_list",
+        "review_inspect",
+        "review_thumbnail",
+        "review_pick_key",
+        "review_set_key",
+        "review_export_summary",
     ]
 }

@@ -13,19 +13,22 @@ use serde::Serialize;
 use tauri::{DragDropEvent, Emitter, Manager, Runtime, Window, WindowEvent};
 use tauri_plugin_dialog::{DialogExt, MessageDialogButtons, MessageDialogKind};
 
-use crate::error::{AppError, ErrorKind};
+use crate::error::AppError;
 use crate::session::Session;
 
 /// The event that carries a project read from a dropped file.
 const OPENED_EVENT: &str = "curvelab://opened";
 /// The event that says why a drop was not opened.
 const OPEN_FAILED_EVENT: &str = "curvelab://open-failed";
+/// The event that carries the CSV files of a dropped set of files or folder, for the review.
+const REVIEW_EVENT: &str = "curvelab://review";
 
 /// Builds and runs the app; returns when the last window closes.
 pub fn run() {
     tauri::Builder::default()
         .plugin(tauri_plugin_dialog::init())
         .manage(Session::default())
+        .manage(commands::ReviewKey::default())
         .on_window_event(on_window_event)
         .invoke_handler(tauri::generate_handler![
             commands::app_version,
@@ -40,6 +43,14 @@ pub fn run() {
             commands::export_project,
             commands::save_image,
             commands::set_dirty,
+            commands::review_pick_files,
+            commands::review_pick_folder,
+            commands::review_list,
+            commands::review_inspect,
+            commands::review_thumbnail,
+            commands::review_pick_key,
+            commands::review_set_key,
+            commands::review_export_summary,
         ])
         .run(tauri::generate_context!())
         .expect("CurveLab could not start its window");
@@ -63,27 +74,23 @@ struct OpenFailed {
     error: AppError,
 }
 
-/// Opens one dropped CSV file; anything else is refused with the reason.
+/// The CSV files of a drop that goes to the review.
+#[derive(Debug, Clone, Serialize)]
+struct ReviewDrop {
+    paths: Vec<String>,
+}
+
+/// Opens one dropped CSV file; several files or a folder go to the review.
 fn on_drop<R: Runtime>(window: &Window<R>, paths: &[PathBuf]) {
-    let refuse = |file: String, message: String| {
-        let error = AppError::new(ErrorKind::InvalidInput, message);
-        let _ = window.emit(OPEN_FAILED_EVENT, OpenFailed { file, error });
-    };
     let [path] = paths else {
-        refuse(
-            String::new(),
-            format!(
-                "{} files were dropped; drop one CSV file at a time.",
-                paths.len()
-            ),
-        );
+        review_drop(window, paths);
         return;
     };
-    let shown = path.display().to_string();
     if path.is_dir() {
-        refuse(shown, "A folder was dropped; drop one CSV file.".into());
+        review_drop(window, paths);
         return;
     }
+    let shown = path.display().to_string();
     match commands::read_project(path) {
         Ok(opened) => {
             window
@@ -94,6 +101,23 @@ fn on_drop<R: Runtime>(window: &Window<R>, paths: &[PathBuf]) {
         }
         Err(error) => {
             let _ = window.emit(OPEN_FAILED_EVENT, OpenFailed { file: shown, error });
+        }
+    }
+}
+
+/// Sends the CSV files of a dropped set of files or folders to the review, or says why not.
+fn review_drop<R: Runtime>(window: &Window<R>, paths: &[PathBuf]) {
+    match commands::submissions(paths) {
+        Ok(files) => {
+            let paths = files.iter().map(|p| p.display().to_string()).collect();
+            let _ = window.emit(REVIEW_EVENT, ReviewDrop { paths });
+        }
+        Err(error) => {
+            let file = match paths {
+                [one] => one.display().to_string(),
+                _ => String::new(),
+            };
+            let _ = window.emit(OPEN_FAILED_EVENT, OpenFailed { file, error });
         }
     }
 }

@@ -51,7 +51,7 @@ pub(crate) fn import_text(request: ImportText) -> CmdResult<OpenedProject> {
 }
 
 /// Reads at most one byte more than a project file may have, so a huge file costs no memory.
-fn read_bounded(path: &Path) -> CmdResult<Vec<u8>> {
+pub(crate) fn read_bounded(path: &Path) -> CmdResult<Vec<u8>> {
     let file = File::open(path).map_err(|e| io_error("open", path, &e))?;
     let mut bytes = Vec::new();
     file.take(MAX_CSV_BYTES as u64 + 1)
@@ -60,7 +60,7 @@ fn read_bounded(path: &Path) -> CmdResult<Vec<u8>> {
     Ok(bytes)
 }
 
-fn file_name(path: &Path) -> String {
+pub(crate) fn file_name(path: &Path) -> String {
     path.file_name().map_or_else(
         || path.display().to_string(),
         |n| n.to_string_lossy().into_owned(),
@@ -190,7 +190,7 @@ pub(crate) async fn save_image<R: Runtime>(
     Ok(Some(target.display().to_string()))
 }
 
-fn ask_save_path<R: Runtime>(
+pub(crate) fn ask_save_path<R: Runtime>(
     app: &AppHandle<R>,
     title: &str,
     default_name: &str,
@@ -231,7 +231,7 @@ pub(crate) fn is_dirty<R: Runtime>(app: &AppHandle<R>) -> bool {
 
 impl AppError {
     /// A core error about the file `name`, with the file's line and column when there are.
-    fn from_file(name: &str, err: &curvelab_core::Error) -> Self {
+    pub(crate) fn from_file(name: &str, err: &curvelab_core::Error) -> Self {
         let kind = match err {
             curvelab_core::Error::FileTooLarge { .. } => ErrorKind::Io,
             _ => ErrorKind::Csv,

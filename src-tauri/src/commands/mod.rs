@@ -2,6 +2,8 @@
 
 mod curve;
 mod files;
+mod review;
 
 pub(crate) use curve::*;
 pub(crate) use files::*;
+pub(crate) use review::*;
