@@ -122,6 +122,11 @@ class ReviewScreen implements Review {
       })
       .catch(() => undefined);
 
+    // A native dialog that closes gives the focus back to the page, not to the card it was on.
+    win.addEventListener("focus", () => {
+      if (!els.root.hidden && this.state.size > 0 && doc.activeElement === doc.body)
+        this.gallery.focusCurrent();
+    });
     win.matchMedia?.("(prefers-color-scheme: dark)").addEventListener("change", () => {
       this.thumbs.clear();
       this.gallery.redrawThumbs();
@@ -219,6 +224,9 @@ class ReviewScreen implements Review {
     try {
       const paths = await dialog();
       if (paths) this.load(paths);
+      this.win.setTimeout(() => {
+        if (this.state.size > 0 && !this.els.root.hidden) this.gallery.focusCurrent();
+      }, 300);
     } catch (e) {
       this.say(errorText(e), "error");
     }

@@ -194,6 +194,7 @@ export function buildReview(doc: Document): { els: ReviewElements; relabel(): vo
   });
   const prev = button("review-prev", "review.prev", "review.prev.title");
   const next = button("review-next", "review.next", "review.next.title");
+  words.push([prev, "review.prev.title", "label"], [next, "review.next.title", "label"]);
   const backToGallery = button("review-back", "review.backToGallery", undefined, "primary");
   const banner = make(
     doc,
