@@ -230,7 +230,8 @@ describe("the review gallery", () => {
     await flush();
     await flush();
     const last = calls.filter((c) => c.cmd === "review_inspect").at(-1);
-    expect((last?.payload as { request: { tolerance: number } }).request.tolerance).toBe(12.5);
+    if (!last) throw new Error("no new read");
+    expect((last.payload as { request: { tolerance: number } }).request.tolerance).toBe(12.5);
     expect(cards().map((c) => c.dataset.status)).toEqual([
       "pass",
       "pass",
@@ -254,11 +255,9 @@ describe("the review gallery", () => {
     await flush();
     $("review-export").click();
     await flush();
-    const rows = (
-      calls.find((c) => c.cmd === "review_export_summary")?.payload as {
-        request: { rows: Record<string, unknown>[] };
-      }
-    ).request.rows;
+    const sent = calls.find((c) => c.cmd === "review_export_summary");
+    if (!sent) throw new Error("no summary was exported");
+    const rows = (sent.payload as { request: { rows: Record<string, unknown>[] } }).request.rows;
     expect(rows.map((r) => r.file)).toEqual(["s3.csv", "s1.csv", "s10.csv", "s2.csv", "bad.csv"]);
     expect(rows[0]).toEqual({
       file: "s3.csv",
