@@ -90,8 +90,13 @@ async function waitUntilRead(b: Browser, count: number): Promise<void> {
 
 /** Chooses a folder in the native (GTK) folder dialog that has just opened. */
 async function answerFolderDialog(b: Browser, folder: string): Promise<void> {
-  await b.pause(1500); // the dialog takes a moment to appear
+  const title = "Choose the folder of submissions";
+  for (let i = 0; i < 50 && !dialogOpen(title); i++) await b.pause(100);
+  await b.pause(500);
   xdo("mousemove", "600", "400");
+  // Without a window manager the new dialog does not always get the keyboard: give it.
+  xdo("search", "--onlyvisible", "--name", title, "windowfocus");
+  await b.pause(200);
   // The folder dialog opens on "Recent", where a typed folder is not taken: go home first.
   keys("alt+Home");
   await b.pause(700);
@@ -105,16 +110,26 @@ async function answerFolderDialog(b: Browser, folder: string): Promise<void> {
   await b.pause(800);
   // When GTK's completion made that Return step into the folder, the dialog is still open on
   // it, and Return again chooses it.
-  for (let tries = 0; tries < 3 && dialogOpen("Choose the folder of submissions"); tries++) {
+  for (let tries = 0; tries < 3 && dialogOpen(title); tries++) {
     keys("Return");
     await b.pause(800);
   }
 }
 
+/** Waits for the dialog with this title and gives it the keyboard, as a window manager would. */
+async function focusDialog(b: Browser, title: string): Promise<void> {
+  for (let i = 0; i < 50 && !dialogOpen(title); i++) await b.pause(100);
+  xdo("search", "--onlyvisible", "--name", title, "windowfocus");
+}
+
 /** True while a window with this title is on the test display. */
 function dialogOpen(title: string): boolean {
   try {
-    return execFileSync("xdotool", ["search", "--name", title], { encoding: "utf8" }).trim() !== "";
+    return (
+      execFileSync("xdotool", ["search", "--onlyvisible", "--name", title], {
+        encoding: "utf8",
+      }).trim() !== ""
+    );
   } catch {
     return false; // xdotool exits with 1 when no window matches
   }
@@ -177,14 +192,16 @@ describe("reviewing a class's submissions", () => {
     );
 
     // Without a window manager nobody gives the keyboard back to the window when the dialog
-    // closes: do it as a window manager would.
+    // closes: do it as a window manager would, then type through WebDriver.
     xdo("search", "--name", "^CurveLab$", "windowfocus");
-    // The first card has the keyboard focus once the dialog has given it back.
+    await b().execute(() =>
+      document.querySelector<HTMLElement>('#review-gallery li.card[aria-selected="true"]')?.focus(),
+    );
     await b().waitUntil(async () => (await focusedName(b())) === "student01.csv", {
       timeout: 5000,
       timeoutMsg: "the first card did not get the focus",
     });
-    keys("Right");
+    await b().keys("ArrowRight");
     await b().pause(100);
     expect(await focusedName(b())).toBe("student02.csv");
     const columns = await b().execute(() => {
@@ -192,24 +209,24 @@ describe("reviewing a class's submissions", () => {
       return items.filter((c) => c.offsetTop === items[0]?.offsetTop).length;
     });
     expect(columns).toBeGreaterThan(1);
-    keys("Down");
+    await b().keys("ArrowDown");
     await b().pause(100);
     expect(await focusedName(b())).toBe(`student${String(2 + columns).padStart(2, "0")}.csv`);
-    keys("Left");
+    await b().keys("ArrowLeft");
     await b().pause(100);
     expect(await focusedName(b())).toBe(`student${String(1 + columns).padStart(2, "0")}.csv`);
-    keys("End");
+    await b().keys("End");
     await b().pause(100);
     expect(await focusedName(b())).toBe("student20.csv");
-    keys("Home");
-    keys("Right");
+    await b().keys("Home");
+    await b().keys("ArrowRight");
     await b().pause(300);
     expect(await focusedName(b())).toBe("student02.csv");
     await shot(b(), "review-gallery.png");
   });
 
   it("opens one with Enter in the editor with its simulation, and comes back to the gallery", async () => {
-    keys("Return");
+    await b().keys("Enter");
     await b().$("#review").waitForDisplayed({ reverse: true, timeout: 10_000 });
     await waitForSim(b(), "done", 30_000);
     // The four control points and the plotted curve are in the list.
@@ -231,7 +248,9 @@ describe("reviewing a class's submissions", () => {
 
   it("with a key chosen in the open dialog shows pass or fail and sorts by the distance", async () => {
     await b().$("#review-key").click();
+    await focusDialog(b(), "Choose the key");
     await answerDialog(b(), keyFile, "open");
+    xdo("search", "--name", "^CurveLab$", "windowfocus");
     await b().waitUntil(async () => (await textContent(b(), "#review-key-name")) === "key.csv", {
       timeout: 10_000,
       timeoutMsg: "the key was not taken",
@@ -278,6 +297,7 @@ describe("reviewing a class's submissions", () => {
   it("writes the summary through the save dialog", async () => {
     const file = join(dir, "..", "summary.csv");
     await b().$("#review-export").click();
+    await focusDialog(b(), "Export the review summary");
     await answerDialog(b(), file, "save");
     await b().waitUntil(
       async () => (await textContent(b(), "#review-message")).includes("summary.csv"),
