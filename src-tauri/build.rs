@@ -31,5 +31,10 @@ const fn curvelab_commands() -> &'static [&'static str] {
         "review_pick_key",
         "review_set_key",
         "review_export_summary",
+        "generate_exercise",
+        "check_answer",
+        "make_exercise",
+        "save_exercise",
+        "open_exercise",
     ]
 }

@@ -51,6 +51,11 @@ pub fn run() {
             commands::review_pick_key,
             commands::review_set_key,
             commands::review_export_summary,
+            commands::generate_exercise,
+            commands::check_answer,
+            commands::make_exercise,
+            commands::save_exercise,
+            commands::open_exercise,
         ])
         .run(tauri::generate_context!())
         .expect("CurveLab could not start its window");

@@ -9,6 +9,7 @@ use serde::Deserialize;
 use tauri::{AppHandle, Manager, Runtime, State};
 use tauri_plugin_dialog::DialogExt;
 
+use super::ExerciseDto;
 use crate::dto::{xy, CurveDto, OpenedProject};
 use crate::error::{AppError, CmdResult, ErrorKind};
 use crate::save::{io_error, write_atomically};
@@ -22,7 +23,16 @@ pub(crate) fn read_project(path: &Path) -> CmdResult<OpenedProject> {
 
 fn parse_project(bytes: &[u8], name: &str, path: String) -> CmdResult<OpenedProject> {
     let project = curvelab_core::read_csv(bytes).map_err(|err| AppError::from_file(name, &err))?;
+    // An exercise file opens as its exercise (its solution is the project).
+    let exercise = if curvelab_core::is_exercise(&project) {
+        let exercise =
+            curvelab_core::read_exercise(bytes).map_err(|err| AppError::from_file(name, &err))?;
+        Some(ExerciseDto::from_core(&exercise))
+    } else {
+        None
+    };
     Ok(OpenedProject {
+        exercise,
         path,
         name: name.to_owned(),
         curve: project.curve.map(|k| k.id()),
