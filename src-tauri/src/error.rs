@@ -57,10 +57,16 @@ shell_codes! {
     OtherIo = "io.other",
     /// Text handed to import that is over the size limit.
     ImportTooLarge = "import.too-large",
-    /// More than one file dropped at once.
-    ManyFilesDropped = "drop.many-files",
-    /// A folder dropped.
-    FolderDropped = "drop.folder",
+    /// More files asked for in one review batch than it reads at a time.
+    ReviewBatch = "review.batch",
+    /// A folder chosen for review without CSV files.
+    ReviewNoCsvIn = "review.no-csv-in",
+    /// Files chosen for review, none of them CSV.
+    ReviewNoCsv = "review.no-csv",
+    /// More files chosen for review than one review holds.
+    ReviewTooMany = "review.too-many",
+    /// Work on a worker thread that stopped (a bug); `reason` says how.
+    Stopped = "internal.stopped",
 }
 
 /// Every code an [`AppError`] can carry: the core's, then the shell's.

@@ -163,7 +163,7 @@ describe("dragging a point of a 200-point curve", () => {
       "to the core included. Debug build (`tauri build --debug --no-bundle`: WebDriver drives only",
       "that one), 150 pointer moves 8 ms apart, under Xvfb on this 2-core machine.",
       "",
-      "Measured with `npm run bench:ui` on " + new Date().toISOString().slice(0, 10) + ".",
+      `Measured with \`npm run bench:ui\` on ${new Date().toISOString().slice(0, 10)}.`,
       "",
       "| curve | pointer events | median ms | p95 ms | max ms |",
       "| --- | ---: | ---: | ---: | ---: |",

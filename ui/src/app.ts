@@ -22,6 +22,7 @@ import { mountToolbar } from "./panels/toolbar";
 import { showWeights } from "./panels/weights";
 import { Scene } from "./render/scene";
 import { clampToPlane } from "./render/view";
+import { mountReview } from "./review/review";
 import { type FrameSink, Loop } from "./sim/loop";
 import { pointsPerSecond, speedText } from "./sim/speed";
 
@@ -53,6 +54,7 @@ export async function start(doc: Document): Promise<void> {
   };
   ui.mount();
   exercises.mount();
+  mountReview(doc, win, model);
   mountMakeExercise(doc, model, exercises);
   mark("mounted");
   // The formula panel (with its typesetting), the tour and the examples are loaded after the

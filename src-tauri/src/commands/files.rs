@@ -63,7 +63,7 @@ pub(crate) async fn import_text(request: ImportText) -> CmdResult<OpenedProject>
 }
 
 /// Reads at most one byte more than a project file may have, so a huge file costs no memory.
-pub(super) fn read_bounded(path: &Path) -> CmdResult<Vec<u8>> {
+pub(crate) fn read_bounded(path: &Path) -> CmdResult<Vec<u8>> {
     let file = File::open(path).map_err(|e| io_error("open", path, &e))?;
     let mut bytes = Vec::new();
     file.take(MAX_CSV_BYTES as u64 + 1)
@@ -72,7 +72,7 @@ pub(super) fn read_bounded(path: &Path) -> CmdResult<Vec<u8>> {
     Ok(bytes)
 }
 
-pub(super) fn file_name(path: &Path) -> String {
+pub(crate) fn file_name(path: &Path) -> String {
     path.file_name().map_or_else(
         || path.display().to_string(),
         |n| n.to_string_lossy().into_owned(),
@@ -202,7 +202,7 @@ pub(crate) async fn save_image<R: Runtime>(
     Ok(Some(target.display().to_string()))
 }
 
-pub(super) fn ask_save_path<R: Runtime>(
+pub(crate) fn ask_save_path<R: Runtime>(
     app: &AppHandle<R>,
     title: &str,
     default_name: &str,

@@ -3,7 +3,9 @@
 mod curve;
 mod exercise;
 mod files;
+mod review;
 
 pub(crate) use curve::*;
 pub(crate) use exercise::*;
 pub(crate) use files::*;
+pub(crate) use review::*;

@@ -140,9 +140,14 @@ export const errorsEn = {
   "error.io.locked":
     "Could not {action} {file}: it is open in another program. Close it in the other program and try again.",
   "error.io.other": "Could not {action} {file}: {reason}.",
+  "error.review.batch": "At most {limit} files are read at a time.",
+  "error.review.no-csv-in":
+    "There are no CSV files in {folder}: choose the folder that holds the submissions.",
+  "error.review.no-csv": "There are no CSV files to review.",
+  "error.review.too-many":
+    "{count} files were chosen, but a review holds at most {limit}: review them folder by folder.",
+  "error.internal.stopped": "The work stopped: {reason}.",
   "error.import.too-large": "{file} is too large to import.",
-  "error.drop.many-files": "{count} files were dropped; drop one CSV file at a time.",
-  "error.drop.folder": "A folder was dropped; drop one CSV file.",
 } as const;
 
 /** A key of the error messages. */

@@ -143,7 +143,12 @@ export const errorsHu: Record<ErrorKey, string> = {
   "error.io.locked":
     "Nem sikerült {action} ezt a fájlt: {file}. Egy másik program használja; zárja be abban a programban, és próbálja újra.",
   "error.io.other": "Nem sikerült {action} ezt a fájlt: {file}. Ok: {reason}.",
+  "error.review.batch": "Egyszerre legfeljebb {limit} fájl olvasható be.",
+  "error.review.no-csv-in":
+    "Ebben a mappában nincs CSV-fájl: {folder}. Válassza a beadott munkákat tartalmazó mappát.",
+  "error.review.no-csv": "Nincs ellenőrizhető CSV-fájl.",
+  "error.review.too-many":
+    "{count} fájlt választott, de egy ellenőrzés legfeljebb {limit} fájlt fogad: ellenőrizze őket mappánként.",
+  "error.internal.stopped": "A munka leállt: {reason}.",
   "error.import.too-large": "A(z) {file} fájl túl nagy az importáláshoz.",
-  "error.drop.many-files": "{count} fájlt húzott ide; egyszerre csak egy CSV-fájlt húzzon be.",
-  "error.drop.folder": "Egy mappát húzott ide; egy CSV-fájlt húzzon be.",
 };

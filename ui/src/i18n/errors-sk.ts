@@ -143,8 +143,12 @@ export const errorsSk: Record<ErrorKey, string> = {
   "error.io.locked":
     "Súbor {file} sa nepodarilo {action}: je otvorený v inom programe. Zatvorte ho v tom programe a skúste to znova.",
   "error.io.other": "Súbor {file} sa nepodarilo {action}: {reason}.",
+  "error.review.batch": "Naraz sa načíta najviac {limit} súborov.",
+  "error.review.no-csv-in":
+    "V priečinku {folder} nie sú žiadne súbory CSV: vyberte priečinok s odovzdanými prácami.",
+  "error.review.no-csv": "Nie sú tu žiadne súbory CSV na kontrolu.",
+  "error.review.too-many":
+    "Vybraných súborov je {count}, ale kontrola pojme najviac {limit}: kontrolujte ich po priečinkoch.",
+  "error.internal.stopped": "Práca sa zastavila: {reason}.",
   "error.import.too-large": "Súbor {file} je na import príliš veľký.",
-  "error.drop.many-files":
-    "Počet pretiahnutých súborov: {count}; pretiahnite naraz iba jeden súbor CSV.",
-  "error.drop.folder": "Pretiahli ste priečinok; pretiahnite jeden súbor CSV.",
 };
