@@ -124,11 +124,6 @@ export function keys(chord: string): void {
 export async function answerDialog(b: Browser, path: string, kind: "open" | "save"): Promise<void> {
   await b.pause(1500); // the dialog takes a moment to appear
   xdo("mousemove", "600", "400");
-  // Give the keyboard to the window under the pointer (the dialog): without a window manager
-  // the focus stays wherever an earlier test put it, perhaps on a window that is gone.
-  const at = execFileSync("xdotool", ["getmouselocation", "--shell"], { encoding: "utf8" });
-  const win = /WINDOW=(\d+)/.exec(at)?.[1];
-  if (win) xdo("windowfocus", win);
   if (kind === "open") {
     keys("ctrl+l"); // the location field
   } else {
