@@ -85,8 +85,15 @@ describe("opening and exporting through the native dialogs", () => {
   });
 
   it("words the refusal of a bad file in Slovak, with its line and column", async () => {
-    const language = b().$("#language");
-    await language.selectByAttribute("value", "sk");
+    // Set in the page: a <select> worked through WebDriver can leave its popup holding the
+    // keyboard, and the file dialog that follows would get no keys.
+    const choose = (lang: string) =>
+      b().execute((l: string) => {
+        const el = document.getElementById("language") as HTMLSelectElement;
+        el.value = l;
+        el.dispatchEvent(new Event("change", { bubbles: true }));
+      }, lang);
+    await choose("sk");
     try {
       await b().$("#open").click();
       await answerDialog(b(), join(FIXTURES, "bad", "thousands-separator.csv"), "open");
@@ -99,7 +106,7 @@ describe("opening and exporting through the native dialogs", () => {
       );
       await b().saveScreenshot(join(SCREENSHOT_DIR, "files-slovak-refusal.png"));
     } finally {
-      await language.selectByAttribute("value", "en");
+      await choose("en");
     }
   });
 

@@ -69,8 +69,12 @@ describe("guidance", () => {
     const b = browser as Browser;
     await b.$("#help").click();
     await b.$(".driver-popover").waitForDisplayed({ timeout: 10_000 });
-    // Help starts at the beginning after a finished tour.
-    expect(await bodyData(b, "tourStep")).toBe("1");
+    // Help starts at the beginning after a finished tour (driver.js reports the step a moment
+    // after the popover is drawn).
+    await b.waitUntil(async () => (await bodyData(b, "tourStep")) === "1", {
+      timeout: 5_000,
+      timeoutMsg: `the tour did not start at step 1 (at ${await bodyData(b, "tourStep")})`,
+    });
     for (let step = 2; step <= 4; step++) {
       await b.keys("ArrowRight");
       await b.waitUntil(async () => (await bodyData(b, "tourStep")) === String(step), {

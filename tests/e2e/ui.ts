@@ -121,9 +121,38 @@ export function keys(chord: string): void {
 }
 
 /** Types a full path into the native (GTK) file dialog that has just opened, and confirms it. */
+/** The visible windows other than the app's own (its file dialogs), by X window id. */
+function dialogWindows(): string[] {
+  let ids: string[];
+  try {
+    ids = execFileSync("xdotool", ["search", "--onlyvisible", "--name", "."], { encoding: "utf8" })
+      .split("\n")
+      .filter((id) => id.trim() !== "");
+  } catch {
+    return []; // xdotool exits with 1 when no window matches
+  }
+  return ids.filter((id) => {
+    try {
+      const name = execFileSync("xdotool", ["getwindowname", id], { encoding: "utf8" }).trim();
+      return name !== "" && name !== "CurveLab";
+    } catch {
+      return false;
+    }
+  });
+}
+
 export async function answerDialog(b: Browser, path: string, kind: "open" | "save"): Promise<void> {
-  await b.pause(1500); // the dialog takes a moment to appear
+  // Wait for the dialog (a busy machine may take seconds), then give it the keyboard: without a
+  // window manager it does not always get it by itself.
+  let dialogs: string[] = [];
+  for (let i = 0; i < 100 && dialogs.length === 0; i++) {
+    await b.pause(100);
+    dialogs = dialogWindows();
+  }
+  await b.pause(600); // it takes its keyboard focus a moment after it is mapped
   xdo("mousemove", "600", "400");
+  const dialog = dialogs.at(-1);
+  if (dialog) xdo("windowfocus", dialog);
   if (kind === "open") {
     keys("ctrl+l"); // the location field
   } else {
@@ -136,4 +165,9 @@ export async function answerDialog(b: Browser, path: string, kind: "open" | "sav
   keys("Delete"); // drop what GTK's completion selected after the typed text, if anything
   keys("Return");
   await b.pause(500);
+  // When GTK's completion made that Return only complete the path, Return again takes it.
+  for (let tries = 0; tries < 3 && dialog && dialogWindows().includes(dialog); tries++) {
+    keys("Return");
+    await b.pause(700);
+  }
 }
