@@ -388,6 +388,7 @@ proptest! {
             caption: flags.2,
             construction: flags.3,
             theme: Theme::Light,
+            weight: 1.0,
         };
         let got = render_png(&scene, &options);
         if poisoned {
