@@ -22,7 +22,7 @@
 //! - a project without a curve type (a freehand sketch, a plain list of
 //!   `x,y`) is taken as the polyline through its points in order.
 
-use crate::{ArcSampling, Curve, Error, Point, Project, Result, Step, MAX_COORDINATE};
+use crate::{ArcSampling, Curve, Error, Point, Project, Result, Step};
 
 /// The tolerance used when none is given: 10 canvas units, 1% of the width of
 /// the 1000 × 700 plane. A point placed a few units off by eye stays within
@@ -127,17 +127,7 @@ pub(crate) fn sketch_polyline(points: &[Point]) -> Result<Vec<Point>> {
     if points.len() < 2 {
         return Err(Error::TooFewSketchPoints { got: points.len() });
     }
-    for (index, p) in points.iter().enumerate() {
-        if !p.is_finite() {
-            return Err(Error::NonFinite { index });
-        }
-        if p.x.abs() > MAX_COORDINATE || p.y.abs() > MAX_COORDINATE {
-            return Err(Error::CoordinateTooLarge {
-                index,
-                limit: MAX_COORDINATE,
-            });
-        }
-    }
+    crate::curve::check_points(points)?;
     Ok(points.to_vec())
 }
 

@@ -162,17 +162,7 @@ impl Curve {
         if placed.len() % per != 0 {
             return Err(Error::MissingVector { point: points - 1 });
         }
-        for (index, p) in placed.iter().enumerate() {
-            if !p.is_finite() {
-                return Err(Error::NonFinite { index });
-            }
-            if p.x.abs() > MAX_COORDINATE || p.y.abs() > MAX_COORDINATE {
-                return Err(Error::CoordinateTooLarge {
-                    index,
-                    limit: MAX_COORDINATE,
-                });
-            }
-        }
+        check_points(placed)?;
         let shape = match kind.family() {
             CurveFamily::Hermite => Shape::Hermite(
                 placed
@@ -472,6 +462,22 @@ pub fn basis(family: CurveFamily, degree: usize, t: f64) -> Result<Vec<f64>> {
             bernstein::bernstein_weights(degree, t)
         }
     })
+}
+
+/// Refuses a point that is not finite or lies beyond [`MAX_COORDINATE`], naming its index.
+pub(crate) fn check_points(points: &[Point]) -> Result<()> {
+    for (index, p) in points.iter().enumerate() {
+        if !p.is_finite() {
+            return Err(Error::NonFinite { index });
+        }
+        if p.x.abs() > MAX_COORDINATE || p.y.abs() > MAX_COORDINATE {
+            return Err(Error::CoordinateTooLarge {
+                index,
+                limit: MAX_COORDINATE,
+            });
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]
