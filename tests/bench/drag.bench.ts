@@ -77,6 +77,8 @@ describe("dragging a point of a 200-point curve", () => {
       const [sx, sy] = await planeToScreen(b(), x, 150 + (100 % 7) * 10);
       xdo("mousemove", String(sx), String(sy));
       xdo("mousedown", "1");
+      // Let the press be handled (it grabs the point and draws the still layer) before moving.
+      await b().pause(300);
       for (let i = 1; i <= 150; i++) {
         xdo("mousemove", String(sx + (i % 50)), String(sy - Math.floor(i / 3)));
         await b().pause(8);
@@ -151,6 +153,11 @@ describe("dragging a point of a 200-point curve", () => {
   });
 
   it("records the table in docs/performance.md", () => {
+    // A partial run (a filter, a failed measurement) keeps the recorded section as it is.
+    if (results.length < 2 || simRows.length < 1) {
+      console.log("not all measurements were taken: docs/performance.md is left as it is");
+      return;
+    }
     const doc = join(repo, "docs", "performance.md");
     const begin = "<!-- drag:begin -->";
     const end = "<!-- drag:end -->";
