@@ -25,6 +25,8 @@ const REVIEW_EVENT: &str = "curvelab://review";
 
 /// Builds and runs the app; returns when the last window closes.
 pub fn run() {
+    #[cfg(target_os = "linux")]
+    software_rendering_without_gpu();
     tauri::Builder::default()
         .plugin(tauri_plugin_dialog::init())
         .manage(Session::default())
@@ -59,6 +61,29 @@ pub fn run() {
         ])
         .run(tauri::generate_context!())
         .expect("CurveLab could not start its window");
+}
+
+/// On a Linux machine without a GPU render node (a virtual machine, a remote or headless
+/// display), WebKitGTK's DMA-BUF renderer sets itself up for hardware it does not find before it
+/// falls back to software: measured under Xvfb, the first frame waits about 0.7 s longer and a
+/// frame of the canvas takes about 5 times as long (`docs/performance.md`). Such machines get
+/// the plain software renderer instead. A machine with a GPU keeps the default, and a
+/// `WEBKIT_DISABLE_DMABUF_RENDERER` set by the user is left as it is.
+#[cfg(target_os = "linux")]
+fn software_rendering_without_gpu() {
+    const VARIABLE: &str = "WEBKIT_DISABLE_DMABUF_RENDERER";
+    if std::env::var_os(VARIABLE).is_some() {
+        return;
+    }
+    let has_render_node = std::fs::read_dir("/dev/dri").is_ok_and(|entries| {
+        entries
+            .filter_map(Result::ok)
+            .any(|entry| entry.file_name().to_string_lossy().starts_with("renderD"))
+    });
+    if !has_render_node {
+        // Called first thing in `run`, before any thread is started.
+        std::env::set_var(VARIABLE, "1");
+    }
 }
 
 fn on_window_event<R: Runtime>(window: &Window<R>, event: &WindowEvent) {

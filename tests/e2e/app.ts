@@ -6,7 +6,10 @@ import { afterAll, afterEach, beforeAll, onTestFailed } from "vitest";
 import { remote } from "webdriverio";
 
 const repo = resolve(fileURLToPath(new URL("../..", import.meta.url)));
-export const APP_BINARY = join(repo, "target", "debug", "curvelab-app");
+/** The program under test: the debug build, or another one (the release build) named in `CURVELAB_APP`. */
+export const APP_BINARY = process.env.CURVELAB_APP
+  ? resolve(process.env.CURVELAB_APP)
+  : join(repo, "target", "debug", "curvelab-app");
 export const SCREENSHOT_DIR = join(repo, "tests", "e2e", "screenshots");
 export const FIXTURES = join(repo, "tests", "fixtures");
 
