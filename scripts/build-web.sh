@@ -8,17 +8,8 @@ export PATH="$HOME/.cargo/bin:$PATH"
 
 say() { printf 'build:web: %s\n' "$*"; }
 
-# wasm-bindgen-cli must be exactly the version of the wasm-bindgen crate in Cargo.lock.
-version=$(awk '$0 == "name = \"wasm-bindgen\"" { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock)
-[ -n "$version" ] || { say "wasm-bindgen is missing from Cargo.lock"; exit 1; }
-if command -v rustup >/dev/null 2>&1 && ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
-  say "adding the Rust target wasm32-unknown-unknown"
-  rustup target add wasm32-unknown-unknown
-fi
-if [ "$(wasm-bindgen --version 2>/dev/null | awk '{ print $2 }')" != "$version" ]; then
-  say "installing wasm-bindgen-cli $version (a few minutes, once)"
-  cargo install wasm-bindgen-cli --version "$version" --quiet
-fi
+# The wasm32 target and wasm-bindgen-cli of the wasm-bindgen crate's version, when missing.
+bash scripts/wasm-tools.sh
 
 say "compiling the core to WebAssembly"
 cargo build --locked --quiet -p curvelab-wasm --target wasm32-unknown-unknown --profile wasm

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs whatever CurveLab needs that this machine lacks; quick when nothing is missing.
 #   scripts/setup.sh          what the app needs (system libraries, npm packages)
-#   scripts/setup.sh --test   the same, plus what the test suite needs (Xvfb, WebKitWebDriver, tauri-driver)
+#   scripts/setup.sh --test   the same, plus what the test suite needs (Xvfb, WebKitWebDriver,
+#                             tauri-driver, Chromium, the wasm32 target and wasm-bindgen-cli)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -69,8 +70,6 @@ if $want_test; then
     say "installing tauri-driver (cargo install tauri-driver --locked)"
     cargo install tauri-driver --locked --quiet
   fi
-  if command -v rustup >/dev/null 2>&1 && ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
-    say "adding the Rust target wasm32-unknown-unknown (the web build)"
-    rustup target add wasm32-unknown-unknown
-  fi
+  # The web build: the wasm32 target and wasm-bindgen-cli (scripts/wasm-tools.sh).
+  bash scripts/wasm-tools.sh
 fi

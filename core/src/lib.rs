@@ -9,6 +9,7 @@
 
 mod bernstein;
 mod bezier;
+mod compare;
 mod coons;
 mod csv_io;
 mod cubic;
@@ -16,6 +17,8 @@ mod curve;
 mod dd;
 mod document;
 mod error;
+mod error_code;
+mod exercise;
 mod hermite;
 mod kind;
 mod point;
@@ -24,6 +27,7 @@ mod project;
 mod render;
 mod sample;
 
+pub use compare::{compare, Comparison, DEFAULT_TOLERANCE};
 pub use csv_io::{
     read_csv, write_csv, write_samples_csv, CsvPreset, MAX_CSV_BYTES, MAX_CSV_ENTRIES,
     MAX_CSV_LINES,
@@ -33,6 +37,11 @@ pub use curve::{
 };
 pub use document::export_csv;
 pub use error::{Error, Result};
+pub use error_code::{Arg, Args, Code};
+pub use exercise::{
+    generate, is_exercise, read_exercise, score, write_exercise, Exercise, Task, Verdict,
+    SKETCH_TOLERANCE,
+};
 pub use kind::{CurveFamily, CurveKind};
 pub use point::{Point, Vec2};
 pub use project::{Entry, EntryKind, Project};

@@ -3,7 +3,7 @@ import { copyFileSync, existsSync, mkdtempSync, readFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { beforeEach, describe, expect, it } from "vitest";
-import { FIXTURES, useApp } from "./app";
+import { FIXTURES, SCREENSHOT_DIR, useApp } from "./app";
 import {
   answerDialog,
   chooseCurve,
@@ -82,6 +82,32 @@ describe("opening and exporting through the native dialogs", () => {
     });
     expect(await textOf(b(), "#message")).toMatch(/"1\.234,5" is not a number/);
     expect(await listCounts(b())).toEqual(before);
+  });
+
+  it("words the refusal of a bad file in Slovak, with its line and column", async () => {
+    // Set in the page: a <select> worked through WebDriver can leave its popup holding the
+    // keyboard, and the file dialog that follows would get no keys.
+    const choose = (lang: string) =>
+      b().execute((l: string) => {
+        const el = document.getElementById("language") as HTMLSelectElement;
+        el.value = l;
+        el.dispatchEvent(new Event("change", { bubbles: true }));
+      }, lang);
+    await choose("sk");
+    try {
+      await b().$("#open").click();
+      await answerDialog(b(), join(FIXTURES, "bad", "thousands-separator.csv"), "open");
+      await b().waitUntil(async () => /riadok 4, stĺpec 3/.test(await textOf(b(), "#message")), {
+        timeout: 10_000,
+        timeoutMsg: "no Slovak error message for the bad file",
+      });
+      expect(await textOf(b(), "#message")).toBe(
+        "thousands-separator.csv: riadok 4, stĺpec 3: „1.234,5“ nie je číslo: má desatinnú bodku aj desatinnú čiarku (oddeľovače tisícov nie sú povolené)",
+      );
+      await b().saveScreenshot(join(SCREENSHOT_DIR, "files-slovak-refusal.png"));
+    } finally {
+      await choose("en");
+    }
   });
 
   it("records the Δt of each arc as the slider moves (Figure 8) and saves it with Save as", {

@@ -59,7 +59,12 @@ export type ErrorKind = "invalid-input" | "csv" | "io" | "internal";
 /** The error every command rejects with. */
 export interface ApiError {
   kind: ErrorKind;
+  /** The English sentence; the UI shows the catalog's wording of `code` (i18n/errors.ts). */
   message: string;
+  /** A stable code such as "csv.bad-number"; absent for errors the UI made itself. */
+  code?: string;
+  /** The arguments of the code's wording, by name. */
+  args?: Record<string, string | number | null>;
   line?: number;
   column?: number;
 }
@@ -91,6 +96,51 @@ export interface OpenedProject {
   points: Xy[];
   /** Per arc t values, [] when the file had no C rows. */
   replay: number[][];
+  /** Set when the file is an exercise file (its solution is the project above). */
+  exercise?: ExerciseDto;
+}
+
+/** An exercise: the whole solution and what of it the student supplies. */
+export interface ExerciseDto {
+  /** The paper's task 1..4, or null for one made from a curve. */
+  task: 1 | 2 | 3 | 4 | null;
+  seed: number | null;
+  /** The solution's curve type. */
+  curve: CurveId;
+  /** The solution's placed points (Hermite: P0, V0 tip, P1, V1 tip). */
+  points: Xy[];
+  /** Indices into points of what the student places, in order ([] for a sketch). */
+  hidden: number[];
+  /** Whether the curve is hidden and the answer is a freehand sketch. */
+  sketch: boolean;
+  /** The largest distance (canvas units) an answer's curve may have from the solution's. */
+  tolerance: number;
+  /** The names of what is asked, e.g. ["V0", "V1"]. */
+  asked: string[];
+}
+
+/** How close an answer's curve is to the solution's, in canvas units. */
+export interface Verdict {
+  pass: boolean;
+  max: number;
+  mean: number;
+  tolerance: number;
+}
+
+/** The verdict with the answer's own curve, to draw it over the solution. */
+export interface Checked {
+  verdict: Verdict;
+  /** The answer's curve type; null for a sketch (a polyline). */
+  curve: CurveId | null;
+  /** The answer's placed points (the solution's with the answer in place), or the sketch. */
+  points: Xy[];
+}
+
+/** An exercise file that was read. */
+export interface OpenedExercise {
+  path: string;
+  name: string;
+  exercise: ExerciseDto;
 }
 
 /** The project as the core needs it for export and images. */
@@ -242,6 +292,36 @@ export async function setDirty(dirty: boolean): Promise<void> {
   await call<null>("set_dirty", { request: { dirty } });
 }
 
+/** The paper's task (1..4) for a seed: the same on every machine. */
+export function generateExercise(task: number, seed: number): Promise<ExerciseDto> {
+  return call<ExerciseDto>("generate_exercise", { request: { task, seed } });
+}
+
+/** Scores an answer: the hidden points in order, or the sketch's polyline. */
+export function checkAnswer(exercise: ExerciseDto, answer: Xy[]): Promise<Checked> {
+  return call<Checked>("check_answer", { request: { exercise, answer } });
+}
+
+/** An exercise from a curve, hiding the chosen entries (or the curve, for a sketch). */
+export function makeExercise(
+  project: ProjectDto,
+  hidden: number[],
+  sketch: boolean,
+  tolerance: number | null,
+): Promise<ExerciseDto> {
+  return call<ExerciseDto>("make_exercise", { request: { project, hidden, sketch, tolerance } });
+}
+
+/** Saves an exercise file where the user chooses; the path, or null when cancelled. */
+export function saveExercise(exercise: ExerciseDto, preset: CsvPreset): Promise<string | null> {
+  return call<string | null>("save_exercise", { request: { exercise, preset } });
+}
+
+/** Shows the open dialog for an exercise file; null when cancelled. */
+export function openExercise(): Promise<OpenedExercise | null> {
+  return call<OpenedExercise | null>("open_exercise");
+}
+
 /** Calls back when a CSV dropped on the window was read. */
 export function onOpened(cb: (p: OpenedProject) => void): Promise<UnlistenFn> {
   return listen<OpenedProject>("curvelab://opened", (e) => cb(e.payload));
@@ -250,4 +330,113 @@ export function onOpened(cb: (p: OpenedProject) => void): Promise<UnlistenFn> {
 /** Calls back when a dropped file could not be opened. */
 export function onOpenFailed(cb: (p: OpenFailed) => void): Promise<UnlistenFn> {
   return listen<OpenFailed>("curvelab://open-failed", (e) => cb(e.payload));
+}
+
+// ---- teacher review ----------------------------------------------------------------------------
+
+/** How close a submission's curve is to the key's, in canvas units. */
+export interface Comparison {
+  max: number;
+  mean: number;
+  tolerance: number;
+  pass: boolean;
+}
+
+/** What the review knows of one submitted file. */
+export interface Submission {
+  path: string;
+  name: string;
+  curve: CurveId | null;
+  /** Control points P. */
+  points: number;
+  /** Hermite vectors V. */
+  vectors: number;
+  /** Why it cannot be shown or scored (the import error, with line and column). */
+  error?: ApiError;
+  /** Its distance to the key, when a key is chosen. */
+  comparison?: Comparison;
+}
+
+/** The key file of a review. */
+export interface ReviewKey {
+  path: string;
+  name: string;
+  curve: CurveId | null;
+  points: number;
+  vectors: number;
+  /** The tolerance to check against: the one the key states, else the core's default. */
+  tolerance: number;
+}
+
+/** One line of the review summary, in the gallery's order. */
+export interface SummaryRow {
+  file: string;
+  curve: CurveId | null;
+  points: number;
+  max: number | null;
+  mean: number | null;
+  pass: boolean | null;
+  error: string | null;
+}
+
+/** The payload of "curvelab://review": the CSV files of a dropped set of files or folder. */
+export interface ReviewDrop {
+  paths: string[];
+}
+
+/**
+ * Whether the teacher's review of many files works here: it reads whole folders and keeps every
+ * file by its path, which the app can and a web page cannot (there its commands refuse).
+ */
+export function reviewAvailable(): boolean {
+  return !IN_BROWSER;
+}
+
+/** The native open dialog for several files; their paths, null when cancelled. */
+export function reviewPickFiles(): Promise<string[] | null> {
+  return call<string[] | null>("review_pick_files");
+}
+
+/** The native folder dialog; the folder's CSV files, null when cancelled. */
+export function reviewPickFolder(): Promise<string[] | null> {
+  return call<string[] | null>("review_pick_folder");
+}
+
+/** The CSV files of some files and folders (folders give their *.csv files). */
+export function reviewList(paths: string[]): Promise<string[]> {
+  return call<string[]>("review_list", { request: { paths } });
+}
+
+/** Reads a batch of submissions (at most 200), scored against the key when there is one. */
+export function reviewInspect(paths: string[], tolerance: number): Promise<Submission[]> {
+  return call<Submission[]>("review_inspect", { request: { paths, tolerance } });
+}
+
+/** A small PNG picture of a submission, drawn by the core. */
+export async function reviewThumbnail(path: string, scale: number, dark: boolean): Promise<Blob> {
+  const raw = await call<ArrayBuffer | number[] | Uint8Array>("review_thumbnail", {
+    request: { path, scale, dark },
+  });
+  const bytes = raw instanceof ArrayBuffer ? new Uint8Array(raw) : Uint8Array.from(raw);
+  return new Blob([bytes], { type: "image/png" });
+}
+
+/** The native open dialog for the key; null when cancelled (the key stays as it was). */
+export function reviewPickKey(): Promise<ReviewKey | null> {
+  return call<ReviewKey | null>("review_pick_key");
+}
+
+/** Uses the file at `path` as the key, or no key when null. */
+export function reviewSetKey(path: string | null): Promise<ReviewKey | null> {
+  return call<ReviewKey | null>("review_set_key", { request: { path } });
+}
+
+/** Writes the summary CSV through the save dialog; the path written, null when cancelled. */
+export function reviewExportSummary(rows: SummaryRow[]): Promise<string | null> {
+  return call<string | null>("review_export_summary", { request: { rows } });
+}
+
+/** Calls back when several files or a folder were dropped on the window. */
+export function onReview(cb: (d: ReviewDrop) => void): Promise<UnlistenFn> {
+  return listen<ReviewDrop>("curvelab://review", (e) => cb(e.payload));
 }

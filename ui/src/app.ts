@@ -5,6 +5,8 @@ import "./formula/formula.css";
 import "./help/guidance.css";
 import type { Evaluation, Xy } from "./api";
 import * as api from "./api";
+import { mountMakeExercise } from "./exercise/make";
+import { ExerciseMode } from "./exercise/mode";
 import { mountHintsToggle, mountLanguage } from "./help/hints";
 import { decimalComma, onLanguage, playAria, playLabel, t, translateSentence } from "./i18n";
 import { mountCanvasKeys, mountShortcuts, parseNumber } from "./input/keyboard";
@@ -20,6 +22,7 @@ import { mountToolbar } from "./panels/toolbar";
 import { showWeights } from "./panels/weights";
 import { Scene } from "./render/scene";
 import { clampToPlane } from "./render/view";
+import { mountReview } from "./review/review";
 import { type FrameSink, Loop } from "./sim/loop";
 import { pointsPerSecond, speedText } from "./sim/speed";
 
@@ -45,7 +48,14 @@ export async function start(doc: Document): Promise<void> {
     kinds.some((k) => k.id === "hermite-1") ? "hermite-1" : undefined,
   );
   const ui = new Ui(doc, win, model);
+  const exercises = new ExerciseMode(doc, win, (text, level) => model.say(text, level));
+  ui.openExercise = (p) => {
+    if (p.exercise) void exercises.enter(p.exercise).then(() => model.say(`Opened ${p.name}`));
+  };
   ui.mount();
+  exercises.mount();
+  mountReview(doc, win, model);
+  mountMakeExercise(doc, model, exercises);
   mark("mounted");
   // The formula panel (with its typesetting), the tour and the examples are loaded after the
   // first frame is on screen: start-up is what a student waits for.
@@ -85,6 +95,8 @@ class Ui {
   private messageTimer: number | undefined;
   private readoutKey = "";
   private rCache: { buffer: Float64Array | null; points: Xy[] } = { buffer: null, points: [] };
+  /** Opens an exercise file that was opened or dropped (set by `start`). */
+  openExercise: ((p: api.OpenedProject) => void) | null = null;
 
   constructor(
     private readonly doc: Document,
@@ -148,7 +160,7 @@ class Ui {
   mount(): void {
     const { doc, model } = this;
     mountChooser(doc, model);
-    const files = mountToolbar(doc, model);
+    const files = mountToolbar(doc, model, (p) => this.openExercise?.(p));
     mountPointer(this.canvas, model, {
       view: this.scene.view,
       snapUnit: () => (this.snapGrid ? 10 : 1),

@@ -1,17 +1,20 @@
 //! CurveLab's core for the browser: the desktop app's commands, as WebAssembly functions.
 //!
-//! The request and reply shapes are the desktop shell's own: `dto.rs`, `error.rs` and `ops.rs`
+//! The request and reply shapes are the desktop shell's own: `dto.rs`, `error.rs` and `ops/`
 //! of `src-tauri` are compiled into this crate as they are (they do not use Tauri), so the
 //! UI's `api.ts` sends the same JSON to either backend. Requests and replies cross as JSON
 //! text (`serde_json` with `float_roundtrip`: every f64 arrives exactly as sent); samples and
 //! PNG files cross as typed arrays. A failure is thrown as the JSON of the shell's
-//! `AppError` `{ kind, message, line?, column? }`.
+//! `AppError` `{ kind, code, args, message, line?, column? }`.
 
 #[path = "../../src-tauri/src/dto.rs"]
 mod dto;
+// The shell's error codes include those of its file system and review, which only the desktop
+// makes; the browser's pickers report their own errors.
+#[allow(dead_code)]
 #[path = "../../src-tauri/src/error.rs"]
 mod error;
-#[path = "../../src-tauri/src/ops.rs"]
+#[path = "../../src-tauri/src/ops/mod.rs"]
 mod ops;
 
 use serde::de::DeserializeOwned;
@@ -19,7 +22,7 @@ use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::wasm_bindgen;
 
 use crate::dto::CurveDto;
-use crate::error::{AppError, CmdResult, ErrorKind};
+use crate::error::{AppError, CmdResult, ErrorKind, ShellCode};
 use crate::ops::{ImageRequest, Preset};
 
 /// A reply, or the JSON text of the error the UI receives.
@@ -134,12 +137,59 @@ pub fn render_png(request: &str) -> Reply<Vec<u8>> {
         .map_err(|e| error_json(&e))
 }
 
+/// The paper's task `{ task, seed }` (1 … 4), as the JSON `ExerciseDto`: the same on every machine.
+///
+/// # Errors
+/// The `AppError` JSON when the request is malformed or the task unknown.
+#[wasm_bindgen]
+pub fn generate_exercise(request: &str) -> Reply<String> {
+    reply(parse(request).and_then(ops::generate_exercise))
+}
+
+/// Scores the answer of `{ exercise, answer }`, as the JSON `Checked`.
+///
+/// # Errors
+/// The `AppError` JSON when the request is malformed or the answer cannot be scored.
+#[wasm_bindgen]
+pub fn check_answer(request: &str) -> Reply<String> {
+    reply(parse(request).and_then(ops::check_answer))
+}
+
+/// An exercise from `{ project, hidden, sketch, tolerance }`, as the JSON `ExerciseDto`.
+///
+/// # Errors
+/// The `AppError` JSON when the request is malformed or the exercise not valid.
+#[wasm_bindgen]
+pub fn make_exercise(request: &str) -> Reply<String> {
+    reply(parse(request).and_then(ops::make_exercise))
+}
+
+/// The exercise file of `{ exercise, preset }`: `{ name, text }`, the name to suggest and the text.
+///
+/// # Errors
+/// The `AppError` JSON when the request is malformed or the exercise not valid.
+#[wasm_bindgen]
+pub fn exercise_file(request: &str) -> Reply<String> {
+    reply(parse(request).and_then(|r| ops::exercise_file(&r)))
+}
+
+/// Reads the bytes of the exercise file `name` as the JSON `OpenedExercise` (its `path` is empty).
+///
+/// # Errors
+/// The `AppError` JSON naming the file, line and column of what could not be read.
+#[wasm_bindgen]
+pub fn open_exercise_bytes(name: &str, bytes: &[u8]) -> Reply<String> {
+    reply(ops::parse_exercise(bytes, name, String::new()))
+}
+
 /// Reads a request; a malformed one is a bug of the caller, reported as such.
 fn parse<T: DeserializeOwned>(json: &str) -> CmdResult<T> {
     serde_json::from_str(json).map_err(|e| {
-        AppError::new(
+        AppError::shell(
             ErrorKind::Internal,
-            format!("The request could not be read: {e}"),
+            ShellCode::BadRequest,
+            [("reason", e.to_string().into())],
+            format!("The request could not be read: {e}."),
         )
     })
 }
@@ -147,16 +197,21 @@ fn parse<T: DeserializeOwned>(json: &str) -> CmdResult<T> {
 fn reply<T: Serialize>(result: CmdResult<T>) -> Reply<String> {
     let value = result.map_err(|e| error_json(&e))?;
     serde_json::to_string(&value).map_err(|e| {
-        error_json(&AppError::new(
+        error_json(&AppError::shell(
             ErrorKind::Internal,
-            format!("The reply could not be written: {e}"),
+            ShellCode::Stopped,
+            [(
+                "reason",
+                format!("the reply could not be written: {e}").into(),
+            )],
+            format!("The work stopped: the reply could not be written: {e}."),
         ))
     })
 }
 
 fn error_json(err: &AppError) -> String {
     serde_json::to_string(err).unwrap_or_else(|_| {
-        r#"{"kind":"internal","message":"An error could not be reported."}"#.to_owned()
+        r#"{"kind":"internal","code":"internal.stopped","args":{"reason":"an error could not be reported"},"message":"The work stopped: an error could not be reported."}"#.to_owned()
     })
 }
 
@@ -241,6 +296,50 @@ mod tests {
             "first bytes: {:?}",
             &png[..8]
         );
+    }
+
+    #[test]
+    fn a_malformed_request_has_a_code_the_ui_words() {
+        let err = generate_exercise("[]").expect_err("no task");
+        let value: serde_json::Value = serde_json::from_str(&err).expect("the error is JSON");
+        assert_eq!(value["code"], "internal.bad-request", "error: {err}");
+        assert!(value["args"]["reason"].is_string(), "error: {err}");
+    }
+
+    #[test]
+    fn an_exercise_file_opens_as_a_project_with_its_exercise() {
+        let exercise = generate_exercise(r#"{"task":4,"seed":9}"#).expect("generates");
+        let request = format!(r#"{{"exercise":{exercise},"preset":"spreadsheet"}}"#);
+        let file: serde_json::Value =
+            serde_json::from_str(&exercise_file(&request).expect("writes")).expect("JSON");
+        assert_eq!(file["name"], "task4-seed9.csv", "file: {file}");
+        let text = file["text"].as_str().unwrap_or_default();
+        let opened: serde_json::Value =
+            serde_json::from_str(&open_bytes("task4-seed9.csv", text.as_bytes()).expect("opens"))
+                .expect("JSON");
+        let generated: serde_json::Value = serde_json::from_str(&exercise).expect("JSON");
+        assert_eq!(opened["exercise"], generated, "opened: {opened}");
+        let again: serde_json::Value = serde_json::from_str(
+            &open_exercise_bytes("task4-seed9.csv", text.as_bytes()).expect("opens"),
+        )
+        .expect("JSON");
+        assert_eq!(again["exercise"], generated, "opened: {again}");
+    }
+
+    #[test]
+    fn checking_the_solution_of_a_made_exercise_passes() {
+        let points = [[0, 0], [500, 600], [1000, 0]];
+        let project = serde_json::json!({ "curve": "bezier-2", "points": points, "arcs": [] });
+        let request = serde_json::json!({ "project": project, "hidden": [1], "sketch": false, "tolerance": null });
+        let exercise = make_exercise(&request.to_string()).expect("makes");
+        let check = format!(r#"{{"exercise":{exercise},"answer":[[500,600]]}}"#);
+        let checked: serde_json::Value =
+            serde_json::from_str(&check_answer(&check).expect("checks")).expect("JSON");
+        assert_eq!(checked["verdict"]["pass"], true, "checked: {checked}");
+        let wrong = format!(r#"{{"exercise":{exercise},"answer":[[500,0]]}}"#);
+        let checked: serde_json::Value =
+            serde_json::from_str(&check_answer(&wrong).expect("checks")).expect("JSON");
+        assert_eq!(checked["verdict"]["pass"], false, "checked: {checked}");
     }
 
     #[test]

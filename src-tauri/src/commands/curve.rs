@@ -1,4 +1,4 @@
-//! Curve commands: the kinds, sampling and evaluation (the work is in `ops.rs`).
+//! Curve commands: the kinds, sampling and evaluation (the work is in `ops/curve.rs`).
 //!
 //! The commands that compute are `async`: Tauri runs those on its worker threads, while a plain
 //! command runs on the main thread, where the window's input events wait for it. A dragged point

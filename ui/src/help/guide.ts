@@ -3,6 +3,7 @@
 import * as api from "../api";
 import { FormulaPanel } from "../formula/panel";
 import { applyStatic, language, onLanguage, t } from "../i18n";
+import { formatError } from "../i18n/errors";
 import { timed } from "../marks";
 import type { Model } from "../model/project";
 import { countEntries, EXAMPLES, type Example, exampleTitle } from "./examples";
@@ -58,7 +59,7 @@ export function mountGuidance(
       );
     } catch (e) {
       model.say(
-        t("msg.exampleFailed", { name: ex.file, error: api.toApiError(e).message }),
+        t("msg.exampleFailed", { name: ex.file, error: formatError(api.toApiError(e)) }),
         "error",
       );
     }

@@ -1,5 +1,6 @@
 // Hungarian messages (magyar).
 import type { Catalog } from "./en";
+import { errorsHu } from "./errors-hu";
 
 /** Every user-visible text in Hungarian. */
 export const hu: Catalog = {
@@ -59,7 +60,7 @@ export const hu: Catalog = {
   "hint.allPlaced":
     "Minden pont a helyén van: egy pontot húzással mozgathat, vagy a Törlés gombbal újrakezdheti",
   "hint.noVectors":
-    "A(z) {kind} görbének nincsenek vektorai: a pontokat bal kattintással helyezze el",
+    "A „{kind}” görbének nincsenek vektorai: a pontokat bal kattintással helyezze el",
   "msg.opened": "Megnyitva: {name}",
   "msg.example": "{count} pont beolvasva innen: {name}; a szimuláció elindult",
   "msg.exampleVectors":
@@ -72,7 +73,8 @@ export const hu: Catalog = {
   "weights.at": "t = {t} esetén, {arc}. ív:",
   "weights.more": "+ … (összesen {n} tag)",
   "msg.kindsFailed": "A görbetípusokat nem sikerült betölteni: {error}",
-  "ui.listEmpty": "Itt jelennek meg a lerakott pontok, vektorok és a kirajzolt mintapontok.",
+  "ui.listEmpty":
+    "Itt jelennek meg az elhelyezett pontok és vektorok, valamint a kirajzolt mintapontok.",
   "ui.listLabel": "Pontok, vektorok és kirajzolt mintapontok",
   "count.pointsVectors.one": "{n} pont és vektor",
   "count.pointsVectors.few": "{n} pont és vektor",
@@ -90,22 +92,22 @@ export const hu: Catalog = {
   "speed.instant": "azonnali",
   "msg.typeCount": "Írja be, hány pontja legyen a görbének",
   "msg.maxProject": "Egy projekt legfeljebb {n} pontot tartalmazhat",
-  "msg.fixedCount": "{kind}: mindig {n} pontja van",
+  "msg.fixedCount": "A „{kind}” görbének mindig {n} pontja van",
   "msg.wholeNumber": "A pontok száma csak egész szám lehet",
   "msg.minPoints": "{family} legalább {n} pontot igényel",
   "msg.maxPoints": "{family} legfeljebb {n} pontból állhat",
   "msg.usesFirst":
     "{kind}: az első {n} pontot használja; a többi {extra} bejegyzés halványan a listában marad",
-  "msg.needsOne": "{kind}: még egy bejegyzés hiányzik, folytassa a lerakást",
-  "msg.needsPoints": "{kind}: még {n} pont hiányzik, folytassa a lerakást",
-  "msg.needsPointsVectors": "{kind}: még {n} pont és vektor hiányzik, folytassa a lerakást",
+  "msg.needsOne": "{kind}: még egy bejegyzés hiányzik, folytassa az elhelyezést",
+  "msg.needsPoints": "{kind}: még {n} pont hiányzik, folytassa az elhelyezést",
+  "msg.needsPointsVectors": "{kind}: még {n} pont és vektor hiányzik, folytassa az elhelyezést",
   "msg.insertFixed":
-    "Pontot csak az n pontos görbékbe lehet beszúrni; {kind}: a pontok száma rögzített",
+    "Pontot csak az n pontos görbékbe lehet beszúrni; a „{kind}” görbe pontjainak száma rögzített",
   "msg.insertSelect":
     "Válasszon ki egy pontot, amelyet egy másik követ, hogy közéjük szúrhasson be",
-  "msg.tooFew": "{name}: túl kevés pont a(z) {kind} típushoz, folytassa a lerakást",
-  "msg.noCurveExport": "Előbb rakja le az összes pontot: még nincs exportálható görbe",
-  "msg.noCurveImage": "Előbb rakja le az összes pontot: még nincs menthető görbe",
+  "msg.tooFew": "{name}: túl kevés pont a „{kind}” típushoz, folytassa az elhelyezést",
+  "msg.noCurveExport": "Előbb helyezze el az összes pontot: még nincs exportálható görbe",
+  "msg.noCurveImage": "Előbb helyezze el az összes pontot: még nincs menthető görbe",
   "msg.exported": "Exportálva ide: {path}",
   "msg.imageSaved": "A kép mentve ide: {path}",
   "web.openPath":
@@ -115,15 +117,78 @@ export const hu: Catalog = {
     "A görbék magja váratlanul leállt ({error}); exportálja a munkáját, és töltse újra az oldalt",
   "web.readFailed": "A(z) {name} nem olvasható: {error}",
   "web.fileFailed": "A böngésző elutasította a(z) {type} fájlt: {error}",
-  "web.dropMany": "{n} fájlt húzott ide; egyszerre egy CSV-fájlt húzzon.",
-  "web.dropFolder": "Egy mappát húzott ide; egy CSV-fájlt húzzon.",
+  "web.dropMany":
+    "{n} fájlt húzott ide; egyszerre egy CSV-fájlt húzzon (sok munka egyszerre az asztali alkalmazásban ellenőrizhető).",
+  "web.dropFolder":
+    "Egy mappát húzott ide; egy CSV-fájlt húzzon (mappa az asztali alkalmazásban ellenőrizhető).",
+  "web.reviewDesktop":
+    "Sok beadott munka egyszerre az asztali alkalmazásban ellenőrizhető: az teljes mappákat olvas, és minden fájlt az elérési útja alapján tart számon, amire egy weboldal nem képes. Itt egyenként nyissa meg a munkákat a Megnyitás gombbal, vagy húzza őket az oldalra.",
   "msg.twoNumbers": "Írjon be két számot, például 120 vagy 120,5",
+  "review.show": "Munkák ellenőrzése…",
+  "review.show.title": "Sok beadott fájl ellenőrzése egyszerre: a görbéik galériája",
+  "review.title": "Beadott munkák ellenőrzése",
+  "review.files": "Fájlok kiválasztása…",
+  "review.files.title":
+    "Válassza ki az ellenőrizendő CSV-fájlokat (többet a Ctrl vagy a Shift billentyűvel)",
+  "review.folder": "Mappa kiválasztása…",
+  "review.folder.title": "Egy mappa összes CSV-fájljának ellenőrzése",
+  "review.key": "Megoldókulcs",
+  "review.keyNone": "nincs",
+  "review.keyPick": "Kulcs kiválasztása…",
+  "review.keyPick.title":
+    "Válassza ki a helyes megoldást (projekt vagy feladat CSV): minden beadott munkát ehhez mér",
+  "review.keyClear": "A kulcs eltávolítása",
+  "review.tolerance": "Tűrés",
+  "review.tolerance.title":
+    "Egy munka megfelel, ha görbéjének egyetlen része sincs ennél messzebb a kulcs görbéjétől",
+  "review.units": "egység",
+  "review.sort": "Rendezés",
+  "review.sort.name": "Fájlnév szerint",
+  "review.sort.best": "A kulcshoz legközelebbi elöl",
+  "review.sort.worst": "A kulcstól legtávolabbi elöl",
+  "review.export": "Összesítés exportálása…",
+  "review.export.title":
+    "Minden munka fájlja, típusa, pontjai, távolságai, eredménye és hibái egy CSV-fájlba",
+  "review.back": "Vissza a szerkesztőbe",
+  "review.galleryLabel": "Beadott munkák",
+  "review.keysHint":
+    "A nyílbillentyűk lépnek a munkák között; az Enter vagy egy kattintás megnyit egyet.",
+  "review.empty.title": "Egy egész csoport ellenőrzése egyszerre",
+  "review.empty.body":
+    "Válassza ki a hallgatók által beadott CSV-fájlokat vagy az őket tartalmazó mappát, vagy húzza őket erre az ablakra. Mindegyik kis képként jelenik meg; nyisson meg egyet, hogy lássa a kirajzolását. Válasszon kulcsot, és minden görbét a helyes megoldáshoz mér.",
+  "review.count.files.one": "{n} munka",
+  "review.count.files.few": "{n} munka",
+  "review.count.files.other": "{n} munka",
+  "review.count.problems.one": "{n} hibás",
+  "review.count.problems.few": "{n} hibás",
+  "review.count.problems.other": "{n} hibás",
+  "review.count.pass": "{n} megfelel",
+  "review.count.fail": "{n} nem felel meg",
+  "review.reading": "{read}/{total} beolvasva…",
+  "review.pass": "Megfelel",
+  "review.fail": "Nem felel meg",
+  "review.distance": "max. {max} · átlag {mean}",
+  "review.sketch": "nincs görbetípus: vázlat",
+  "review.pending": "Beolvasás…",
+  "review.unreadable": "Nem olvasható",
+  "review.problem": "Nem rajzolható",
+  "review.keyChosen": "Kulcs: {name}. Minden munkát ehhez mér.",
+  "review.keyRemoved": "A kulcs eltávolítva.",
+  "review.badTolerance": "A tűrés a vászon egységeiben megadott szám legyen, 0 vagy több",
+  "review.exported": "Az összesítés ide került: {path}",
+  "review.banner": "{i}. munka / {n}: {name}",
+  "review.prev": "◀",
+  "review.prev.title": "A galéria előző munkájának megnyitása",
+  "review.next": "▶",
+  "review.next.title": "A galéria következő munkájának megnyitása",
+  "review.backToGallery": "Vissza a galériába",
   "family.hermite": "A Hermite-görbe",
   "family.bezier": "A Bézier-görbe",
   "family.coons": "A Coons-görbe",
   "formula.general": "Általános alak",
   "formula.at": "t = {t} esetén, {arc}. ív (j = {j}):",
-  "formula.none": "Helyezze el az összes pontot, és indítsa el a szimulációt a számokhoz.",
+  "formula.none":
+    "Helyezze el az összes pontot, és indítsa el a szimulációt, hogy itt lássa a számokat.",
   "formula.degreeHermite":
     "n = {n} ív, mindegyik harmadfokú; a j. ív a P_j, P_{j+1}, V_j, V_{j+1} adatokat használja.",
   "formula.degreeBezier": "Fokszám n = {n}: {count} kontrollpont.",
@@ -133,7 +198,7 @@ export const hu: Catalog = {
   "about.hermite":
     "A Hermite-görbék interpolálnak: minden ív pontosan a P_j pontban kezdődik és pontosan a P_{j+1} pontban végződik. A vektorok nem a görbén fekszenek; V_j az ív elején vett érintő (a görbe ennek irányában hagyja el P_j-t), V_{j+1} a végén vett érintő, és a hosszabb vektor jobban maga felé húzza a görbét. A szomszédos ívek közös pontja és vektora miatt az ívek simán (C¹) csatlakoznak.",
   "about.bezier":
-    "A Bézier-görbék approximálnak: a görbe P_0-ban kezdődik és P_n-ben végződik, a többi pont csak maga felé húzza. A kontrollpoligon első és utolsó oldala a végpontokbeli érintő, és az egész görbe a pontjai konvex burkán belül marad. Minden pont az egész görbére hat: b_{n,i}(t) súlya t = i/n-nél a legnagyobb.",
+    "A Bézier-görbék approximálnak: a görbe P_0-ban kezdődik és P_n-ben végződik, a többi pont csak maga felé húzza. A kontrollpoligon első és utolsó oldala a végpontokbeli érintő, és az egész görbe a pontjai konvex burkán belül marad. Minden pont az egész görbére hat: a súlya, b_{n,i}(t), t = i/n-nél a legnagyobb.",
   "about.coons":
     "A Coons-féle harmadfokú görbék (egyenletes harmadfokú B-spline-ok) approximálnak: a görbe egyik kontrollponton sem halad át. A j. ív kezdőpontja R(0) = (P_j + 4P_{j+1} + P_{j+2})/6, végpontja R(1) = (P_{j+1} + 4P_{j+2} + P_{j+3})/6. R(0) a P_j P_{j+1} P_{j+2} háromszög P_{j+1}-ből induló súlyvonalán fekszik, félúton P_{j+1} és a háromszög súlypontja között (a P_{j+1}-től a P_j P_{j+2} szakasz felezőpontjáig vezető út harmadánál); R(1) ugyanígy adódik a P_{j+1} P_{j+2} P_{j+3} háromszögből. Minden ív csak négy ponttól függ, a szomszédos ívek C² folytonossággal csatlakoznak.",
   "help.offer": "Új a CurveLabban? A 12 lépéses bemutató a képernyő minden részét megmutatja.",
@@ -159,7 +224,7 @@ export const hu: Catalog = {
     "Ha minden pont a helyén van, a görbe pontról pontra rajzolódik ki. Az Indítás gomb megállítja és folytatja; a léptető gombok egy mintát lépnek vissza vagy előre.",
   "tour.speed.title": "5. Sebesség",
   "tour.speed.body": "Másodpercenként hány minta rajzolódik ki.",
-  "tour.dt.title": "6. Gyakoriság Δt",
+  "tour.dt.title": "6. Gyakoriság (Δt)",
   "tour.dt.body":
     "Két minta távolsága a t paraméterben. A szimuláció közben is módosítható: minden ív megtartja azt a Δt-t, amellyel kirajzolódott (a cikk 8. ábrája).",
   "tour.t.title": "7. A t paraméter",
@@ -178,4 +243,53 @@ export const hu: Catalog = {
   "tour.reset.title": "12. Törlés",
   "tour.reset.body":
     "Bármikor törli a rajzlapot és a szimulációt. A Példák menü kész görbéket mutat; a Súgó újra elindítja ezt a bemutatót.",
+  "ex.enter": "Feladatok",
+  "ex.enter.title": "Gyakorolja a cikk négy vizsgafeladatát",
+  "ex.make": "Feladat készítése…",
+  "ex.make.title": "Feladat készítése ebből a görbéből",
+  "ex.task": "Feladat",
+  "ex.task1": "1: Hermite-vektorok",
+  "ex.task2": "2: Hermite-ív vázlata",
+  "ex.task3": "3: Bézier-pontok",
+  "ex.task4": "4: Coons-pontok",
+  "ex.seed": "Mag",
+  "ex.new": "Új feladat",
+  "ex.openFile": "Feladatfájl megnyitása…",
+  "ex.check": "Ellenőrzés",
+  "ex.solution": "Megoldás mutatása",
+  "ex.hideSolution": "Megoldás elrejtése",
+  "ex.clear": "Válasz törlése",
+  "ex.save": "Feladat mentése…",
+  "ex.leave": "Kilépés a feladatokból",
+  "ex.prompt1":
+    "1. feladat: a Hermite-ív a vektorai nélkül látható. Helyezze el V0 és V1 végpontját (kattintson, majd húzással igazítson).",
+  "ex.prompt2":
+    "2. feladat: P0, P1 és a V0, V1 vektorok adottak. Rajzolja meg a Hermite-ívet az egérrel: nyomja le, rajzoljon, engedje fel.",
+  "ex.prompt3":
+    "3. feladat: a Bézier-görbe a pontjai nélkül látható. Helyezze el P0, P1, P2, P3 és P4 pontot.",
+  "ex.prompt4":
+    "4. feladat: a Coons-görbe R(0) és R(1) pontjával látható. Helyezze el P0, P1, P2 és P3 pontot.",
+  "ex.promptCustom": "Helyezze el ezeket: {names}, hogy a görbéje egyezzen a látottal.",
+  "ex.promptCustomSketch":
+    "Rajzolja meg az adott pontok görbéjét az egérrel: nyomja le, rajzoljon, engedje fel.",
+  "ex.progress": "elhelyezve: {done} / {total}",
+  "ex.pass": "Helyes! Legnagyobb távolság {max}, átlag {mean} (tűrés {tol}).",
+  "ex.fail": "Még nem: legnagyobb távolság {max}, átlag {mean}, de a tűrés {tol}.",
+  "ex.incomplete": "Előbb helyezze el mindet: {names}.",
+  "ex.noSketch": "Előbb rajzolja meg a görbét.",
+  "ex.saved": "A feladat mentve ide: {path}",
+  "ex.opened": "Megnyitott feladat: {name}",
+  "ex.legend": "Piros: az adott görbe · zöld: az Ön válasza · szaggatott: a megoldás",
+  "ex.canvas":
+    "Feladatvászon: kattintással helyezze el a kért pontokat, húzással mozgassa őket; vázlatnál nyomja le és rajzoljon.",
+  "ex.seedBad": "A mag egy egész szám 0 és {max} között.",
+  "ex.makeTitle": "Feladat készítése ebből a görbéből",
+  "ex.makeHide": "Amit a diák elhelyez:",
+  "ex.makeSketch": "Inkább a görbe elrejtése: a diák megrajzolja",
+  "ex.makeTolerance": "Tűrés (vászonegység)",
+  "ex.makeOk": "Feladat készítése",
+  "ex.makeCancel": "Mégse",
+  "ex.makeNeedCurve": "Előbb fejezze be a görbét: a feladat teljes görbéből készül.",
+  "ex.toleranceBad": "A tűrés vászonegységben megadott szám, 0 vagy több (például 10).",
+  ...errorsHu,
 };

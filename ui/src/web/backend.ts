@@ -3,7 +3,7 @@
 // web build) and calls it exactly as it calls Tauri's `invoke` and `listen`.
 
 import init, * as core from "curvelab-wasm";
-import type { ApiError, OpenedProject } from "../api";
+import type { ApiError, OpenedExercise, OpenedProject } from "../api";
 import { t } from "../i18n";
 import { type FileType, pickFile, saveFile } from "./files";
 
@@ -79,7 +79,19 @@ async function run(cmd: string, request: unknown): Promise<unknown> {
     case "set_dirty":
       dirty = (request as { dirty: boolean }).dirty;
       return null;
+    case "generate_exercise":
+      return JSON.parse(call(() => core.generate_exercise(json)));
+    case "check_answer":
+      return JSON.parse(call(() => core.check_answer(json)));
+    case "make_exercise":
+      return JSON.parse(call(() => core.make_exercise(json)));
+    case "save_exercise":
+      return saveExercise(json);
+    case "open_exercise":
+      return openExercise();
     default:
+      // The teacher's review reads many files and folders by their paths: the desktop's.
+      if (cmd.startsWith("review_")) throw fail("invalid-input", t("web.reviewDesktop"));
       throw fail("internal", t("web.unknownCommand", { name: cmd }));
   }
 }
@@ -101,14 +113,18 @@ function fail(kind: ApiError["kind"], message: string): ApiError {
   return { kind, message };
 }
 
-/** Reads a chosen or dropped file as the desktop reads one: at most one byte over the limit. */
-async function readProject(file: File): Promise<OpenedProject> {
-  let bytes: Uint8Array;
+/** A chosen or dropped file's bytes as the desktop reads them: at most one byte over the limit. */
+async function readBytes(file: File): Promise<Uint8Array> {
   try {
-    bytes = new Uint8Array(await file.slice(0, core.max_csv_bytes() + 1).arrayBuffer());
+    return new Uint8Array(await file.slice(0, core.max_csv_bytes() + 1).arrayBuffer());
   } catch (e) {
     throw fail("io", t("web.readFailed", { name: file.name, error: String(e) }));
   }
+}
+
+/** Reads a chosen or dropped CSV file (a project, or an exercise with its solution). */
+async function readProject(file: File): Promise<OpenedProject> {
+  const bytes = await readBytes(file);
   const opened = JSON.parse(call(() => core.open_bytes(file.name, bytes))) as OpenedProject;
   return { ...opened, path: file.name };
 }
@@ -119,6 +135,22 @@ async function openProject(): Promise<OpenedProject | null> {
   const opened = await readProject(picked.file);
   csvFile = { name: picked.file.name, handle: picked.handle };
   return opened;
+}
+
+async function openExercise(): Promise<OpenedExercise | null> {
+  const picked = await guarded("csv", () => pickFile(win, "csv"));
+  if (!picked) return null;
+  const bytes = await readBytes(picked.file);
+  const opened = JSON.parse(
+    call(() => core.open_exercise_bytes(picked.file.name, bytes)),
+  ) as OpenedExercise;
+  return { ...opened, path: picked.file.name };
+}
+
+async function saveExercise(json: string): Promise<string | null> {
+  const file = JSON.parse(call(() => core.exercise_file(json))) as { name: string; text: string };
+  const saved = await guarded("csv", () => saveFile(win, "csv", file.text, file.name, null, true));
+  return saved ? saved.name : null;
 }
 
 interface ExportRequest {

@@ -18,4 +18,9 @@ declare module "curvelab-wasm" {
   export function open_bytes(name: string, bytes: Uint8Array): string;
   export function export_csv(request: string): string;
   export function render_png(request: string): Uint8Array<ArrayBuffer>;
+  export function generate_exercise(request: string): string;
+  export function check_answer(request: string): string;
+  export function make_exercise(request: string): string;
+  export function exercise_file(request: string): string;
+  export function open_exercise_bytes(name: string, bytes: Uint8Array): string;
 }

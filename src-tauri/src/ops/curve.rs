@@ -1,15 +1,10 @@
-//! What the commands compute, without Tauri: the desktop shell wraps these in commands, and the
-//! WebAssembly build (`wasm/`, which includes this file with `dto.rs` and `error.rs`) exports the
-//! same functions to the browser, so both speak exactly the same request and reply shapes.
+//! The curve operations: the kinds, sampling and evaluation.
 
-use curvelab_core::{
-    basis, step_ts_from, Construction, CsvPreset, CurveFamily, CurveKind, RenderOptions, Scene,
-    Step, MAX_CSV_BYTES,
-};
+use curvelab_core::{basis, step_ts_from, Construction, CurveFamily, CurveKind, Step};
 use serde::{Deserialize, Serialize};
 
-use crate::dto::{xy, CurveDto, OpenedProject, Xy};
-use crate::error::{AppError, CmdResult, ErrorKind};
+use crate::dto::{xy, CurveDto, Xy};
+use crate::error::CmdResult;
 
 /// What the UI needs to know about a curve type to let the user place its points.
 #[derive(Debug, Clone, Serialize)]
@@ -197,90 +192,4 @@ pub(crate) fn basis_table(request: BasisRequest) -> CmdResult<BasisTable> {
         }
     }
     Ok(BasisTable { ts, values })
-}
-
-/// Reads the CSV project in `bytes`, named `name` in messages, that came from `path`.
-pub(crate) fn parse_project(bytes: &[u8], name: &str, path: String) -> CmdResult<OpenedProject> {
-    let project = curvelab_core::read_csv(bytes).map_err(|err| AppError::from_file(name, &err))?;
-    Ok(OpenedProject {
-        path,
-        name: name.to_owned(),
-        curve: project.curve.map(|k| k.id()),
-        points: project.placed().into_iter().map(xy).collect(),
-        replay: project.recorded_ts,
-    })
-}
-
-/// The request of `import_text`.
-#[derive(Debug, Clone, Deserialize)]
-pub(crate) struct ImportText {
-    name: String,
-    text: String,
-}
-
-/// Reads a CSV project given as text; nothing is read from disk.
-pub(crate) fn import_text(request: ImportText) -> CmdResult<OpenedProject> {
-    if request.text.len() > MAX_CSV_BYTES {
-        return Err(AppError::new(
-            ErrorKind::InvalidInput,
-            format!("{} is too large to import.", request.name),
-        ));
-    }
-    parse_project(request.text.as_bytes(), &request.name, String::new())
-}
-
-/// The CSV dialects the UI offers.
-#[derive(Debug, Clone, Copy, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub(crate) enum Preset {
-    Canonical,
-    Spreadsheet,
-}
-
-/// The project as the text of a CSV file in the dialect `preset`.
-pub(crate) fn csv_text(project: &CurveDto, preset: Preset) -> CmdResult<String> {
-    let curve = project.curve()?;
-    let preset = match preset {
-        Preset::Canonical => CsvPreset::Canonical,
-        Preset::Spreadsheet => CsvPreset::Spreadsheet,
-    };
-    Ok(curvelab_core::export_csv(&curve, &project.arcs, preset)?)
-}
-
-/// The request of `save_image`.
-#[derive(Debug, Clone, Deserialize)]
-pub(crate) struct ImageRequest {
-    project: CurveDto,
-    scale: f32,
-    grid: bool,
-    indices: bool,
-}
-
-/// The project drawn as a PNG file (by the core, not a screenshot).
-pub(crate) fn png_bytes(request: &ImageRequest) -> CmdResult<Vec<u8>> {
-    let curve = request.project.curve()?;
-    let scene = Scene::from_curve(&curve, &request.project.arcs)?;
-    let options = RenderOptions {
-        scale: request.scale,
-        grid: request.grid,
-        indices: request.indices,
-        ..RenderOptions::default()
-    };
-    Ok(curvelab_core::render_png(&scene, &options)?)
-}
-
-impl AppError {
-    /// A core error about the file `name`, with the file's line and column when there are.
-    pub(crate) fn from_file(name: &str, err: &curvelab_core::Error) -> Self {
-        let kind = match err {
-            curvelab_core::Error::FileTooLarge { .. } => ErrorKind::Io,
-            _ => ErrorKind::Csv,
-        };
-        Self {
-            kind,
-            message: format!("{name}: {err}"),
-            line: err.line(),
-            column: err.column(),
-        }
-    }
 }
