@@ -5,7 +5,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
 
-bash scripts/build-app-debug.sh
+# The debug build, unless another program is under test (CURVELAB_APP, see tests/e2e/app.ts).
+if [ -z "${CURVELAB_APP:-}" ]; then
+  bash scripts/build-app-debug.sh
+fi
 
 xvfb_pid=""
 cleanup() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true; }

@@ -2,7 +2,7 @@
 // to the next redraw of the curve (performance marks "drag-move" and "curve-drawn", read through
 // WebDriver), IPC round trip included. Writes its table into docs/performance.md.
 import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
-import { tmpdir } from "node:os";
+import { loadavg, tmpdir } from "node:os";
 import { join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import { describe, expect, it } from "vitest";
@@ -10,6 +10,8 @@ import { type Browser, useApp } from "../e2e/app";
 import { answerDialog, planeToScreen, setInput, waitForSim, xdo } from "../e2e/ui";
 
 const repo = resolve(fileURLToPath(new URL("../..", import.meta.url)));
+/** The machine's load when the benchmark started (1-minute average). */
+const loadAtStart = loadavg()[0] as number;
 const results: string[] = [];
 const parts: string[] = [];
 const simRows: string[] = [];
@@ -45,13 +47,58 @@ function percentile(sorted: number[], p: number): number {
   return sorted[Math.min(sorted.length - 1, Math.floor((p / 100) * sorted.length))] as number;
 }
 
+/**
+ * For each pointer move: the time until the canvas first shows a curve sampled for that move or
+ * a later one. The marks carry the move's number (`Model.moves`); a curve drawn from an earlier
+ * request does not count. Moves that no drawn curve answers (skipped over) are left out.
+ */
+/**
+ * While the benchmark's timings are on: the interval between animation frames ("page.frame")
+ * and how long a zero timeout waits ("page.busy"): how busy the page's thread is, our script
+ * and WebKit's style, layout and paint together. Runs until `stopWatching`.
+ */
+async function watchPage(b: Browser): Promise<void> {
+  await b.execute(() => {
+    const out = (globalThis as { curvelabTimings?: [string, number][] }).curvelabTimings;
+    if (!out) return;
+    (globalThis as { curvelabWatch?: boolean }).curvelabWatch = true;
+    let last = performance.now();
+    const frame = (t: number) => {
+      if (!(globalThis as { curvelabWatch?: boolean }).curvelabWatch) return;
+      out.push(["page.frame", t - last]);
+      last = t;
+      requestAnimationFrame(frame);
+    };
+    requestAnimationFrame(frame);
+    const busy = () => {
+      const t0 = performance.now();
+      setTimeout(() => {
+        if (!(globalThis as { curvelabWatch?: boolean }).curvelabWatch) return;
+        out.push(["page.busy", performance.now() - t0]);
+        busy();
+      }, 0);
+    };
+    busy();
+  });
+}
+
+async function stopWatching(b: Browser): Promise<void> {
+  await b.execute(() => {
+    (globalThis as { curvelabWatch?: boolean }).curvelabWatch = false;
+  });
+}
+
 async function latencies(b: Browser): Promise<number[]> {
   return b.execute(() => {
-    const moves = performance.getEntriesByName("drag-move").map((e) => e.startTime);
-    const drawn = performance.getEntriesByName("curve-drawn").map((e) => e.startTime);
-    return moves.flatMap((t) => {
-      const next = drawn.find((d) => d >= t);
-      return next === undefined ? [] : [next - t];
+    const entries = (name: string) =>
+      performance
+        .getEntriesByName(name)
+        .map((e) => [e.startTime, Number((e as PerformanceMark).detail)] as [number, number]);
+    const moves = entries("drag-move");
+    const drawn = entries("curve-drawn");
+    return moves.flatMap(([t, move]) => {
+      const next = drawn.find(([d, of]) => d >= t && of >= move);
+      return next === undefined ? [] : [next[0] - t];
     });
   });
 }
@@ -79,11 +126,13 @@ describe("dragging a point of a 200-point curve", () => {
       xdo("mousedown", "1");
       // Let the press be handled (it grabs the point and draws the still layer) before moving.
       await b().pause(300);
+      await watchPage(b());
       for (let i = 1; i <= 150; i++) {
         xdo("mousemove", String(sx + (i % 50)), String(sy - Math.floor(i / 3)));
         await b().pause(8);
       }
       xdo("mouseup", "1");
+      await stopWatching(b());
       await b().pause(500);
       const ms = (await latencies(b())).sort((p, q) => p - q);
       expect(ms.length).toBeGreaterThan(5);
@@ -167,10 +216,12 @@ describe("dragging a point of a 200-point curve", () => {
       "",
       "From the pointer event that moves a point to the next redraw of the curve on the canvas",
       "(performance marks `drag-move` → `curve-drawn`, read through WebDriver), the IPC round trip",
-      "to the core included. Debug build (`tauri build --debug --no-bundle`: WebDriver drives only",
-      "that one), 150 pointer moves 8 ms apart, under Xvfb on this 2-core machine.",
+      "to the core included. A move counts as shown when the canvas shows a curve sampled for that",
+      "move or a later one (the marks carry the move's number). The release program",
+      "(`npm run build`), 150 pointer moves 8 ms apart (125 Hz, xdotool), under Xvfb on this",
+      "2-core machine, which has no GPU.",
       "",
-      `Measured with \`npm run bench:ui\` on ${new Date().toISOString().slice(0, 10)}.`,
+      `Measured with \`npm run bench:ui\` on ${new Date().toISOString().slice(0, 10)}, load average ${loadAtStart.toFixed(1)} at the start.`,
       "",
       "| curve | pointer events | median ms | p95 ms | max ms |",
       "| --- | ---: | ---: | ---: | ---: |",
@@ -178,7 +229,9 @@ describe("dragging a point of a 200-point curve", () => {
       "",
       "Where the time goes (`globalThis.curvelabTimings`, filled by `timed` in `ui/src/marks.ts`",
       "while the benchmark runs): `drag.*` is the pointer handler, `frame.*` the parts of an",
-      "animation frame, `ipc.*` a command's round trip as the page sees it.",
+      "animation frame, `ipc.*` a command's round trip as the page sees it. While the point moves,",
+      "`page.frame` is the interval between animation frames and `page.busy` how long a zero",
+      "timeout waits: how busy the page's one thread is, with WebKit's style, layout and paint.",
       "",
       "| curve | part | calls | median ms | p95 ms |",
       "| --- | --- | ---: | ---: | ---: |",

@@ -5,6 +5,7 @@ import "./formula/formula.css";
 import "./help/guidance.css";
 import type { Evaluation, Xy } from "./api";
 import * as api from "./api";
+import { setAttr, setDisabled, setText } from "./dom";
 import { mountMakeExercise } from "./exercise/make";
 import { ExerciseMode } from "./exercise/mode";
 import { mountHintsToggle, mountLanguage } from "./help/hints";
@@ -117,7 +118,7 @@ class Ui {
         rPoints: m.kind.family === "coons" ? this.rPoints() : [],
         moving: m.dragging ? m.selected : null,
       }),
-      samples: () => ({ samples: m.samples, plotted: m.plotted }),
+      samples: () => ({ samples: m.samples, plotted: m.plotted, ofMove: m.samplesOfMove }),
       overlay: () => {
         const c = m.current();
         return {
@@ -266,8 +267,8 @@ class Ui {
       place(hint, v.sx(0) + 12, v.sy(700) + 12, w, h);
       return;
     }
-    coords.hidden = false;
-    coords.textContent = `x ${p[0]}   y ${p[1]}`;
+    if (coords.hidden) coords.hidden = false;
+    setText(coords, `x ${p[0]}   y ${p[1]}`);
     place(coords, px + 16, py + 16, w, h, px, py);
     place(hint, px + 16, py - 16 - hint.offsetHeight, w, h, px, py);
   }
@@ -283,7 +284,9 @@ class Ui {
     const hint = req(this.doc, "hint");
     const refused = performance.now() < this.refusedUntil;
     const text = refused ? this.refusedText : this.model.hint();
-    hint.textContent = translateSentence(text);
+    const shown = translateSentence(text);
+    if (hint.textContent === shown && hint.classList.contains("refused") === refused) return;
+    hint.textContent = shown;
     hint.classList.toggle("refused", refused);
     hint.classList.toggle("empty", text === "");
     this.cursor(...this.lastCursor); // its size changed: place it again
@@ -393,9 +396,8 @@ class Ui {
   private updateControls(): void {
     const { doc, model } = this;
     const s = model.simState;
-    const dis = (id: string, v: boolean) => {
-      (req(doc, id) as HTMLButtonElement | HTMLInputElement).disabled = v;
-    };
+    const dis = (id: string, v: boolean) =>
+      setDisabled(req(doc, id) as HTMLButtonElement | HTMLInputElement, v);
     const idle = s === "idle";
     dis("reset", model.points.length === 0 && idle);
     dis("play", idle);
@@ -411,8 +413,8 @@ class Ui {
     dis("insert-point", model.selected === null || !isVariable(model.kind));
     const play = req(doc, "play");
     const label = playLabel(s);
-    play.textContent = label;
-    play.setAttribute("aria-label", playAria(s));
+    setText(play, label);
+    setAttr(play, "aria-label", playAria(s));
   }
 
   /** t, arc and scrubber readouts; cheap, runs each frame but touches the DOM only on change. */

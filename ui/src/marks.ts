@@ -5,8 +5,11 @@ const counts = new Map<string, number>();
 /** How many marks of one name are kept before the oldest are dropped. */
 const KEEP = 5000;
 
-/** Records `performance.mark(name)`, at `startTime` when given; drops that name's marks every KEEP. */
-export function mark(name: string, startTime?: number): void {
+/**
+ * Records `performance.mark(name)`, at `startTime` when given and carrying `detail` when given;
+ * drops that name's marks every KEEP.
+ */
+export function mark(name: string, startTime?: number, detail?: unknown): void {
   const n = (counts.get(name) ?? 0) + 1;
   if (n > KEEP) {
     performance.clearMarks(name);
@@ -14,7 +17,10 @@ export function mark(name: string, startTime?: number): void {
   } else {
     counts.set(name, n);
   }
-  performance.mark(name, startTime === undefined ? undefined : { startTime });
+  performance.mark(
+    name,
+    startTime === undefined && detail === undefined ? undefined : { startTime, detail },
+  );
 }
 
 /** Where `timed` writes when a benchmark has asked for it (an array on `globalThis`). */

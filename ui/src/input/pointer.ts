@@ -78,9 +78,10 @@ export function mountPointer(canvas: HTMLCanvasElement, model: Model, host: Poin
     const [px, py] = local(e);
     if (dragging !== null) {
       const p = planeAt(px + grab[0], py + grab[1]);
-      // For the drag benchmark: from this pointer event to the next "curve-drawn" mark.
-      mark("drag-move", e.timeStamp);
       timed("drag.move", () => model.moveLive(dragging as number, p));
+      // For the drag benchmark: from this pointer event to the first "curve-drawn" mark of a
+      // curve sampled for this move or a later one.
+      mark("drag-move", e.timeStamp, model.moves);
       timed("drag.cursor", () => host.cursor(p, px, py));
       return;
     }

@@ -264,6 +264,8 @@ describe("editing and undo", () => {
     expect(b.calls.length - n, `calls ${b.calls.length - n}`).toBeLessThanOrEqual(3);
     expect(b.calls.at(-1)?.points[1]).toEqual([110, 0]);
     expect(m.simState).toBe("done");
+    expect(m.moves, "every move counted").toBe(10);
+    expect(m.samplesOfMove, "the samples shown answer the last move").toBe(10);
     await m.undo();
     expect(m.points[1]).toEqual([100, 0]);
     await m.undo();

@@ -105,6 +105,10 @@ export class Model {
   private livePending = false;
   /** The entry moved since the live re-plot last asked the core, or "many". */
   private liveMoved: number | "many" | null = null;
+  /** How many live moves there were (`moveLive`), so that a drawn curve can say which it shows. */
+  moves = 0;
+  /** The value of `moves` when the current samples were asked for: they show every move up to it. */
+  samplesOfMove = 0;
   private liveInFlight: Promise<void> | null = null;
   private stepChain: Promise<void> = Promise.resolve();
 
@@ -295,6 +299,7 @@ export class Model {
     const p = this.points[i];
     if (!p || (p[0] === xy[0] && p[1] === xy[1])) return;
     this.points[i] = [xy[0], xy[1]];
+    this.moves++;
     this.liveMoved = this.liveMoved === null || this.liveMoved === i ? i : "many";
     this.changed();
     this.requestLive();
@@ -491,6 +496,7 @@ export class Model {
     if (!this.complete || this.simState !== "done" || old.length === 0) return this.replot();
     const gen = ++this.generation;
     this.resampling = false;
+    const ofMove = this.moves;
     try {
       const part = await this.backend.sampleCurve(
         this.curve,
@@ -500,6 +506,7 @@ export class Model {
       );
       if (gen !== this.generation) return;
       this.samples = spliceArcs(old, part);
+      this.samplesOfMove = ofMove;
     } catch (e) {
       if (gen !== this.generation) return;
       this.say(errorText(e), "error");
@@ -512,6 +519,7 @@ export class Model {
 
   /** Asks the core for samples; false when the answer is stale or an error (then said). */
   private async fetch(gen: number): Promise<boolean> {
+    const ofMove = this.moves;
     try {
       const s = await this.backend.sampleCurve(
         this.curve,
@@ -520,6 +528,7 @@ export class Model {
       );
       if (gen !== this.generation) return false;
       this.samples = s;
+      this.samplesOfMove = ofMove;
       return true;
     } catch (e) {
       if (gen !== this.generation) return false;

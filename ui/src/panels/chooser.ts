@@ -1,5 +1,6 @@
 // The curve chooser (A) grouped by Interpolation/Approximation, and the point count (H, I).
 import type { KindInfo } from "../api";
+import { setDisabled, setText } from "../dom";
 import { onLanguage, t, tn } from "../i18n";
 import { DEGREE_NOTE, isVariable } from "../model/kinds";
 import type { Model } from "../model/project";
@@ -60,16 +61,17 @@ export function mountChooser(doc: Document, model: Model): void {
   const sync = () => {
     const k = model.kind;
     for (const el of fieldset.querySelectorAll<HTMLInputElement>("input[name=curve]")) {
-      el.checked = el.value === k.id;
+      const checked = el.value === k.id;
+      if (el.checked !== checked) el.checked = checked;
     }
     const variable = isVariable(k);
-    count.disabled = !variable;
-    set.disabled = !variable;
-    count.min = String(k.minPoints);
-    if (doc.activeElement !== count)
-      count.value = String(variable ? model.target : (k.fixedPoints ?? ""));
+    setDisabled(count, !variable);
+    setDisabled(set, !variable);
+    if (count.min !== String(k.minPoints)) count.min = String(k.minPoints);
+    const value = String(variable ? model.target : (k.fixedPoints ?? ""));
+    if (doc.activeElement !== count && count.value !== value) count.value = value;
     const pts = variable ? model.target : (k.fixedPoints ?? 0);
-    note.textContent = describe(k, pts);
+    setText(note, describe(k, pts));
   };
   model.events.on("project", sync);
   onLanguage(sync);

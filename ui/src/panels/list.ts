@@ -1,4 +1,5 @@
 // The list (B): points, vectors and every plotted sample, virtualised (only visible rows exist).
+import { setAttr, setText } from "../dom";
 import { decimalComma, type Lang, language, onLanguage } from "../i18n";
 import type { Model } from "../model/project";
 import { sampleAt } from "../model/sampling";
@@ -36,7 +37,9 @@ export class ListView {
   private lastKey = "";
   private follow = true;
   private version = 0;
-  private lastTotal = 0;
+  private lastTotal = -1;
+  /** The row elements, reused from frame to frame: only what changed in them is written. */
+  private readonly pool: HTMLElement[] = [];
 
   constructor(
     doc: Document,
@@ -82,9 +85,9 @@ export class ListView {
     this.dirty = false;
     const m = this.model;
     const total = this.rowCount;
-    this.box.dataset.rows = String(total);
-    this.box.dataset.samples = String(m.plotted);
-    this.spacer.style.height = `${total * ROW_H}px`;
+    if (this.box.dataset.rows !== String(total)) this.box.dataset.rows = String(total);
+    if (this.box.dataset.samples !== String(m.plotted)) this.box.dataset.samples = String(m.plotted);
+    if (total !== this.lastTotal) this.spacer.style.height = `${total * ROW_H}px`;
     // While samples arrive, a list scrolled to its end stays at its end.
     if (this.follow && total > this.lastTotal && m.plotted > 0)
       this.box.scrollTop = this.box.scrollHeight;
@@ -96,39 +99,47 @@ export class ListView {
     // Rows before the last plotted one do not change while plotting, so only new ones are added.
     if (key === this.lastKey) return;
     this.lastKey = key;
-    this.rows.style.transform = `translateY(${first * ROW_H}px)`;
+    const shift = `translateY(${first * ROW_H}px)`;
+    if (this.rows.style.transform !== shift) this.rows.style.transform = shift;
     const doc = this.box.ownerDocument;
-    const frag = doc.createDocumentFragment();
-    for (let r = first; r < last; r++) frag.append(this.row(doc, r));
-    this.rows.replaceChildren(frag);
+    const n = last - first;
+    while (this.pool.length < n) this.pool.push(emptyRow(doc));
+    if (this.rows.childElementCount !== n || this.rows.firstElementChild !== (this.pool[0] ?? null))
+      this.rows.replaceChildren(...this.pool.slice(0, n));
+    for (let k = 0; k < n; k++) this.fill(this.pool[k] as HTMLElement, first + k);
   }
 
-  private row(doc: Document, r: number): HTMLElement {
+  /** Writes row `r` into `el`, touching only what differs from what it showed. */
+  private fill(el: HTMLElement, r: number): void {
     const m = this.model;
-    const el = doc.createElement("li");
-    el.className = "list-row";
-    el.setAttribute("aria-setsize", String(this.rowCount));
-    el.setAttribute("aria-posinset", String(r + 1));
+    setAttr(el, "aria-setsize", String(this.rowCount));
+    setAttr(el, "aria-posinset", String(r + 1));
     let cells: string[];
+    let className = "list-row";
     if (r < m.points.length) {
       const p = m.points[r] ?? [0, 0];
       const label = m.label(r);
       const kind = label.charAt(0);
-      el.classList.add(kind === "V" ? "row-v" : "row-p");
-      if (r >= m.required) el.classList.add("row-unused");
-      if (r === m.selected) el.classList.add("row-selected");
-      el.dataset.entry = String(r);
+      className += kind === "V" ? " row-v" : " row-p";
+      if (r >= m.required) className += " row-unused";
+      if (r === m.selected) className += " row-selected";
+      if (el.dataset.entry !== String(r)) el.dataset.entry = String(r);
       cells = [kind, label.slice(1), "", fmtXy(p[0]), fmtXy(p[1])];
     } else {
       const s = sampleAt(m.samples, r - m.points.length);
-      el.classList.add("row-c");
+      className += " row-c";
+      if (el.dataset.entry !== undefined) delete el.dataset.entry;
       cells = ["C", String(s.arc), fmtT(s.t), fmtXy2(s.x), fmtXy2(s.y)];
     }
-    for (const c of cells) {
-      const span = doc.createElement("span");
-      span.textContent = c;
-      el.append(span);
-    }
-    return el;
+    if (el.className !== className) el.className = className;
+    cells.forEach((c, i) => setText(el.children[i] as HTMLElement, c));
   }
+}
+
+/** A list row with its five cells (kind, index or arc, t, x, y). */
+function emptyRow(doc: Document): HTMLElement {
+  const el = doc.createElement("li");
+  el.className = "list-row";
+  for (let i = 0; i < 5; i++) el.append(doc.createElement("span"));
+  return el;
 }

@@ -12,7 +12,8 @@ import { View } from "./view";
 /** Where the scene reads what to draw. */
 export interface SceneSource {
   points(): PointsState;
-  samples(): { samples: Float64Array; plotted: number };
+  /** The samples, and the number of the drag move they were sampled for (see `Model.moves`). */
+  samples(): { samples: Float64Array; plotted: number; ofMove: number };
   overlay(): OverlayState;
 }
 
@@ -132,11 +133,13 @@ export class Scene {
       this.gridDirty = false;
     }
     let curveDrawn = false;
+    let ofMove = 0;
     if (this.curveDirty) {
       const s = this.source.samples();
       timed("scene.curve", () => this.painter.sync(this.curve.ctx, v, s.samples, s.plotted));
       const total = Math.floor(s.samples.length / 4);
       curveDrawn = total > 0 && s.plotted === total;
+      ofMove = s.ofMove;
       this.curveDirty = false;
     }
     if (this.pointsDirty) {
@@ -158,7 +161,8 @@ export class Scene {
       this.painted = true;
       mark("first-frame");
     }
-    if (curveDrawn) mark("curve-drawn");
+    // For the drag benchmark: which pointer move the curve now on the canvas answers.
+    if (curveDrawn) mark("curve-drawn", undefined, ofMove);
     return true;
   }
 }
