@@ -12,7 +12,7 @@ say() { printf 'setup: %s\n' "$*"; }
 
 app_packages=(libwebkit2gtk-4.1-dev build-essential curl wget file libxdo-dev libssl-dev
   libayatana-appindicator3-dev librsvg2-dev)
-test_packages=(xvfb xauth webkit2gtk-driver xdotool)
+test_packages=(xvfb xauth webkit2gtk-driver xdotool imagemagick)
 
 packages=("${app_packages[@]}")
 $want_test && packages+=("${test_packages[@]}")

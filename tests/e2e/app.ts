@@ -1,4 +1,5 @@
 // Opens the real CurveLab app through tauri-driver and gives tests a few helpers.
+import { execFileSync } from "node:child_process";
 import { mkdirSync } from "node:fs";
 import { join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
@@ -59,10 +60,23 @@ export function screenshotOnFailure(getBrowser: () => Browser | undefined): void
     if (state !== "fail" || !browser) return;
     mkdirSync(SCREENSHOT_DIR, { recursive: true });
     const file = join(SCREENSHOT_DIR, `${ctx.task.name.replace(/[^a-z0-9]+/gi, "-")}.png`);
-    return browser.saveScreenshot(file).then(() => {
+    return screenshot(browser, file).then(() => {
       console.error(`screenshot of the failed test: ${file}`);
     });
   });
+}
+
+/**
+ * Saves a picture of the screen as PNG: of the X display the app runs on (ImageMagick's
+ * `import`), which also shows native dialogs. WebKit's own snapshot (WebDriver's screenshot)
+ * is the fallback: with WebKit's software renderer it can wait forever after a pointer drag.
+ */
+export async function screenshot(browser: Browser, file: string): Promise<void> {
+  try {
+    execFileSync("import", ["-window", "root", file], { stdio: "ignore", timeout: 20_000 });
+  } catch {
+    await browser.saveScreenshot(file);
+  }
 }
 
 /** The outcome of calling a command from inside the web view. */

@@ -4,7 +4,7 @@
 import { mkdirSync } from "node:fs";
 import { join } from "node:path";
 import { describe, expect, it } from "vitest";
-import { type Browser, FIXTURES, invokeInPage, SCREENSHOT_DIR, useApp } from "./app";
+import { type Browser, FIXTURES, invokeInPage, SCREENSHOT_DIR, screenshot, useApp } from "./app";
 import { xdo } from "./ui";
 
 type Xy = [number, number];
@@ -139,15 +139,15 @@ describe("exercise mode", () => {
       await answer(b(), ex, true);
       const right = await verdict(b());
       expect(right.pass, `task ${task} right: ${right.text}`).toBe("true");
-      await b().saveScreenshot(`${SCREENSHOT_DIR}/exercise-task${task}-right.png`);
+      await screenshot(b(), `${SCREENSHOT_DIR}/exercise-task${task}-right.png`);
 
       await answer(b(), ex, false);
       const wrong = await verdict(b());
       expect(wrong.pass, `task ${task} wrong: ${wrong.text}`).toBe("false");
-      await b().saveScreenshot(`${SCREENSHOT_DIR}/exercise-task${task}-wrong.png`);
+      await screenshot(b(), `${SCREENSHOT_DIR}/exercise-task${task}-wrong.png`);
     }
     await b().$("#ex-solution").click();
-    await b().saveScreenshot(`${SCREENSHOT_DIR}/exercise-solution.png`);
+    await screenshot(b(), `${SCREENSHOT_DIR}/exercise-solution.png`);
     await b().$("#ex-leave").click();
     expect(await b().$("#exercise-mode").isDisplayed(), "left").toBe(false);
     expect(await b().$("#canvas").isDisplayed(), "normal canvas").toBe(true);

@@ -3,7 +3,7 @@ import { copyFileSync, existsSync, mkdtempSync, readFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { beforeEach, describe, expect, it } from "vitest";
-import { FIXTURES, SCREENSHOT_DIR, useApp } from "./app";
+import { FIXTURES, SCREENSHOT_DIR, screenshot, useApp } from "./app";
 import {
   answerDialog,
   chooseCurve,
@@ -104,7 +104,7 @@ describe("opening and exporting through the native dialogs", () => {
       expect(await textOf(b(), "#message")).toBe(
         "thousands-separator.csv: riadok 4, stĺpec 3: „1.234,5“ nie je číslo: má desatinnú bodku aj desatinnú čiarku (oddeľovače tisícov nie sú povolené)",
       );
-      await b().saveScreenshot(join(SCREENSHOT_DIR, "files-slovak-refusal.png"));
+      await screenshot(b(), join(SCREENSHOT_DIR, "files-slovak-refusal.png"));
     } finally {
       await choose("en");
     }

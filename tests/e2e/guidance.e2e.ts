@@ -2,11 +2,11 @@
 import { mkdirSync } from "node:fs";
 import { join } from "node:path";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { type Browser, openApp, SCREENSHOT_DIR, screenshotOnFailure } from "./app";
+import { type Browser, openApp, SCREENSHOT_DIR, screenshot, screenshotOnFailure } from "./app";
 
 async function shot(b: Browser, name: string): Promise<void> {
   mkdirSync(SCREENSHOT_DIR, { recursive: true });
-  await b.saveScreenshot(join(SCREENSHOT_DIR, `guidance-${name}.png`));
+  await screenshot(b, join(SCREENSHOT_DIR, `guidance-${name}.png`));
 }
 
 const bodyData = (b: Browser, key: string) =>

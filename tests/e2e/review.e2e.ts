@@ -6,7 +6,7 @@ import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { beforeAll, describe, expect, it } from "vitest";
-import { type Browser, invokeInPage, SCREENSHOT_DIR, useApp } from "./app";
+import { type Browser, invokeInPage, SCREENSHOT_DIR, screenshot, useApp } from "./app";
 import { answerDialog, keys, listCounts, setInput, waitForSim, xdo } from "./ui";
 
 /** The key: a cubic Bézier arch. */
@@ -142,7 +142,7 @@ async function textContent(b: Browser, selector: string): Promise<string> {
 
 async function shot(b: Browser, name: string): Promise<void> {
   mkdirSync(SCREENSHOT_DIR, { recursive: true });
-  await b.saveScreenshot(join(SCREENSHOT_DIR, name));
+  await screenshot(b, join(SCREENSHOT_DIR, name));
 }
 
 describe("reviewing a class's submissions", () => {
