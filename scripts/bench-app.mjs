@@ -23,7 +23,7 @@ import {
   writeFileSync,
 } from "node:fs";
 import { createServer } from "node:net";
-import { homedir, tmpdir } from "node:os";
+import { cpus, homedir, loadavg, tmpdir } from "node:os";
 import { join, relative, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 
@@ -42,6 +42,9 @@ const [SCREEN_W, SCREEN_H] = (process.env.BENCH_SCREEN ?? "1280x800").split("x")
 const LIMIT_EXE = 10 * 1024 * 1024;
 const LIMIT_DEB = 6 * 1024 * 1024;
 const LIMIT_RSS = 500 * 1024 * 1024;
+const LIMIT_START_MS = 1000;
+/** The machine's 1-minute load average when the benchmark started. */
+const LOAD_AT_START = loadavg()[0];
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 const median = (xs) => {
@@ -481,8 +484,11 @@ function writeSection(body) {
   if (start < 0) {
     doc = `${doc.trimEnd()}\n\n${heading}\n\n${body}`;
   } else {
-    // Keep every other section (curve core, PNG export, ...) as it is.
-    const next = doc.indexOf("\n## ", start + heading.length + 2);
+    // Keep every other section (curve core, PNG export, ...) as it is, and the markers of a
+    // section another benchmark writes ("<!-- drag:begin -->").
+    const after = start + heading.length + 2;
+    const ends = [doc.indexOf("\n## ", after), doc.indexOf("\n<!-- ", after)].filter((i) => i >= 0);
+    const next = ends.length ? Math.min(...ends) : -1;
     const rest = next < 0 ? "" : `\n${doc.slice(next + 1)}`;
     doc = `${doc.slice(0, start)}\n${heading}\n\n${body}${rest}`;
   }
@@ -570,19 +576,21 @@ if (!existsSync(DEBUG)) {
 }
 
 const date = new Date().toISOString().slice(0, 10);
+const gpu = existsSync("/dev/dri") && readdirSync("/dev/dri").some((f) => f.startsWith("renderD"));
 const cpu = (readFileSync("/proc/cpuinfo", "utf8").match(/model name\s*:\s*(.*)/) ?? [])[1] ?? "?";
 const lines = [];
 let soakNote = "";
 lines.push(
   `Measured by \`npm run bench:app\` (scripts/bench-app.sh, scripts/bench-app.mjs) on ${date}:`,
-  `Linux (Debian 12, WebKitGTK ${webkitVersion()}), ${cpu.trim()}, 2 cores shared with other work,`,
-  `Xvfb ${SCREEN_W}x${SCREEN_H}, no window manager. Limits in the last column.`,
+  `Linux (Debian 12, WebKitGTK ${webkitVersion()}), ${cpu.trim()}, ${cpus().length} cores, load average`,
+  `${LOAD_AT_START.toFixed(1)} at the start, Xvfb ${SCREEN_W}x${SCREEN_H}, no window manager, ${gpu ? "a GPU render node" : "no GPU (so WebKit's software renderer: `src-tauri/src/lib.rs`)"}.`,
+  "Limits in the last column.",
   "",
   "| what | measured | limit |",
   "| --- | --- | --- |",
   `| release program \`target/release/curvelab-app\` (stripped) | ${mb(exeSize)} (${exeSize} bytes) | ≤ 10 MB: ${check(exeSize <= LIMIT_EXE, "release binary size")} |`,
   `| \`.deb\` (${deb ? deb.f : "missing"}) | ${deb ? `${mb(debSize)} (${debSize} bytes)` : "not built"} | ≤ 6 MB: ${check(debSize <= LIMIT_DEB, ".deb size")} |`,
-  `| start-up to the drawn main screen, release build, median of ${RUNS} | ${startMedian.toFixed(0)} ms (runs: ${starts.map((s) => s.toFixed(0)).join(", ")}) | |`,
+  `| start-up to the drawn main screen, release build, median of ${RUNS} | ${startMedian.toFixed(0)} ms (runs: ${starts.map((s) => s.toFixed(0)).join(", ")}) | ≤ 1000 ms: ${check(startMedian <= LIMIT_START_MS, "start-up")} |`,
   `| memory after start: RSS of the app and its WebKit processes, median of ${RUNS} | ${mb(rssMedian)} (max ${mb(Math.max(...rssRuns))}; PSS, which counts shared library pages once: ${mb(median(pssRuns))}) | ≤ 500 MB: ${check(Math.max(...rssRuns) <= LIMIT_RSS, "RSS after start")} |`,
 );
 if (wd.error) {
