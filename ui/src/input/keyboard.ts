@@ -22,6 +22,8 @@ function inField(e: KeyboardEvent): boolean {
 /** Window-wide shortcuts: open, export, save image, undo/redo, play. */
 export function mountShortcuts(win: Window, model: Model, act: KeyActions): void {
   win.addEventListener("keydown", (e) => {
+    // In exercise mode the project is hidden: its shortcuts must not change it unseen.
+    if (win.document.body.dataset.exercise === "on") return;
     const mod = e.ctrlKey || e.metaKey;
     const key = e.key.toLowerCase();
     if (mod && !e.altKey) {

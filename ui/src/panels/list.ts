@@ -86,7 +86,8 @@ export class ListView {
     const m = this.model;
     const total = this.rowCount;
     if (this.box.dataset.rows !== String(total)) this.box.dataset.rows = String(total);
-    if (this.box.dataset.samples !== String(m.plotted)) this.box.dataset.samples = String(m.plotted);
+    if (this.box.dataset.samples !== String(m.plotted))
+      this.box.dataset.samples = String(m.plotted);
     if (total !== this.lastTotal) this.spacer.style.height = `${total * ROW_H}px`;
     // While samples arrive, a list scrolled to its end stays at its end.
     if (this.follow && total > this.lastTotal && m.plotted > 0)
