@@ -14,7 +14,7 @@ say() { printf 'setup: %s\n' "$*"; }
 app_packages=(libwebkit2gtk-4.1-dev build-essential curl wget file libxdo-dev libssl-dev
   libayatana-appindicator3-dev librsvg2-dev)
 # chromium: the web build's tests (tests/web) drive Debian's headless Chromium.
-test_packages=(xvfb xauth webkit2gtk-driver xdotool chromium)
+test_packages=(xvfb xauth webkit2gtk-driver xdotool imagemagick chromium)
 
 packages=("${app_packages[@]}")
 $want_test && packages+=("${test_packages[@]}")
