@@ -355,7 +355,6 @@ describe("exercises in the web build", () => {
     expect(await verdict(page)).toBe("true");
 
     // And so does the exercise's own Open.
-    await page.click("#ex-leave");
     const [again] = await Promise.all([page.waitForEvent("filechooser"), page.click("#ex-open")]);
     await again.setFiles({ name: "again.csv", mimeType: "text/csv", buffer: saved.bytes });
     expect(await message(page, "again.csv")).toContain("again.csv");
