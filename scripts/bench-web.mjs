@@ -35,7 +35,6 @@ const browser = await chromium.launch({
     "--disable-component-update", "--disable-sync", "--no-first-run"],
 });
 const bytes = [];
-const pageBytes = [];
 const times = [];
 try {
   for (let i = 0; i < RUNS; i++) {
@@ -56,8 +55,6 @@ try {
     await page.goto(server.url);
     await page.waitForFunction(() => typeof window.__interactive === "number");
     times.push(await page.evaluate(() => window.__interactive));
-    // What the page itself needed to become interactive, before the service worker's precache.
-    pageBytes.push(server.stats.bytes);
     // Everything the first visit fetches, the service worker's precache included.
     await page.evaluate(() => navigator.serviceWorker?.ready);
     await page.waitForTimeout(300);
@@ -78,8 +75,7 @@ for (const r of rows.sort((a, b) => b.gz - a.gz)) {
 }
 const sent = median(bytes);
 const ms = median(times);
-console.log(`\nfirst visit, transferred until interactive (median of ${RUNS}): ${(median(pageBytes) / 1000).toFixed(1)} kB`);
-console.log(`first visit, transferred (gzipped, median of ${RUNS}): ${(sent / 1000).toFixed(1)} kB (budget ${MAX_BYTES / 1000} kB)`);
+console.log(`\nfirst visit, transferred (gzipped, median of ${RUNS}): ${(sent / 1000).toFixed(1)} kB (budget ${MAX_BYTES / 1000} kB)`);
 console.log(`first interactive frame (median of ${RUNS}): ${ms.toFixed(0)} ms (budget ${MAX_MS} ms); runs: ${times.map((t) => t.toFixed(0)).join(", ")}`);
 if (sent > MAX_BYTES || ms > MAX_MS) {
   console.error("bench:web: over budget");
