@@ -15,7 +15,7 @@ say "compiling the core to WebAssembly"
 cargo build --locked --quiet -p curvelab-wasm --target wasm32-unknown-unknown --profile wasm
 rm -rf wasm/pkg
 wasm-bindgen --target web --no-typescript --out-dir wasm/pkg \
-  target/wasm32-unknown-unknown/wasm/curvelab_wasm.wasm
+  "${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/wasm/curvelab_wasm.wasm"
 if [ -x node_modules/.bin/wasm-opt ]; then
   say "optimizing the WebAssembly for size (wasm-opt -Oz)"
   node_modules/.bin/wasm-opt -Oz --enable-bulk-memory --enable-nontrapping-float-to-int \

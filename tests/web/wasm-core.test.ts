@@ -8,8 +8,7 @@ import { beforeAll, describe, expect, it } from "vitest";
 
 const REPO = join(import.meta.dirname, "..", "..");
 const CLI = join(
-  REPO,
-  "target",
+  process.env.CARGO_TARGET_DIR ?? join(REPO, "target"),
   "debug",
   process.platform === "win32" ? "curvelab.exe" : "curvelab",
 );
