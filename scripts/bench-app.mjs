@@ -6,8 +6,10 @@
 //             the settled main screen, found by polling screenshots of the X display
 //   memory    RSS of the app and all its child processes (WebKit's web and network processes)
 //   files     what the app wrote under its HOME, and whether it opened any TCP socket
-//   WebDriver debug build through tauri-driver: performance.mark("first-frame") when the UI sets it
-//   soak      debug build through WebDriver: many open_path + sample_curve cycles, RSS before/after
+//   WebDriver the release build through tauri-driver (which turns on the web view's automation):
+//             performance.mark("first-frame"), from navigation start and from the session request
+//             that starts the process
+//   soak      the same session: many open_path + sample_curve cycles, RSS before/after
 //
 // Environment: BENCH_RUNS (start-up runs, default 7), BENCH_SOAK_CYCLES (default 10000),
 // BENCH_SOAK_SECONDS (time cap for the soak, default 300), BENCH_NO_SOAK=1, BENCH_NO_WRITE=1.
@@ -29,7 +31,6 @@ import { fileURLToPath } from "node:url";
 
 const repo = resolve(fileURLToPath(new URL("..", import.meta.url)));
 const RELEASE = join(repo, "target", "release", "curvelab-app");
-const DEBUG = join(repo, "target", "debug", "curvelab-app");
 const DEB_DIR = join(repo, "target", "release", "bundle", "deb");
 const DOC = join(repo, "docs", "performance.md");
 const FIXTURE = join(repo, "tests", "fixtures", "figure8-hermite-n.csv");
@@ -336,7 +337,7 @@ async function startOnce(reference) {
   return { readyMs, reference, rss, sockets, files, pollMs: pollMsTotal / polls };
 }
 
-// ---------- WebDriver (debug build) ----------
+// ---------- WebDriver (the release build) ----------
 
 function freePort() {
   return new Promise((res, rej) => {
@@ -374,19 +375,20 @@ async function withDriver(fn) {
   try {
     for (let i = 0; i < 100 && !(await portOpen(port)); i++) await sleep(100);
     const t0 = performance.now();
+    const requested = Date.now();
     const browser = await remote({
       hostname: "127.0.0.1",
       port,
       logLevel: "error",
       capabilities: {
         "wdio:enforceWebDriverClassic": true,
-        "tauri:options": { application: DEBUG },
+        "tauri:options": { application: RELEASE },
       },
     });
     try {
       await browser.$("#app").waitForExist({ timeout: 30_000 });
       const sessionMs = performance.now() - t0;
-      return await fn(browser, sessionMs);
+      return await fn(browser, sessionMs, requested);
     } finally {
       await browser.deleteSession().catch(() => undefined);
     }
@@ -395,10 +397,11 @@ async function withDriver(fn) {
   }
 }
 
+/** The "first-frame" mark: [ms after navigation start, epoch ms], or null without it. */
 async function firstFrameMark(browser) {
   return browser.execute(() => {
     const e = performance.getEntriesByName("first-frame")[0];
-    return e ? e.startTime : null;
+    return e ? [e.startTime, performance.timeOrigin + e.startTime] : null;
   });
 }
 
@@ -445,7 +448,7 @@ function soakBatch(browser, mode, path, count) {
 }
 
 async function soak(browser) {
-  const pid = findByExe(DEBUG);
+  const pid = findByExe(RELEASE);
   if (!pid) return { error: "could not find the app's process" };
   let mode = "project";
   let note = "";
@@ -553,14 +556,15 @@ const startMedian = median(starts);
 const rssMedian = median(rssRuns);
 
 let wd = {};
-if (!existsSync(DEBUG)) {
-  wd = { error: `${relative(repo, DEBUG)} is not built (scripts/build-app-debug.sh)` };
+if (!existsSync(RELEASE)) {
+  wd = { error: `${relative(repo, RELEASE)} is not built (npm run build)` };
 } else {
   try {
-    wd = await withDriver(async (browser, sessionMs) => {
+    wd = await withDriver(async (browser, sessionMs, requested) => {
       await sleep(1000);
-      const mark = await firstFrameMark(browser);
-      const pid = findByExe(DEBUG);
+      const frame = await firstFrameMark(browser);
+      const mark = frame && { sinceNavigation: frame[0], sinceRequest: frame[1] - requested };
+      const pid = findByExe(RELEASE);
       const rss = pid ? treeRss(pid).total : NaN;
       let soakResult;
       if (process.env.BENCH_NO_SOAK === "1") soakResult = { error: "skipped (BENCH_NO_SOAK=1)" };
@@ -595,17 +599,17 @@ lines.push(
 );
 if (wd.error) {
   lines.push(
-    `| WebDriver measurements (debug build) | not measured: ${wd.error.split("\n")[0]} | |`,
+    `| WebDriver measurements (release build) | not measured: ${wd.error.split("\n")[0]} | |`,
   );
 } else {
   lines.push(
-    `| \`performance.mark("first-frame")\`, debug build through WebDriver | ${wd.mark === null ? "not measured: the UI sets no such mark" : `${wd.mark.toFixed(0)} ms after navigation start`} | |`,
-    `| memory after start, debug build through WebDriver | ${mb(wd.rss)} | |`,
+    `| \`performance.mark("first-frame")\`, release build through WebDriver (one run) | ${wd.mark === null ? "not measured: the UI sets no such mark" : `${wd.mark.sinceRequest.toFixed(0)} ms after the session was asked for, which starts the process (${wd.mark.sinceNavigation.toFixed(0)} ms after navigation start)`} | ≤ 1000 ms: ${wd.mark === null ? "not measured" : check(wd.mark.sinceRequest <= LIMIT_START_MS, "first-frame mark")} |`,
+    `| memory after start, release build through WebDriver | ${mb(wd.rss)} | |`,
   );
   const s = wd.soak;
   if (s.error) {
     lines.push(
-      `| soak: open_path + sample_curve cycles, debug build | not measured: ${s.error} | |`,
+      `| soak: open_path + sample_curve cycles, release build | not measured: ${s.error} | |`,
     );
   } else {
     const grew = s.growth > Math.max(20 * 1024 * 1024, 0.1 * s.warm);
@@ -615,7 +619,7 @@ if (wd.error) {
         ? `open_path + sample_curve cycles (${s.perCycle} samples each)`
         : "curve_kinds + app_version cycles (this build has no open_path/sample_curve)";
     lines.push(
-      `| soak: ${s.cycles} ${what} in ${s.seconds.toFixed(0)} s${s.cycles < SOAK_CYCLES ? ` (stopped at the ${SOAK_SECONDS} s cap)` : ""}, debug build through WebDriver | RSS ${mb(s.warm)} after 1000 cycles, ${mb(s.end)} at the end (${s.growth >= 0 ? "+" : ""}${mb(s.growth)}) | no growth beyond 20 MB or 10 %: ${grew ? "**grew**" : "ok"} |`,
+      `| soak: ${s.cycles} ${what} in ${s.seconds.toFixed(0)} s${s.cycles < SOAK_CYCLES ? ` (stopped at the ${SOAK_SECONDS} s cap)` : ""}, release build through WebDriver | RSS ${mb(s.warm)} after 1000 cycles, ${mb(s.end)} at the end (${s.growth >= 0 ? "+" : ""}${mb(s.growth)}) | no growth beyond 20 MB or 10 %: ${grew ? "**grew**" : "ok"} |`,
     );
     if (s.note) soakNote = `Soak: ${s.note}.`;
   }

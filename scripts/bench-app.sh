@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# `npm run bench:app`: builds the release program and .deb (scripts/build.sh) and the debug build
-# that WebDriver can drive (scripts/build-app-debug.sh), starts Xvfb on a free display, and runs
+# `npm run bench:app`: builds the release program and .deb (scripts/build.sh), starts Xvfb on a
+# free display, and runs
 # scripts/bench-app.mjs, which measures size, start-up, memory and a soak and writes the numbers
 # into docs/performance.md ("App"). Takes about 10 minutes when the builds are warm.
 #   BENCH_SKIP_BUILD=1 npm run bench:app    measure the binaries that are already built
@@ -22,7 +22,6 @@ fi
 
 if [ "${BENCH_SKIP_BUILD:-}" != "1" ]; then
   bash scripts/build.sh
-  bash scripts/build-app-debug.sh
 fi
 
 # Always a display of our own: screenshots must show nothing but the app. On a machine shared
