@@ -130,14 +130,16 @@ class Ui {
     this.list = new ListView(doc, model);
     const scene = this.scene;
     const list = this.list;
+    const app = this;
     const sink: FrameSink = {
       frame: () => {
         timed("frame.scene", () => scene.frame());
         timed("frame.list", () => list.frame());
         timed("frame.readouts", () => this.readouts());
+        if (this.cursorDirty) timed("frame.cursor", () => this.placeCursor());
       },
       get needsFrame() {
-        return scene.needsFrame || list.needsFrame;
+        return scene.needsFrame || list.needsFrame || app.cursorDirty;
       },
     };
     this.loop = new Loop(model, sink);
@@ -253,9 +255,23 @@ class Ui {
   // ---- hint and cursor -----------------------------------------------------------------------
 
   private lastCursor: [Xy | null, number, number] = [null, 0, 0];
+  /** The cursor's readout and the hint wait for the next frame to follow the pointer. */
+  private cursorDirty = false;
 
+  /**
+   * The pointer is at plane point `p` (null: it left the canvas), `px`, `py` in the canvas.
+   * The readout follows at the next frame: the pointer can move twice per frame, and each
+   * placement makes WebKit lay out the page again.
+   */
   private cursor(p: Xy | null, px: number, py: number): void {
     this.lastCursor = [p, px, py];
+    this.cursorDirty = true;
+    this.loop.wake();
+  }
+
+  private placeCursor(): void {
+    this.cursorDirty = false;
+    const [p, px, py] = this.lastCursor;
     const coords = req(this.doc, "coords");
     const hint = req(this.doc, "hint");
     const wrap = req(this.doc, "canvas-wrap");

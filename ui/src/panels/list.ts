@@ -133,7 +133,7 @@ export class ListView {
       cells = ["C", String(s.arc), fmtT(s.t), fmtXy2(s.x), fmtXy2(s.y)];
     }
     if (el.className !== className) el.className = className;
-    cells.forEach((c, i) => setText(el.children[i] as HTMLElement, c));
+    for (const [i, c] of cells.entries()) setText(el.children[i] as HTMLElement, c);
   }
 }
 
