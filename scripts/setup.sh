@@ -13,8 +13,12 @@ say() { printf 'setup: %s\n' "$*"; }
 
 app_packages=(libwebkit2gtk-4.1-dev build-essential curl wget file libxdo-dev libssl-dev
   libayatana-appindicator3-dev librsvg2-dev)
-# chromium: the web build's tests (tests/web) drive Debian's headless Chromium.
-test_packages=(xvfb xauth webkit2gtk-driver xdotool imagemagick chromium)
+test_packages=(xvfb xauth webkit2gtk-driver xdotool imagemagick)
+# The web build's tests (tests/web) drive a headless Chromium: one already installed
+# (scripts/find-chromium.sh), else Debian's chromium package (Ubuntu's is chromium-browser).
+if ! bash scripts/find-chromium.sh >/dev/null; then
+  if grep -qsx 'ID=ubuntu' /etc/os-release; then test_packages+=(chromium-browser); else test_packages+=(chromium); fi
+fi
 
 packages=("${app_packages[@]}")
 $want_test && packages+=("${test_packages[@]}")

@@ -5,10 +5,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
-[ -x /usr/bin/chromium ] || [ -n "${CHROMIUM:-}" ] || {
+CHROMIUM=$(bash scripts/find-chromium.sh) || {
   echo "test:web: Chromium is missing: run scripts/setup.sh --test" >&2
   exit 1
 }
+export CHROMIUM
 bash scripts/build-web.sh
 cargo build --locked --quiet -p curvelab-cli
 npx vitest run --config tests/web/vitest.config.ts "$@"

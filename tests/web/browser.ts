@@ -1,7 +1,7 @@
 // Headless Chromium (Debian's package, never a downloaded browser) for the web build's tests.
 import { type Browser, chromium } from "playwright-core";
 
-/** Where Debian's chromium package puts the browser (scripts/setup.sh --test installs it). */
+/** The browser: `CHROMIUM` (scripts/test-web.sh sets it), else where Debian's package puts it. */
 export const CHROMIUM = process.env.CHROMIUM ?? "/usr/bin/chromium";
 
 /** Starts headless Chromium with nothing running in the background. */
