@@ -418,6 +418,12 @@ describe("the web build with a finger", () => {
     for (const [i, [x, y]] of HERMITE.entries()) {
       await finger(cdp, [await at(page, x, y)], i % 2 ? 700 : 0);
       await page.waitForTimeout(50);
+      if (i === 0) {
+        // After a touch, the hints speak of a held finger, not of a right click.
+        expect(await page.textContent("#hint")).toBe(
+          "Now place the vector of P0: hold a finger where its tip goes",
+        );
+      }
     }
     await simDone(page);
     expect(await listCounts(page)).toEqual({ rows: 4 + 101, samples: 101 });

@@ -197,6 +197,14 @@ class Ui {
       this.updateControls();
     });
     model.events.on("drag", redrawPoints);
+    // The hints' wording follows the last input: a screen that is touched, or a mouse.
+    this.touchInput = this.win.matchMedia?.("(pointer: coarse)").matches ?? false;
+    this.canvas.addEventListener("pointerdown", (e) => {
+      const touch = e.pointerType === "touch";
+      if (touch === this.touchInput) return;
+      this.touchInput = touch;
+      this.updateHint();
+    });
     model.events.on("selection", () => {
       redrawPoints();
       this.updateControls();
@@ -255,6 +263,8 @@ class Ui {
   // ---- hint and cursor -----------------------------------------------------------------------
 
   private lastCursor: [Xy | null, number, number] = [null, 0, 0];
+  /** The canvas is used with a finger: the hints speak of taps. */
+  private touchInput = false;
   /** The cursor's readout and the hint wait for the next frame to follow the pointer. */
   private cursorDirty = false;
 
@@ -300,7 +310,7 @@ class Ui {
     const hint = req(this.doc, "hint");
     const refused = performance.now() < this.refusedUntil;
     const text = refused ? this.refusedText : this.model.hint();
-    const shown = translateSentence(text);
+    const shown = translateSentence(text, this.touchInput);
     if (hint.textContent === shown && hint.classList.contains("refused") === refused) return;
     hint.textContent = shown;
     hint.classList.toggle("refused", refused);

@@ -61,6 +61,12 @@ export const hu: Catalog = {
     "Minden pont a helyén van: egy pontot húzással mozgathat, vagy a Törlés gombbal újrakezdheti",
   "hint.noVectors":
     "A „{kind}” görbének nincsenek vektorai: a pontokat bal kattintással helyezze el",
+  "hint.placeP.touch": "Koppintással helyezze el a P{i} pontot ({k} / {n})",
+  "hint.placeV.touch":
+    "Most helyezze el a P{i} pont vektorát: tartsa az ujját ott, ahol a vége lesz",
+  "hint.placePFirst.touch": "Előbb koppintással helyezze el a P{i} pontot",
+  "hint.noVectors.touch":
+    "A „{kind}” görbének nincsenek vektorai: a pontokat koppintással helyezze el",
   "msg.opened": "Megnyitva: {name}",
   "msg.example": "{count} pont beolvasva innen: {name}; a szimuláció elindult",
   "msg.exampleVectors":

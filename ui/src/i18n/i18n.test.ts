@@ -67,6 +67,26 @@ describe("messages", () => {
     expect(fmtNumber(-0.00001)).toBe("0");
   });
 
+  it("word the placement hints for a finger on a touch screen", () => {
+    setLanguage("en");
+    expect(translateSentence("Place P3 with a left click (4 of 6)", true)).toBe(
+      "Tap to place P3 (4 of 6)",
+    );
+    expect(translateSentence("Now place the vector of P1 with a right click", true)).toBe(
+      "Now place the vector of P1: hold a finger where its tip goes",
+    );
+    expect(translateSentence("Opened a.csv", true), "other sentences stay").toBe("Opened a.csv");
+    setLanguage("sk");
+    expect(translateSentence("Place P1 with a left click first", true)).toBe(
+      "Najprv ťuknutím umiestnite P1",
+    );
+    setLanguage("hu");
+    expect(translateSentence("Now place the vector of P0 with a right click", true)).toBe(
+      "Most helyezze el a P0 pont vektorát: tartsa az ujját ott, ahol a vége lesz",
+    );
+    setLanguage("en");
+  });
+
   it("translate the model's sentences, and leave unknown ones as they are", () => {
     setLanguage("sk");
     expect(translateSentence("Place P3 with a left click (4 of 6)")).toBe(

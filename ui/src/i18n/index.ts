@@ -136,9 +136,12 @@ const SENTENCES: [RegExp, MessageKey, string[]][] = [
   [/^Type two numbers, for example 120 or 120,5$/, "msg.twoNumbers", []],
 ];
 
-/** A sentence of the model in the current language (as it is when the catalog does not know it). */
-export function translateSentence(text: string): string {
-  if (current === "en" || text === "") return text;
+/**
+ * A sentence of the model in the current language (as it is when the catalog does not know it);
+ * with `touch`, a hint about mouse buttons is worded for a finger (a tap, a held finger).
+ */
+export function translateSentence(text: string, touch = false): string {
+  if ((current === "en" && !touch) || text === "") return text;
   for (const [re, key, names] of SENTENCES) {
     const m = re.exec(text);
     if (!m) continue;
@@ -148,7 +151,9 @@ export function translateSentence(text: string): string {
     });
     if (vars.kind) vars.kind = labelFromEnglish("kind.", vars.kind);
     if (vars.family) vars.family = labelFromEnglish("family.", vars.family);
-    return t(key, vars);
+    // On a touch screen the hints speak of taps and a held finger, not of mouse buttons.
+    const touchKey = `${key}.touch`;
+    return t(touch && touchKey in en ? (touchKey as MessageKey) : key, vars);
   }
   return text;
 }

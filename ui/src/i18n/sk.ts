@@ -60,6 +60,11 @@ export const sk: Catalog = {
   "hint.allPlaced":
     "Všetky body sú umiestnené: bod môžete posunúť ťahaním alebo začať odznova tlačidlom Vymazať",
   "hint.noVectors": "{kind} nemá vektory: body umiestňujte ľavým kliknutím",
+  "hint.placeP.touch": "Ťuknutím umiestnite P{i} ({k} z {n})",
+  "hint.placeV.touch":
+    "Teraz umiestnite vektor bodu P{i}: podržte prst tam, kde má byť jeho koniec",
+  "hint.placePFirst.touch": "Najprv ťuknutím umiestnite P{i}",
+  "hint.noVectors.touch": "{kind} nemá vektory: body umiestňujte ťuknutím",
   "msg.opened": "Súbor {name} je otvorený",
   "msg.example": "Zo súboru {name} načítaných bodov: {count}; simulácia sa spustila",
   "msg.exampleVectors":
