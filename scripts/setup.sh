@@ -77,3 +77,14 @@ if $want_test; then
   # The web build: the wasm32 target and wasm-bindgen-cli (scripts/wasm-tools.sh).
   bash scripts/wasm-tools.sh
 fi
+
+# `npm test` builds about 5 GB into target/ from a fresh clone (the app and its tests in debug,
+# the Windows check, the web build). Without the room it fails late, at a link, so say it first.
+if $want_test && [ ! -d target/debug ]; then
+  mkdir -p target
+  free_kb=$(df -Pk target | awk 'NR == 2 { print $4 }')
+  if [ -n "$free_kb" ] && [ "$free_kb" -lt $((6 * 1024 * 1024)) ]; then
+    say "warning: only $((free_kb / 1024)) MB free for target/; a first 'npm test' needs about 5 GB."
+    say "warning: free some space, or set CARGO_TARGET_DIR to a folder on a bigger disk."
+  fi
+fi
