@@ -2,7 +2,8 @@
 # Installs whatever CurveLab needs that this machine lacks; quick when nothing is missing.
 #   scripts/setup.sh          what the app needs (system libraries, npm packages)
 #   scripts/setup.sh --test   the same, plus what the test suite needs (Xvfb, WebKitWebDriver,
-#                             tauri-driver, Chromium, the wasm32 target and wasm-bindgen-cli)
+#                             tauri-driver, Chromium)
+# Both add the wasm32 target and wasm-bindgen-cli, for the core compiled to WebAssembly.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -74,9 +75,11 @@ if $want_test; then
     say "installing tauri-driver (cargo install tauri-driver --locked)"
     cargo install tauri-driver --locked --quiet
   fi
-  # The web build: the wasm32 target and wasm-bindgen-cli (scripts/wasm-tools.sh).
-  bash scripts/wasm-tools.sh
 fi
+
+# The core compiled to WebAssembly, which both UIs bundle: the wasm32 target and wasm-bindgen-cli
+# (scripts/build-wasm.mjs).
+node scripts/build-wasm.mjs --tools
 
 # `npm test` builds about 5 GB into target/ from a fresh clone (the app and its tests in debug,
 # the Windows check, the web build). Without the room it fails late, at a link, so say it first.

@@ -15,9 +15,7 @@ export default defineConfig(({ mode }) => {
     server: { port: 1420, strictPort: true },
     resolve: {
       alias: {
-        "curvelab-wasm": web
-          ? fileURLToPath(new URL("../wasm/pkg/curvelab_wasm.js", import.meta.url))
-          : `${root}src/web/no-wasm.ts`,
+        "curvelab-wasm": fileURLToPath(new URL("../wasm/pkg/curvelab_wasm.js", import.meta.url)),
       },
     },
     build: {

@@ -26,6 +26,8 @@ jobs:
       - uses: dtolnay/rust-toolchain@stable
         with:
           components: rustfmt, clippy
+          # Both UIs bundle the core compiled to WebAssembly (scripts/build-wasm.mjs).
+          targets: wasm32-unknown-unknown
       - uses: Swatinem/rust-cache@v2
         with:
           # The Windows cross-compile check keeps its own target dir.
@@ -58,6 +60,8 @@ jobs:
         with:
           node-version: 20
       - uses: dtolnay/rust-toolchain@stable
+        with:
+          targets: wasm32-unknown-unknown
       - uses: Swatinem/rust-cache@v2
       - run: npm ci
       # The app crate embeds the built UI, so it must exist before cargo compiles it.

@@ -47,7 +47,8 @@ jobs:
           node-version: 20
       - uses: dtolnay/rust-toolchain@stable
         with:
-          targets: ${{ matrix.name == 'macos' && 'aarch64-apple-darwin,x86_64-apple-darwin' || '' }}
+          # The UI bundles the core compiled to WebAssembly (scripts/build-wasm.mjs).
+          targets: ${{ matrix.name == 'macos' && 'wasm32-unknown-unknown,aarch64-apple-darwin,x86_64-apple-darwin' || 'wasm32-unknown-unknown' }}
       - uses: Swatinem/rust-cache@v2
         with:
           key: release-${{ matrix.name }}

@@ -1,6 +1,8 @@
 // How long a dragged point takes to show its new curve, in the real app: from the pointer event
 // to the next redraw of the curve (performance marks "drag-move" and "curve-drawn", read through
-// WebDriver), IPC round trip included. Writes its table into docs/performance.md.
+// WebDriver). Measured both ways the app can re-plot a drag: in the page with the core compiled
+// to WebAssembly (what it does), and through the app's command over IPC (what it does until that
+// core has loaded). Writes its table into docs/performance.md.
 import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
 import { loadavg, tmpdir } from "node:os";
 import { join, resolve } from "node:path";
@@ -88,7 +90,11 @@ async function stopWatching(b: Browser): Promise<void> {
   });
 }
 
-async function latencies(b: Browser): Promise<number[]> {
+/**
+ * For each pointer move: the time until a drawn curve answers it, and whether the first redraw
+ * of the curve after the move already did (the move was shown at the next frame).
+ */
+async function latencies(b: Browser): Promise<{ ms: number; first: boolean }[]> {
   return b.execute(() => {
     const entries = (name: string) =>
       performance
@@ -98,7 +104,8 @@ async function latencies(b: Browser): Promise<number[]> {
     const drawn = entries("curve-drawn");
     return moves.flatMap(([t, move]) => {
       const next = drawn.find(([d, of]) => d >= t && of >= move);
-      return next === undefined ? [] : [next[0] - t];
+      const redraw = drawn.find(([d]) => d >= t);
+      return next === undefined ? [] : [{ ms: next[0] - t, first: redraw === next }];
     });
   });
 }
@@ -106,50 +113,58 @@ async function latencies(b: Browser): Promise<number[]> {
 describe("dragging a point of a 200-point curve", () => {
   const b = useApp();
 
-  for (const curve of ["bezier-n", "coons-n"]) {
-    it(`re-plots ${curve} while the point moves`, async () => {
-      const dir = mkdtempSync(join(tmpdir(), "curvelab-bench-"));
-      const file = join(dir, `${curve}-200.csv`);
-      writeFileSync(file, zigzag(curve, 200));
-      await setInput(b(), "speed", "100");
-      await b().$("#open").click();
-      await answerDialog(b(), file, "open");
-      await waitForSim(b(), "done");
-      await b().execute(() => {
-        performance.clearMarks("drag-move");
-        performance.clearMarks("curve-drawn");
-        (globalThis as { curvelabTimings?: unknown }).curvelabTimings = [];
+  const paths = [
+    ["page", "in the page (WebAssembly core)", false],
+    ["ipc", "through IPC (the app's command)", true],
+  ] as const;
+  for (const curve of ["bezier-n", "coons-n"])
+    for (const [path, how, viaApp] of paths)
+      it(`re-plots ${curve} ${how} while the point moves`, async () => {
+        const dir = mkdtempSync(join(tmpdir(), "curvelab-bench-"));
+        const file = join(dir, `${curve}-200.csv`);
+        writeFileSync(file, zigzag(curve, 200));
+        await setInput(b(), "speed", "100");
+        await b().$("#open").click();
+        await answerDialog(b(), file, "open");
+        await waitForSim(b(), "done");
+        await b().execute((via: boolean) => {
+          performance.clearMarks("drag-move");
+          performance.clearMarks("curve-drawn");
+          (globalThis as { curvelabTimings?: unknown }).curvelabTimings = [];
+          (globalThis as { curvelabLiveViaApp?: boolean }).curvelabLiveViaApp = via;
+        }, viaApp);
+        const x = 50 + (900 * 100) / 199;
+        const [sx, sy] = await planeToScreen(b(), x, 150 + (100 % 7) * 10);
+        xdo("mousemove", String(sx), String(sy));
+        xdo("mousedown", "1");
+        // Let the press be handled (it grabs the point and draws the still layer) before moving.
+        await b().pause(300);
+        await watchPage(b());
+        for (let i = 1; i <= 150; i++) {
+          xdo("mousemove", String(sx + (i % 50)), String(sy - Math.floor(i / 3)));
+          await b().pause(8);
+        }
+        xdo("mouseup", "1");
+        await stopWatching(b());
+        await b().pause(500);
+        const shown = await latencies(b());
+        const ms = shown.map((s) => s.ms).sort((p, q) => p - q);
+        expect(ms.length).toBeGreaterThan(5);
+        const first = (100 * shown.filter((s) => s.first).length) / shown.length;
+        const row = `| ${curve}, 200 points | ${how} | ${ms.length} | ${percentile(ms, 50).toFixed(1)} | ${percentile(ms, 95).toFixed(1)} | ${(ms.at(-1) as number).toFixed(1)} | ${first.toFixed(0)} % |`;
+        console.log(row);
+        results.push(row);
+        for (const [name, list] of [...(await timedParts(b()))].sort()) {
+          parts.push(
+            `| ${curve} | ${path} | \`${name}\` | ${list.length} | ${percentile(list, 50).toFixed(1)} | ${percentile(list, 95).toFixed(1)} |`,
+          );
+        }
+        await b().execute(() => {
+          delete (globalThis as { curvelabTimings?: unknown }).curvelabTimings;
+          delete (globalThis as { curvelabLiveViaApp?: boolean }).curvelabLiveViaApp;
+        });
+        await b().$("#reset").click();
       });
-      const x = 50 + (900 * 100) / 199;
-      const [sx, sy] = await planeToScreen(b(), x, 150 + (100 % 7) * 10);
-      xdo("mousemove", String(sx), String(sy));
-      xdo("mousedown", "1");
-      // Let the press be handled (it grabs the point and draws the still layer) before moving.
-      await b().pause(300);
-      await watchPage(b());
-      for (let i = 1; i <= 150; i++) {
-        xdo("mousemove", String(sx + (i % 50)), String(sy - Math.floor(i / 3)));
-        await b().pause(8);
-      }
-      xdo("mouseup", "1");
-      await stopWatching(b());
-      await b().pause(500);
-      const ms = (await latencies(b())).sort((p, q) => p - q);
-      expect(ms.length).toBeGreaterThan(5);
-      const row = `| ${curve}, 200 points | ${ms.length} | ${percentile(ms, 50).toFixed(1)} | ${percentile(ms, 95).toFixed(1)} | ${(ms.at(-1) as number).toFixed(1)} |`;
-      console.log(row);
-      results.push(row);
-      for (const [name, list] of [...(await timedParts(b()))].sort()) {
-        parts.push(
-          `| ${curve} | \`${name}\` | ${list.length} | ${percentile(list, 50).toFixed(1)} | ${percentile(list, 95).toFixed(1)} |`,
-        );
-      }
-      await b().execute(() => {
-        delete (globalThis as { curvelabTimings?: unknown }).curvelabTimings;
-      });
-      await b().$("#reset").click();
-    });
-  }
 
   it("keeps the frame rate of a simulation with 100 000 plotted samples", async () => {
     // 103 Coons points make 100 arcs; at Δt 0.001 that is 100 100 samples.
@@ -203,7 +218,7 @@ describe("dragging a point of a 200-point curve", () => {
 
   it("records the table in docs/performance.md", () => {
     // A partial run (a filter, a failed measurement) keeps the recorded section as it is.
-    if (results.length < 2 || simRows.length < 1) {
+    if (results.length < 4 || simRows.length < 1) {
       console.log("not all measurements were taken: docs/performance.md is left as it is");
       return;
     }
@@ -215,26 +230,31 @@ describe("dragging a point of a 200-point curve", () => {
       "## Dragging a point (real app)",
       "",
       "From the pointer event that moves a point to the next redraw of the curve on the canvas",
-      "(performance marks `drag-move` → `curve-drawn`, read through WebDriver), the IPC round trip",
-      "to the core included. A move counts as shown when the canvas shows a curve sampled for that",
-      "move or a later one (the marks carry the move's number). The release program",
+      "(performance marks `drag-move` → `curve-drawn`, read through WebDriver). A move counts as",
+      "shown when the canvas shows a curve sampled for that move or a later one (the marks carry",
+      "the move's number). Both ways the app can re-plot a drag: in the page, by the core compiled",
+      "to WebAssembly (what the app does once that core has loaded, `sampleCurveNow` in",
+      "`ui/src/api.ts`), and through IPC, the app's `sample_curve` command (what it does before,",
+      "and what it did until 2026-12-15), round trip included. The release program",
       "(`npm run build`), 150 pointer moves 8 ms apart (125 Hz, xdotool), under Xvfb on this",
-      "2-core machine, which has no GPU.",
+      '2-core machine, which has no GPU. "Shown at the next redraw": the share of moves whose',
+      "curve the first redraw after the move already showed, so that no frame showed a stale curve.",
       "",
       `Measured with \`npm run bench:ui\` on ${new Date().toISOString().slice(0, 10)}, load average ${loadAtStart.toFixed(1)} at the start.`,
       "",
-      "| curve | pointer events | median ms | p95 ms | max ms |",
-      "| --- | ---: | ---: | ---: | ---: |",
+      "| curve | re-plotted | pointer events | median ms | p95 ms | max ms | shown at the next redraw |",
+      "| --- | --- | ---: | ---: | ---: | ---: | ---: |",
       ...results,
       "",
       "Where the time goes (`globalThis.curvelabTimings`, filled by `timed` in `ui/src/marks.ts`",
       "while the benchmark runs): `drag.*` is the pointer handler, `frame.*` the parts of an",
-      "animation frame, `ipc.*` a command's round trip as the page sees it. While the point moves,",
+      "animation frame, `ipc.*` a command's round trip as the page sees it, `live.sample_curve` the",
+      "WebAssembly core's sampling in the page. While the point moves,",
       "`page.frame` is the interval between animation frames and `page.busy` how long a zero",
       "timeout waits: how busy the page's one thread is, with WebKit's style, layout and paint.",
       "",
-      "| curve | part | calls | median ms | p95 ms |",
-      "| --- | --- | ---: | ---: | ---: |",
+      "| curve | re-plotted | part | calls | median ms | p95 ms |",
+      "| --- | --- | --- | ---: | ---: | ---: |",
       ...parts,
       "",
       "### The simulation with 100 000 plotted samples",

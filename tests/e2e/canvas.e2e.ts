@@ -87,6 +87,8 @@ describe("placing points and watching the curve", () => {
   });
 
   it("re-plots a dragged point, and undo brings the curve back", async () => {
+    // The drag re-plots in the page, with the core compiled to WebAssembly (api.sampleCurveNow).
+    expect(await b().execute(() => document.body.dataset.liveCore)).toBe("page");
     await chooseCurve(b(), "bezier-3");
     await setInput(b(), "speed", "100");
     await place(b(), "bezier-3", [
@@ -105,6 +107,11 @@ describe("placing points and watching the curve", () => {
     await waitForSim(b(), "done");
     await b().pause(300);
     expect(await canvasImage(b())).toBe(before);
+    // Redo samples through the app's command: the same picture as the drag's in-page samples.
+    keys("ctrl+y");
+    await waitForSim(b(), "done");
+    await b().pause(300);
+    expect(await canvasImage(b())).toBe(dragged);
   });
 
   it("clears everything when reset during a simulation", async () => {

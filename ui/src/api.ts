@@ -210,6 +210,65 @@ export async function sampleCurve(
   return toFloat64(raw);
 }
 
+/** What the live re-plot uses of the core compiled to WebAssembly (wasm/src/lib.rs). */
+interface LiveCore {
+  sample_curve(request: string): Float64Array;
+}
+
+let liveCore: LiveCore | null = null;
+let liveLoad: Promise<boolean> | null = null;
+
+/**
+ * Loads the core compiled to WebAssembly into the page, for `sampleCurveNow`. Called once the
+ * main screen is drawn; until it has loaded, and wherever it cannot load, live re-plots go
+ * through the app's command as every other request does. True when it loaded.
+ */
+export function loadLiveCore(): Promise<boolean> {
+  liveLoad ??= (async () => {
+    try {
+      const core = await import("curvelab-wasm");
+      await core.default();
+      liveCore = core;
+      return true;
+    } catch (e) {
+      console.warn("CurveLab: live re-plots go through the app, the page cannot run its core:", e);
+      return false;
+    }
+  })();
+  return liveLoad;
+}
+
+/**
+ * `sampleCurve` answered at once, for a point being dragged: the same samples, computed in the
+ * page by the same core compiled to WebAssembly, so that each frame shows the curve of the
+ * latest pointer move without waiting for the app's reply (tests/web checks that both cores
+ * give bit-identical samples). Null until `loadLiveCore` is done, and for any request the
+ * page's core refuses: then `sampleCurve` answers, and its errors read as they always do.
+ */
+export function sampleCurveNow(
+  curve: CurveId,
+  points: Xy[],
+  arcs: ArcSampling[],
+  moved?: number,
+): Float64Array | null {
+  const core = liveCore;
+  if (core === null || liveViaApp()) return null;
+  const request = moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved };
+  const t0 = performance.now();
+  try {
+    return core.sample_curve(JSON.stringify(request));
+  } catch {
+    return null;
+  } finally {
+    record("live.sample_curve", performance.now() - t0);
+  }
+}
+
+/** For `npm run bench:ui`: live re-plots through the app's command, to compare the two. */
+function liveViaApp(): boolean {
+  return (globalThis as { curvelabLiveViaApp?: boolean }).curvelabLiveViaApp === true;
+}
+
 function toFloat64(raw: ArrayBuffer | number[] | Uint8Array | Float64Array): Float64Array {
   if (raw instanceof Float64Array) return raw;
   if (raw instanceof ArrayBuffer)

@@ -44,7 +44,12 @@ export async function start(doc: Document): Promise<void> {
     return;
   }
   const model = new Model(
-    { sampleCurve: api.sampleCurve, stepTs: api.stepTs, evalCurve: api.evalCurve },
+    {
+      sampleCurve: api.sampleCurve,
+      sampleCurveNow: api.sampleCurveNow,
+      stepTs: api.stepTs,
+      evalCurve: api.evalCurve,
+    },
     kinds,
     kinds.some((k) => k.id === "hermite-1") ? "hermite-1" : undefined,
   );
@@ -65,6 +70,8 @@ export async function start(doc: Document): Promise<void> {
       const { mountGuidance } = await import("./help/guide");
       mountGuidance(doc, win, model, storage);
       mark("guidance");
+      // Where a drag re-plots (`api.sampleCurveNow`), for the end-to-end tests to check.
+      doc.body.dataset.liveCore = (await api.loadLiveCore()) ? "page" : "app";
       doc.body.dataset.ready = "true";
     }, 0);
   });
@@ -133,13 +140,14 @@ class Ui {
     const app = this;
     const sink: FrameSink = {
       frame: () => {
+        timed("frame.live", () => model.flushLive());
         timed("frame.scene", () => scene.frame());
         timed("frame.list", () => list.frame());
         timed("frame.readouts", () => this.readouts());
         if (this.cursorDirty) timed("frame.cursor", () => this.placeCursor());
       },
       get needsFrame() {
-        return scene.needsFrame || list.needsFrame || app.cursorDirty;
+        return scene.needsFrame || list.needsFrame || app.cursorDirty || model.liveIsDue;
       },
     };
     this.loop = new Loop(model, sink);

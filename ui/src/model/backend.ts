@@ -11,6 +11,16 @@ export interface Backend {
     arcs: ArcSampling[],
     moved?: number,
   ): Promise<Float64Array>;
+  /**
+   * `sampleCurve` answered at once, in the page, or null when it cannot be (then `sampleCurve`
+   * answers): what a drag re-plots with once per frame.
+   */
+  sampleCurveNow(
+    curve: CurveId,
+    points: Xy[],
+    arcs: ArcSampling[],
+    moved?: number,
+  ): Float64Array | null;
   /** from, from+step, … ending at exactly 1. */
   stepTs(from: number, step: number): Promise<number[]>;
   /** One arc evaluated at t with its construction. */

@@ -102,14 +102,44 @@ export class FakeBackend implements Backend {
   stepCalls: [number, number][] = [];
   fail: string | null = null;
 
+  /** Whether `sampleCurveNow` answers, as the page's core does once loaded. */
+  now = false;
+  /** How many of `calls` `sampleCurveNow` answered. */
+  nowCalls = 0;
+
   async sampleCurve(
     curve: CurveId,
     points: Xy[],
     arcs: ArcSampling[],
     moved?: number,
   ): Promise<Float64Array> {
+    if (this.fail) {
+      this.calls.push(
+        moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved },
+      );
+      throw { kind: "invalid-input", message: this.fail };
+    }
+    return this.samplesOf(curve, points, arcs, moved);
+  }
+
+  sampleCurveNow(
+    curve: CurveId,
+    points: Xy[],
+    arcs: ArcSampling[],
+    moved?: number,
+  ): Float64Array | null {
+    if (!this.now || this.fail) return null;
+    this.nowCalls++;
+    return this.samplesOf(curve, points, arcs, moved);
+  }
+
+  private samplesOf(
+    curve: CurveId,
+    points: Xy[],
+    arcs: ArcSampling[],
+    moved?: number,
+  ): Float64Array {
     this.calls.push(moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved });
-    if (this.fail) throw { kind: "invalid-input", message: this.fail };
     const kind = kindById(KINDS, curve);
     const per = kind.hasVectors ? 2 : 1;
     const n = arcCount(kind, points.length / per);

@@ -275,6 +275,55 @@ describe("editing and undo", () => {
     expect(m.points[1]).toEqual([110, 0]);
   });
 
+  it("re-plots a drag once per frame with the page's core, for the latest move", async () => {
+    const { m, b } = model("bezier-1");
+    m.place("P", [0, 0]);
+    m.place("P", [100, 0]);
+    await flush();
+    m.advance(m.total);
+    expect(m.simState).toBe("done");
+    b.now = true;
+    const n = b.calls.length;
+    m.beginMove(1);
+    m.moveLive(1, [101, 0]);
+    m.moveLive(1, [102, 0]);
+    expect(m.liveIsDue, "waits for the frame").toBe(true);
+    expect(b.calls.length, "nothing asked yet").toBe(n);
+    m.flushLive();
+    expect(m.liveIsDue).toBe(false);
+    expect(b.nowCalls, "one re-plot for two moves").toBe(1);
+    expect(m.samplesOfMove, "it answers the last move").toBe(m.moves);
+    expect(m.samples.at(-2), "the curve ends at the moved point").toBe(102);
+    m.flushLive();
+    expect(b.nowCalls, "nothing moved since").toBe(1);
+    m.moveLive(1, [103, 0]);
+    await m.endMove();
+    expect(b.nowCalls, "the drop re-plots the last move").toBe(2);
+    expect(b.calls.length - n, "and nothing went through the app").toBe(2);
+    expect(m.samples.at(-2)).toBe(103);
+    expect(m.simState).toBe("done");
+  });
+
+  it("asks the app at once while the page's core cannot answer", async () => {
+    const { m, b } = model("bezier-1");
+    m.place("P", [0, 0]);
+    m.place("P", [100, 0]);
+    await flush();
+    m.advance(m.total);
+    const n = b.calls.length;
+    m.beginMove(1);
+    m.moveLive(1, [101, 0]);
+    m.flushLive();
+    expect(b.nowCalls).toBe(0);
+    expect(b.calls.length - n, "the first frame falls back to the app").toBe(1);
+    await flush();
+    m.moveLive(1, [102, 0]);
+    expect(m.liveIsDue, "later moves do not wait for a frame").toBe(false);
+    await m.endMove();
+    expect(b.calls.at(-1)?.points[1]).toEqual([102, 0]);
+    expect(m.samples.at(-2)).toBe(102);
+  });
+
   it("deleting a Hermite point removes its vector and shrinks n", async () => {
     const { m } = model("hermite-n");
     m.setTarget(3);

@@ -110,6 +110,10 @@ export class Model {
   /** The value of `moves` when the current samples were asked for: they show every move up to it. */
   samplesOfMove = 0;
   private liveInFlight: Promise<void> | null = null;
+  /** A drag moved a point since the last re-plot, which `flushLive` makes at the next frame. */
+  private liveDue = false;
+  /** False once `sampleCurveNow` could not answer during this drag: then each move asks at once. */
+  private liveNow = true;
   private stepChain: Promise<void> = Promise.resolve();
 
   constructor(
@@ -282,6 +286,11 @@ export class Model {
   }
 
   /** True while an entry is being dragged. */
+  /** True when a drag's re-plot waits for the next frame (`flushLive`). */
+  get liveIsDue(): boolean {
+    return this.liveDue;
+  }
+
   get dragging(): boolean {
     return this.dragBefore !== null;
   }
@@ -290,11 +299,15 @@ export class Model {
   beginMove(i: number): void {
     if (i < 0 || i >= this.points.length) return;
     this.dragBefore = this.snapshot();
+    this.liveNow = true;
     this.select(i);
     this.events.emit("drag", true);
   }
 
-  /** Moves entry `i` while dragging; the curve re-plots at once, one request in flight. */
+  /**
+   * Moves entry `i` while dragging. The curve re-plots at the next frame (`flushLive`), in the
+   * page when its core has loaded; else the core is asked at once, one request in flight.
+   */
   moveLive(i: number, xy: Xy): void {
     const p = this.points[i];
     if (!p || (p[0] === xy[0] && p[1] === xy[1])) return;
@@ -302,6 +315,46 @@ export class Model {
     this.moves++;
     this.liveMoved = this.liveMoved === null || this.liveMoved === i ? i : "many";
     this.changed();
+    if (this.liveNow) this.liveDue = true;
+    else this.requestLive();
+  }
+
+  /**
+   * Called at the start of each frame: re-plots the dragged curve at once with the page's core
+   * (`Backend.sampleCurveNow`), so that the frame draws the curve of the latest move. Pointer
+   * events come faster than frames, and only the last one before a frame is seen. Where the
+   * page cannot answer, or the curve is not simply re-plotted, the core is asked as always.
+   */
+  flushLive(): void {
+    if (!this.liveDue) return;
+    this.liveDue = false;
+    const i = this.liveMoved;
+    const old = this.samples;
+    if (
+      typeof i === "number" &&
+      !this.liveInFlight &&
+      this.complete &&
+      this.simState === "done" &&
+      old.length > 0
+    ) {
+      const part = this.backend.sampleCurveNow(
+        this.curve,
+        this.curvePoints,
+        this.arcs.map(copyArc),
+        i,
+      );
+      if (part !== null) {
+        this.liveMoved = null;
+        this.generation++;
+        this.resampling = false;
+        this.samples = spliceArcs(old, part);
+        this.samplesOfMove = this.moves;
+        this.plotted = this.total;
+        this.events.emit("samples", undefined);
+        return;
+      }
+      this.liveNow = false;
+    }
     this.requestLive();
   }
 
@@ -309,6 +362,7 @@ export class Model {
   async endMove(): Promise<void> {
     const before = this.dragBefore;
     this.dragBefore = null;
+    this.flushLive();
     if (before && !sameXyList(before.points, this.points)) this.history.push(before);
     await this.settleLive();
     if (before) this.events.emit("drag", false);
