@@ -123,6 +123,7 @@ describe("dragging a point of a 200-point curve", () => {
         const dir = mkdtempSync(join(tmpdir(), "curvelab-bench-"));
         const file = join(dir, `${curve}-200.csv`);
         writeFileSync(file, zigzag(curve, 200));
+        await b().$("body[data-live-core]").waitForExist({ timeout: 10_000 });
         await setInput(b(), "speed", "100");
         await b().$("#open").click();
         await answerDialog(b(), file, "open");

@@ -27,8 +27,7 @@ export async function openApp(): Promise<Browser> {
       "tauri:options": { application: APP_BINARY },
     } as WebdriverIO.Capabilities,
   });
-  // The app is ready when its guidance and the core for live re-plots (both loaded after the
-  // first frame) are there.
+  // The app is ready when its guidance (loaded after the first frame) is mounted.
   await browser.$("body[data-ready]").waitForExist({ timeout: 30_000 });
   return browser;
 }

@@ -87,7 +87,9 @@ describe("placing points and watching the curve", () => {
   });
 
   it("re-plots a dragged point, and undo brings the curve back", async () => {
-    // The drag re-plots in the page, with the core compiled to WebAssembly (api.sampleCurveNow).
+    // The drag re-plots in the page, with the core compiled to WebAssembly (api.sampleCurveNow),
+    // which loads a moment after start-up.
+    await b().$("body[data-live-core]").waitForExist({ timeout: 10_000 });
     expect(await b().execute(() => document.body.dataset.liveCore)).toBe("page");
     await chooseCurve(b(), "bezier-3");
     await setInput(b(), "speed", "100");

@@ -70,12 +70,19 @@ export async function start(doc: Document): Promise<void> {
       const { mountGuidance } = await import("./help/guide");
       mountGuidance(doc, win, model, storage);
       mark("guidance");
-      // Where a drag re-plots (`api.sampleCurveNow`), for the end-to-end tests to check.
-      doc.body.dataset.liveCore = (await api.loadLiveCore()) ? "page" : "app";
       doc.body.dataset.ready = "true";
     }, 0);
+    // The core for a drag's re-plots, once start-up is over: compiling it competes with the
+    // first frames on a small machine. Until then a drag re-plots through the app's command.
+    win.setTimeout(async () => {
+      // Where a drag re-plots (`api.sampleCurveNow`), for the end-to-end tests to check.
+      doc.body.dataset.liveCore = (await api.loadLiveCore()) ? "page" : "app";
+    }, LIVE_CORE_DELAY_MS);
   });
 }
+
+/** How long after the first frame the core for live re-plots is loaded. */
+const LIVE_CORE_DELAY_MS = 1500;
 
 function storageOf(win: Window): Storage | undefined {
   try {
