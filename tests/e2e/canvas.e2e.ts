@@ -7,6 +7,7 @@ import {
   dragPlane,
   keys,
   listCounts,
+  planeToScreen,
   setInput,
   setPointCount,
   simState,
@@ -114,6 +115,44 @@ describe("placing points and watching the curve", () => {
     await waitForSim(b(), "done");
     await b().pause(300);
     expect(await canvasImage(b())).toBe(dragged);
+  });
+
+  it("redraws only what a drag changed, and leaves the picture a whole redraw makes", async () => {
+    await chooseCurve(b(), "coons-n");
+    await setPointCount(b(), 8);
+    await setInput(b(), "speed", "100");
+    const pts = wave(8);
+    await place(b(), "coons-n", pts);
+    await waitForSim(b(), "done");
+    const image = () =>
+      b().execute(() => (document.getElementById("canvas") as HTMLCanvasElement).toDataURL());
+    const [x, y] = await planeToScreen(b(), ...(pts[3] as [number, number]));
+    xdo("mousemove", String(x), String(y));
+    await b().pause(200);
+    const before = await image();
+    xdo("mousedown", "1");
+    for (let i = 1; i <= 12; i++) {
+      xdo("mousemove", String(x + 3 * i), String(y - 8 * i));
+      await b().pause(25);
+    }
+    await b().pause(300);
+    const boxed = await image();
+    // One pixel away and back, with whole frames: the last frame shows the same state whole.
+    await b().execute(() => {
+      (globalThis as { curvelabWholeFrames?: boolean }).curvelabWholeFrames = true;
+    });
+    xdo("mousemove", String(x + 37), String(y - 96));
+    await b().pause(150);
+    xdo("mousemove", String(x + 36), String(y - 96));
+    await b().pause(300);
+    const whole = await image();
+    xdo("mouseup", "1");
+    await b().execute(() => {
+      delete (globalThis as { curvelabWholeFrames?: boolean }).curvelabWholeFrames;
+    });
+    await waitForSim(b(), "done");
+    expect(boxed !== before, "the drag moved the curve").toBe(true);
+    expect(boxed === whole, "no pixel differs between the boxed and the whole redraw").toBe(true);
   });
 
   it("clears everything when reset during a simulation", async () => {

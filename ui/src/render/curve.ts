@@ -6,8 +6,13 @@ import type { View } from "./view";
 /** Sample dot radius in CSS pixels. */
 export const DOT_R = 2.4;
 
+/** A rectangle in device pixels: x0, y0, x1, y1. */
+export type Box = [number, number, number, number];
+
 /** Keeps track of what of a sample buffer is already on the layer. */
 export class CurvePainter {
+  /** What the last `sync` changed on the layer: nothing, a box, or maybe anything. */
+  changed: Box | "all" | null = null;
   private drawn = 0;
   private buffer: Float64Array | null = null;
   private ink: Ink | null = null;
@@ -26,6 +31,7 @@ export class CurvePainter {
   sync(ctx: CanvasRenderingContext2D, v: View, samples: Float64Array, plotted: number): boolean {
     const { width, height } = ctx.canvas;
     let full = false;
+    this.changed = null;
     if (!this.ink || this.ink.width !== width || this.ink.height !== height) {
       this.ink = new Ink(width, height, ROLE.curve);
       this.drawn = 0;
@@ -43,7 +49,7 @@ export class CurvePainter {
         plotted === whole
       ) {
         // The same number of samples, all shown: redraw only around the ones that moved.
-        redrawChanged(this.ink as Ink, v, old, samples);
+        this.changed = redrawChanged(this.ink as Ink, v, old, samples);
         (this.ink as Ink).flush(ctx);
         return false;
       }
@@ -55,9 +61,11 @@ export class CurvePainter {
       ink.clear();
       this.drawn = 0;
     }
+    if (full) this.changed = "all";
     if (plotted > this.drawn) {
       drawRange(ink, v, samples, this.drawn, plotted);
       this.drawn = plotted;
+      this.changed = "all";
     }
     ink.flush(ctx);
     return full;
@@ -73,8 +81,9 @@ function samePrefix(a: Float64Array, b: Float64Array, n: number): boolean {
 /**
  * Redraws the part of the picture that changed from `old` to `now` (same length): the box
  * around the samples that differ, before and after, with every piece that reaches into it.
+ * Returns that box, or null when nothing differs.
  */
-function redrawChanged(ink: Ink, v: View, old: Float64Array, now: Float64Array): void {
+function redrawChanged(ink: Ink, v: View, old: Float64Array, now: Float64Array): Box | null {
   const n = Math.floor(now.length / 4);
   let first = -1;
   let last = -1;
@@ -90,7 +99,7 @@ function redrawChanged(ink: Ink, v: View, old: Float64Array, now: Float64Array):
       last = i;
     }
   }
-  if (first < 0) return;
+  if (first < 0) return null;
   const d = v.dpr;
   const pad = (DOT_R * v.k + 1.25 * v.k) * d + 2;
   let x0 = Number.POSITIVE_INFINITY;
@@ -114,6 +123,7 @@ function redrawChanged(ink: Ink, v: View, old: Float64Array, now: Float64Array):
   ink.clipAndClear(x0, y0, x1, y1);
   drawRange(ink, v, now, 0, n, [x0 - pad, y0 - pad, x1 + pad, y1 + pad]);
   ink.unclip();
+  return [x0, y0, x1, y1];
 }
 
 /** Draws samples [from, to): the thin joining line (within arcs) and a dot for each. */

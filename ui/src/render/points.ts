@@ -157,6 +157,42 @@ export function drawPoints(
   }
 }
 
+/**
+ * The box (CSS pixels: x0, y0, x1, y1) that holds everything `drawPoints(…, "moving")` draws:
+ * the dragged entry with its ring and label, the polygon's sides to its neighbours, a Hermite
+ * vector, and the Coons R points that move with it. Null when nothing is dragged.
+ */
+export function movingBox(v: View, s: PointsState): [number, number, number, number] | null {
+  const m = s.moving ?? null;
+  if (m === null) return null;
+  const per = s.kind.hasVectors ? 2 : 1;
+  const pts = s.points;
+  const at: Xy[] = [];
+  if (per === 2) {
+    const first = (m >> 1) * 2;
+    for (const i of [first, first + 1]) if (pts[i]) at.push(pts[i] as Xy);
+  } else {
+    for (const i of [m - 1, m, m + 1]) if (pts[i]) at.push(pts[i] as Xy);
+  }
+  for (let j = m - 2; j <= m; j++) if (s.rPoints[j]) at.push(s.rPoints[j] as Xy);
+  if (at.length === 0) return null;
+  let x0 = Number.POSITIVE_INFINITY;
+  let y0 = Number.POSITIVE_INFINITY;
+  let x1 = Number.NEGATIVE_INFINITY;
+  let y1 = Number.NEGATIVE_INFINITY;
+  for (const p of at) {
+    const x = v.sx(p[0]);
+    const y = v.sy(p[1]);
+    x0 = Math.min(x0, x);
+    y0 = Math.min(y0, y);
+    x1 = Math.max(x1, x);
+    y1 = Math.max(y1, y);
+  }
+  // Labels (15 px type under a point, over an R point, up to "V999"), the selection ring.
+  const pad = 56 * v.k;
+  return [x0 - pad, y0 - pad, x1 + pad, y1 + pad];
+}
+
 /** A text label with a halo so it stays legible on lines. */
 export function labelAt(
   ctx: CanvasRenderingContext2D,

@@ -1,11 +1,11 @@
 // Composes the layers onto the visible canvas: grid, plotted curve, points, overlay.
 
 import { mark, timed } from "../marks";
-import { CurvePainter } from "./curve";
+import { type Box, CurvePainter } from "./curve";
 import { drawGrid } from "./grid";
 import { Layer } from "./layer";
 import { drawOverlay, type OverlayState } from "./overlay";
-import { drawPoints, type PointsState } from "./points";
+import { drawPoints, movingBox, type PointsState } from "./points";
 import { readTheme, type Theme } from "./theme";
 import { View } from "./view";
 
@@ -29,6 +29,8 @@ export class Scene {
   /** The entry whose "still" part `pts` holds, or null when `pts` holds everything. */
   private stillFor: number | null = null;
   private readonly painter = new CurvePainter();
+  /** Where the dragged entry's part was drawn last frame (device pixels), while one is dragged. */
+  private movedBox: Box | null = null;
   private theme: Theme;
   private gridDirty = true;
   private pointsDirty = true;
@@ -103,7 +105,7 @@ export class Scene {
    * moves is drawn again on each pointer move: 200 points with their labels take far longer to
    * draw than one frame lasts on a canvas without a GPU.
    */
-  private drawPointLayers(): void {
+  private drawPointLayers(): Box | "all" {
     const v = this.view;
     const state = this.source.points();
     const m = state.moving ?? null;
@@ -112,21 +114,30 @@ export class Scene {
       drawPoints(this.pts.ctx, v, state, this.theme);
       if (this.stillFor !== null) this.live.clear();
       this.stillFor = null;
-      return;
+      this.movedBox = null;
+      return "all";
     }
+    let changed: Box | "all" = "all";
     if (this.stillFor !== m) {
       this.pts.clear();
       drawPoints(this.pts.ctx, v, state, this.theme, "still");
       this.stillFor = m;
     }
+    const css = movingBox(v, state);
+    const box: Box | null = css && [css[0] * v.dpr, css[1] * v.dpr, css[2] * v.dpr, css[3] * v.dpr];
+    if (this.movedBox && box) changed = union(this.movedBox, box) ?? "all";
+    this.movedBox = box;
     this.live.clear();
     drawPoints(this.live.ctx, v, state, this.theme, "moving");
+    return changed;
   }
 
   /** Draws what changed and composes the picture; returns false when nothing changed. */
   frame(): boolean {
     if (!this.needsFrame) return false;
     const v = this.view;
+    // What changed since the last frame: while a point is dragged, usually a small box.
+    let changed: Box | "all" | null = this.gridDirty || !this.painted ? "all" : null;
     if (this.gridDirty) {
       this.grid.clear();
       timed("scene.grid", () => drawGrid(this.grid.ctx, v, this.theme));
@@ -137,25 +148,45 @@ export class Scene {
     if (this.curveDirty) {
       const s = this.source.samples();
       timed("scene.curve", () => this.painter.sync(this.curve.ctx, v, s.samples, s.plotted));
+      changed = union(changed, this.painter.changed);
       const total = Math.floor(s.samples.length / 4);
       curveDrawn = total > 0 && s.plotted === total;
       ofMove = s.ofMove;
       this.curveDirty = false;
     }
     if (this.pointsDirty) {
-      timed("scene.points", () => this.drawPointLayers());
+      const p = timed("scene.points", () => this.drawPointLayers());
+      changed = union(changed, p);
       this.pointsDirty = false;
     }
+    const overlay = this.source.overlay();
+    // The overlay is drawn over the composed picture: only a whole picture can take it.
+    if (overlay.current || overlay.construction || this.stillFor === null) changed = "all";
+    // For the end-to-end tests: a whole picture on every frame, to compare with the boxed one.
+    if ((globalThis as { curvelabWholeFrames?: boolean }).curvelabWholeFrames) changed = "all";
     const ctx = this.ctx;
     timed("scene.compose", () => {
       ctx.setTransform(1, 0, 0, 1, 0, 0);
-      ctx.drawImage(this.grid.canvas, 0, 0);
-      ctx.drawImage(this.curve.canvas, 0, 0);
-      ctx.drawImage(this.pts.canvas, 0, 0);
-      if (this.stillFor !== null) ctx.drawImage(this.live.canvas, 0, 0);
+      const layers = [this.grid, this.curve, this.pts];
+      if (this.stillFor !== null) layers.push(this.live);
+      if (changed === "all") {
+        for (const l of layers) ctx.drawImage(l.canvas, 0, 0);
+        return;
+      }
+      if (changed === null) return;
+      // Only the changed box: the rest of the canvas already shows the same picture.
+      const { width, height } = this.canvas;
+      const x0 = Math.max(0, Math.floor(changed[0]));
+      const y0 = Math.max(0, Math.floor(changed[1]));
+      const x1 = Math.min(width, Math.ceil(changed[2]));
+      const y1 = Math.min(height, Math.ceil(changed[3]));
+      if (x1 <= x0 || y1 <= y0) return;
+      const w = x1 - x0;
+      const h = y1 - y0;
+      for (const l of layers) ctx.drawImage(l.canvas, x0, y0, w, h, x0, y0, w, h);
     });
     ctx.setTransform(v.dpr, 0, 0, v.dpr, 0, 0);
-    timed("scene.overlay", () => drawOverlay(ctx, v, this.source.overlay(), this.theme));
+    timed("scene.overlay", () => drawOverlay(ctx, v, overlay, this.theme));
     this.overlayDirty = false;
     if (!this.painted) {
       this.painted = true;
@@ -165,4 +196,12 @@ export class Scene {
     if (curveDrawn) mark("curve-drawn", undefined, ofMove);
     return true;
   }
+}
+
+/** The smallest box holding both; "all" holds everything, null nothing. */
+function union(a: Box | "all" | null, b: Box | "all" | null): Box | "all" | null {
+  if (a === "all" || b === "all") return "all";
+  if (a === null) return b;
+  if (b === null) return a;
+  return [Math.min(a[0], b[0]), Math.min(a[1], b[1]), Math.max(a[2], b[2]), Math.max(a[3], b[3])];
 }
