@@ -436,6 +436,16 @@ describe("the web build with a finger", () => {
       path.push([x0 + 16 + ((x1 - x0) * i) / 8, y0 + ((y1 - y0) * i) / 8]);
     await finger(cdp, path);
     expect(await page.evaluate(() => window.scrollY)).toBe(0);
+    // The tour's step on placing points speaks of taps too.
+    await page.click("#help");
+    await page.waitForSelector(".driver-popover");
+    await page.waitForFunction(() => document.body.dataset.tourStep === "1");
+    await page.keyboard.press("ArrowRight");
+    await page.keyboard.press("ArrowRight");
+    await page.waitForFunction(() => document.body.dataset.tourStep === "3");
+    expect(await page.textContent(".driver-popover-description")).toMatch(/^Tap to place/);
+    await page.keyboard.press("Escape");
+    await page.waitForSelector(".driver-popover", { state: "detached" });
     const { bytes } = await download(page, "#export");
     const rows = placed(bytes.toString());
     expect(rows.map((r) => r[0])).toEqual(["P", "V", "P", "V"]);

@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import { countEntries, EXAMPLES, exampleTitle } from "./examples";
-import { KEYS, readMemory, TOUR } from "./tour";
+import { bodyKey, KEYS, readMemory, TOUR } from "./tour";
 
 describe("the walkthrough", () => {
   it("has twelve steps, each on its own element, each with texts in the catalog", async () => {
@@ -11,6 +11,26 @@ describe("the walkthrough", () => {
       expect(en).toHaveProperty(`tour.${s.topic}.title`);
       expect(en).toHaveProperty(`tour.${s.topic}.body`);
     }
+  });
+
+  it("speaks of taps on a touch screen, in every language", async () => {
+    const catalogs = [
+      (await import("../i18n/en")).en,
+      (await import("../i18n/sk")).sk,
+      (await import("../i18n/hu")).hu,
+    ] as Record<string, string>[];
+    const points = TOUR.find((s) => s.topic === "points");
+    expect(points?.touch).toBe(true);
+    for (const s of TOUR.filter((x) => x.touch)) {
+      for (const c of catalogs) {
+        const text = c[bodyKey(s, true)];
+        expect(text, `${s.topic} has a touch text`).toBeTruthy();
+        expect(text).not.toBe(c[bodyKey(s, false)]);
+      }
+    }
+    const en = catalogs[0] as Record<string, string>;
+    expect(en[bodyKey(points as (typeof TOUR)[number], true)]).toMatch(/^Tap /);
+    expect(en[bodyKey(points as (typeof TOUR)[number], false)]).toMatch(/^Left click /);
   });
 
   it("remembers a valid step only", () => {

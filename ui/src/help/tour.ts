@@ -8,13 +8,15 @@ export interface TourStep {
   element: string;
   topic: string;
   side: "top" | "bottom" | "left" | "right";
+  /** Whether its text has a variant for a touch screen (`tour.<topic>.body.touch`). */
+  touch?: boolean;
 }
 
 /** The twelve steps, in order. */
 export const TOUR: readonly TourStep[] = [
   { element: "#curve-chooser", topic: "type", side: "right" },
   { element: ".count-row", topic: "n", side: "right" },
-  { element: "#canvas-wrap", topic: "points", side: "left" },
+  { element: "#canvas-wrap", topic: "points", side: "left", touch: true },
   { element: "#play", topic: "play", side: "top" },
   { element: "#speed", topic: "speed", side: "top" },
   { element: "#dt", topic: "dt", side: "top" },
@@ -25,6 +27,11 @@ export const TOUR: readonly TourStep[] = [
   { element: "#save-image", topic: "image", side: "bottom" },
   { element: "#reset", topic: "reset", side: "bottom" },
 ];
+
+/** The catalog key of a step's text: its touch variant after a touch, where it has one. */
+export function bodyKey(s: TourStep, touch: boolean): MessageKey {
+  return (touch && s.touch ? `tour.${s.topic}.body.touch` : `tour.${s.topic}.body`) as MessageKey;
+}
 
 /** Where the tour's progress is remembered. */
 export const KEYS = {
@@ -94,11 +101,13 @@ export class Tour {
     this.active?.destroy();
     put(this.storage, KEYS.offered, "1");
     const start = from ?? readMemory(this.storage).step ?? 0;
+    // Set by the app from the last press (app.ts): a tap speaks of fingers, a click of buttons.
+    const touch = this.doc.body.dataset.input === "touch";
     const steps: DriveStep[] = TOUR.map((s) => ({
       element: s.element,
       popover: {
         title: t(`tour.${s.topic}.title` as MessageKey),
-        description: t(`tour.${s.topic}.body` as MessageKey),
+        description: t(bodyKey(s, touch)),
         side: s.side,
         align: "center",
       },

@@ -212,6 +212,8 @@ export const en = {
   "tour.points.title": "3. Place points and vectors",
   "tour.points.body":
     "Left click places the next point P. For a Hermite curve, right click places the tip of the vector V of the last point. Drag a point to move it; Tab selects points and arrow keys move them.",
+  "tour.points.body.touch":
+    "Tap to place the next point P. For a Hermite curve, hold a finger still for half a second where the tip of the vector V of the last point goes. Drag a point with a finger to move it.",
   "tour.play.title": "4. The simulation",
   "tour.play.body":
     "When all points are placed, the curve is plotted point by point. Play pauses and resumes it; the step buttons move one sample back or forward.",

@@ -225,6 +225,8 @@ export const hu: Catalog = {
   "tour.points.title": "3. Pontok és vektorok elhelyezése",
   "tour.points.body":
     "Bal kattintás a következő P pontot helyezi el. Hermite-görbénél jobb kattintás az utolsó pont V vektorának végpontját helyezi el. Egy pontot húzással mozgathat; a Tab billentyű kijelöli a pontokat, a nyilak mozgatják őket.",
+  "tour.points.body.touch":
+    "Koppintással helyezze el a következő P pontot. Hermite-görbénél tartsa fél másodpercig az ujját ott, ahol az utolsó pont V vektorának a vége lesz. Egy pontot az ujjával húzva mozgathat.",
   "tour.play.title": "4. A szimuláció",
   "tour.play.body":
     "Ha minden pont a helyén van, a görbe pontról pontra rajzolódik ki. Az Indítás gomb megállítja és folytatja; a léptető gombok egy mintát lépnek vissza vagy előre.",

@@ -220,6 +220,8 @@ export const sk: Catalog = {
   "tour.points.title": "3. Umiestnite body a vektory",
   "tour.points.body":
     "Ľavé kliknutie umiestni ďalší bod P. Pri Hermitovej krivke pravé kliknutie umiestni koniec vektora V posledného bodu. Bod posuniete ťahaním; klávesom Tab body vyberáte a šípkami ich posúvate.",
+  "tour.points.body.touch":
+    "Ťuknutím umiestnite ďalší bod P. Pri Hermitovej krivke podržte prst pol sekundy tam, kde má byť koniec vektora V posledného bodu. Bod posuniete ťahaním prstom.",
   "tour.play.title": "4. Simulácia",
   "tour.play.body":
     "Keď sú všetky body umiestnené, krivka sa vykresľuje bod po bode. Tlačidlo Spustiť ju pozastaví a znova spustí; tlačidlá krokov posunú o jednu vzorku dozadu alebo dopredu.",
