@@ -205,9 +205,14 @@ export async function sampleCurve(
   moved?: number,
 ): Promise<Float64Array> {
   const raw = await call<ArrayBuffer | number[] | Uint8Array | Float64Array>("sample_curve", {
-    request: moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved },
+    request: curveRequest(curve, points, arcs, moved),
   });
   return toFloat64(raw);
+}
+
+/** The `sample_curve` request, of both cores; `moved` only when given. */
+function curveRequest(curve: CurveId, points: Xy[], arcs: ArcSampling[], moved?: number) {
+  return moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved };
 }
 
 /** What the live re-plot uses of the core compiled to WebAssembly (wasm/src/lib.rs). */
@@ -253,10 +258,9 @@ export function sampleCurveNow(
 ): Float64Array | null {
   const core = liveCore;
   if (core === null || liveViaApp()) return null;
-  const request = moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved };
   const t0 = performance.now();
   try {
-    return core.sample_curve(JSON.stringify(request));
+    return core.sample_curve(JSON.stringify(curveRequest(curve, points, arcs, moved)));
   } catch {
     return null;
   } finally {

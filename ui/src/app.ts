@@ -213,14 +213,17 @@ class Ui {
     });
     model.events.on("drag", redrawPoints);
     // The hints' wording follows the last input: a screen that is touched, or a mouse.
-    this.touchInput = this.win.matchMedia?.("(pointer: coarse)").matches ?? false;
-    // What the last press was made with: the tour (help/tour.ts) speaks of taps after a touch.
-    this.doc.body.dataset.input = this.touchInput ? "touch" : "mouse";
+    // What the last press was made with, also on body[data-input]: the tour (help/tour.ts)
+    // speaks of taps after a touch.
+    const inputIs = (touch: boolean) => {
+      this.touchInput = touch;
+      this.doc.body.dataset.input = touch ? "touch" : "mouse";
+    };
+    inputIs(this.win.matchMedia?.("(pointer: coarse)").matches ?? false);
     this.canvas.addEventListener("pointerdown", (e) => {
       const touch = e.pointerType === "touch";
       if (touch === this.touchInput) return;
-      this.touchInput = touch;
-      this.doc.body.dataset.input = touch ? "touch" : "mouse";
+      inputIs(touch);
       this.updateHint();
     });
     model.events.on("selection", () => {

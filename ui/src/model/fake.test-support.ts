@@ -113,12 +113,8 @@ export class FakeBackend implements Backend {
     arcs: ArcSampling[],
     moved?: number,
   ): Promise<Float64Array> {
-    if (this.fail) {
-      this.calls.push(
-        moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved },
-      );
-      throw { kind: "invalid-input", message: this.fail };
-    }
+    this.calls.push(moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved });
+    if (this.fail) throw { kind: "invalid-input", message: this.fail };
     return this.samplesOf(curve, points, arcs, moved);
   }
 
@@ -130,6 +126,7 @@ export class FakeBackend implements Backend {
   ): Float64Array | null {
     if (!this.now || this.fail) return null;
     this.nowCalls++;
+    this.calls.push(moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved });
     return this.samplesOf(curve, points, arcs, moved);
   }
 
@@ -139,7 +136,6 @@ export class FakeBackend implements Backend {
     arcs: ArcSampling[],
     moved?: number,
   ): Float64Array {
-    this.calls.push(moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved });
     const kind = kindById(KINDS, curve);
     const per = kind.hasVectors ? 2 : 1;
     const n = arcCount(kind, points.length / per);

@@ -251,6 +251,16 @@ describe("type switching", () => {
   });
 });
 
+/** A Bézier line from (0, 0) to (100, 0), plotted to its end. */
+async function plottedLine() {
+  const { m, b } = model("bezier-1");
+  m.place("P", [0, 0]);
+  m.place("P", [100, 0]);
+  await flush();
+  m.advance(m.total);
+  return { m, b };
+}
+
 describe("editing and undo", () => {
   it("a drag is one undo step and re-plots with the latest position", async () => {
     const { m, b } = model("bezier-1");
@@ -276,11 +286,7 @@ describe("editing and undo", () => {
   });
 
   it("re-plots a drag once per frame with the page's core, for the latest move", async () => {
-    const { m, b } = model("bezier-1");
-    m.place("P", [0, 0]);
-    m.place("P", [100, 0]);
-    await flush();
-    m.advance(m.total);
+    const { m, b } = await plottedLine();
     expect(m.simState).toBe("done");
     b.now = true;
     const n = b.calls.length;
@@ -305,11 +311,7 @@ describe("editing and undo", () => {
   });
 
   it("asks the app at once while the page's core cannot answer", async () => {
-    const { m, b } = model("bezier-1");
-    m.place("P", [0, 0]);
-    m.place("P", [100, 0]);
-    await flush();
-    m.advance(m.total);
+    const { m, b } = await plottedLine();
     const n = b.calls.length;
     m.beginMove(1);
     m.moveLive(1, [101, 0]);

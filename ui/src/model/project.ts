@@ -285,12 +285,12 @@ export class Model {
     this.events.emit("selection", s);
   }
 
-  /** True while an entry is being dragged. */
   /** True when a drag's re-plot waits for the next frame (`flushLive`). */
   get liveIsDue(): boolean {
     return this.liveDue;
   }
 
+  /** True while an entry is being dragged. */
   get dragging(): boolean {
     return this.dragBefore !== null;
   }
@@ -329,14 +329,7 @@ export class Model {
     if (!this.liveDue) return;
     this.liveDue = false;
     const i = this.liveMoved;
-    const old = this.samples;
-    if (
-      typeof i === "number" &&
-      !this.liveInFlight &&
-      this.complete &&
-      this.simState === "done" &&
-      old.length > 0
-    ) {
+    if (typeof i === "number" && !this.liveInFlight && this.canSpliceMoved) {
       const part = this.backend.sampleCurveNow(
         this.curve,
         this.curvePoints,
@@ -347,10 +340,7 @@ export class Model {
         this.liveMoved = null;
         this.generation++;
         this.resampling = false;
-        this.samples = spliceArcs(old, part);
-        this.samplesOfMove = this.moves;
-        this.plotted = this.total;
-        this.events.emit("samples", undefined);
+        this.putMoved(this.samples, part, this.moves);
         return;
       }
       this.liveNow = false;
@@ -547,26 +537,37 @@ export class Model {
    */
   private async replotMoved(i: number): Promise<void> {
     const old = this.samples;
-    if (!this.complete || this.simState !== "done" || old.length === 0) return this.replot();
+    if (!this.canSpliceMoved) return this.replot();
     const gen = ++this.generation;
     this.resampling = false;
     const ofMove = this.moves;
+    let part: Float64Array;
     try {
-      const part = await this.backend.sampleCurve(
+      part = await this.backend.sampleCurve(
         this.curve,
         this.curvePoints,
         this.arcs.map(copyArc),
         i,
       );
-      if (gen !== this.generation) return;
-      this.samples = spliceArcs(old, part);
-      this.samplesOfMove = ofMove;
     } catch (e) {
       if (gen !== this.generation) return;
       this.say(errorText(e), "error");
       this.clearSimulation();
       return;
     }
+    if (gen !== this.generation) return;
+    this.putMoved(old, part, ofMove);
+  }
+
+  /** True when a moved entry's arcs can replace the old ones: the whole curve is shown. */
+  private get canSpliceMoved(): boolean {
+    return this.complete && this.simState === "done" && this.samples.length > 0;
+  }
+
+  /** Shows `old` with the arcs of `part` in place, sampled for move number `ofMove`. */
+  private putMoved(old: Float64Array, part: Float64Array, ofMove: number): void {
+    this.samples = spliceArcs(old, part);
+    this.samplesOfMove = ofMove;
     this.plotted = this.total;
     this.events.emit("samples", undefined);
   }

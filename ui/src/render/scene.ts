@@ -117,7 +117,6 @@ export class Scene {
       this.movedBox = null;
       return "all";
     }
-    let changed: Box | "all" = "all";
     if (this.stillFor !== m) {
       this.pts.clear();
       drawPoints(this.pts.ctx, v, state, this.theme, "still");
@@ -125,7 +124,7 @@ export class Scene {
     }
     const css = movingBox(v, state);
     const box: Box | null = css && [css[0] * v.dpr, css[1] * v.dpr, css[2] * v.dpr, css[3] * v.dpr];
-    if (this.movedBox && box) changed = union(this.movedBox, box) ?? "all";
+    const changed = (this.movedBox && box && union(this.movedBox, box)) || "all";
     this.movedBox = box;
     this.live.clear();
     drawPoints(this.live.ctx, v, state, this.theme, "moving");
