@@ -76,6 +76,15 @@ async function focusedName(b: Browser): Promise<string> {
   return (await cards(b)).find((c) => c.focused)?.name ?? "";
 }
 
+/** Presses `key` in the gallery and waits for the focus to reach the card `name`. */
+async function keyMovesFocusTo(b: Browser, key: string, name: string): Promise<void> {
+  await b.keys(key);
+  await b.waitUntil(async () => (await focusedName(b)) === name, {
+    timeout: 5000,
+    timeoutMsg: `${key} did not move the focus to ${name} (it is on ${await focusedName(b)})`,
+  });
+}
+
 /** Waits until every card was read (none pending) and the status line is not busy. */
 async function waitUntilRead(b: Browser, count: number): Promise<void> {
   await b.waitUntil(
@@ -201,27 +210,17 @@ describe("reviewing a class's submissions", () => {
       timeout: 5000,
       timeoutMsg: "the first card did not get the focus",
     });
-    await b().keys("ArrowRight");
-    await b().pause(100);
-    expect(await focusedName(b())).toBe("student02.csv");
+    await keyMovesFocusTo(b(), "ArrowRight", "student02.csv");
     const columns = await b().execute(() => {
       const items = Array.from(document.querySelectorAll<HTMLElement>("#review-gallery li.card"));
       return items.filter((c) => c.offsetTop === items[0]?.offsetTop).length;
     });
     expect(columns).toBeGreaterThan(1);
-    await b().keys("ArrowDown");
-    await b().pause(100);
-    expect(await focusedName(b())).toBe(`student${String(2 + columns).padStart(2, "0")}.csv`);
-    await b().keys("ArrowLeft");
-    await b().pause(100);
-    expect(await focusedName(b())).toBe(`student${String(1 + columns).padStart(2, "0")}.csv`);
-    await b().keys("End");
-    await b().pause(100);
-    expect(await focusedName(b())).toBe("student20.csv");
-    await b().keys("Home");
-    await b().keys("ArrowRight");
-    await b().pause(300);
-    expect(await focusedName(b())).toBe("student02.csv");
+    await keyMovesFocusTo(b(), "ArrowDown", `student${String(2 + columns).padStart(2, "0")}.csv`);
+    await keyMovesFocusTo(b(), "ArrowLeft", `student${String(1 + columns).padStart(2, "0")}.csv`);
+    await keyMovesFocusTo(b(), "End", "student20.csv");
+    await keyMovesFocusTo(b(), "Home", "student01.csv");
+    await keyMovesFocusTo(b(), "ArrowRight", "student02.csv");
     await shot(b(), "review-gallery.png");
   });
 

@@ -440,9 +440,11 @@ describe("the web build with a finger", () => {
     await page.click("#help");
     await page.waitForSelector(".driver-popover");
     await page.waitForFunction(() => document.body.dataset.tourStep === "1");
-    await page.keyboard.press("ArrowRight");
-    await page.keyboard.press("ArrowRight");
-    await page.waitForFunction(() => document.body.dataset.tourStep === "3");
+    // The tour ignores a key pressed while it moves between steps: one step at a time.
+    for (const step of ["2", "3"]) {
+      await page.keyboard.press("ArrowRight");
+      await page.waitForFunction((s) => document.body.dataset.tourStep === s, step);
+    }
     expect(await page.textContent(".driver-popover-description")).toMatch(/^Tap to place/);
     await page.keyboard.press("Escape");
     await page.waitForSelector(".driver-popover", { state: "detached" });
