@@ -119,9 +119,11 @@ export function mountPointer(canvas: HTMLCanvasElement, model: Model, host: Poin
     if (dragging !== null) {
       const p = planeAt(px + grab[0], py + grab[1]);
       timed("drag.move", () => model.moveLive(dragging as number, p));
-      // For the drag benchmark: from this pointer event to the first "curve-drawn" mark of a
-      // curve sampled for this move or a later one.
-      mark("drag-move", e.timeStamp, model.moves);
+      // For the drag benchmark: which move this is and where the pointer was, so that the
+      // benchmark can match it to the input it sent. Marked now, not at `e.timeStamp`: under
+      // WebKitGTK that stamp is off from the page's clock by up to ±10 ms, a different amount
+      // each launch (measured, docs/performance.md).
+      mark("drag-move", undefined, { move: model.moves, screen: [e.screenX, e.screenY] });
       timed("drag.cursor", () => host.cursor(p, px, py));
       return;
     }
