@@ -16,11 +16,13 @@ export class CurvePainter {
   private drawn = 0;
   private buffer: Float64Array | null = null;
   private ink: Ink | null = null;
+  private geo: Geometry | null = null;
 
   /** Forgets what is drawn (after a resize or theme change the layer is blank). */
   invalidate(): void {
     this.drawn = 0;
     this.buffer = null;
+    this.geo = null;
   }
 
   /**
@@ -49,7 +51,9 @@ export class CurvePainter {
         plotted === whole
       ) {
         // The same number of samples, all shown: redraw only around the ones that moved.
-        this.changed = redrawChanged(this.ink as Ink, v, old, samples);
+        const { box, geo } = redrawChanged(this.ink as Ink, v, old, samples, this.geo);
+        this.changed = box;
+        this.geo = geo;
         (this.ink as Ink).flush(ctx);
         return false;
       }
@@ -79,14 +83,103 @@ function samePrefix(a: Float64Array, b: Float64Array, n: number): boolean {
 }
 
 /**
+ * Where the samples of one buffer lie on the layer (device pixels), and the bounding box of each
+ * arc, kept from frame to frame while a point is dragged: a redraw then visits only the arcs that
+ * reach into the changed box, not all 20 000 samples of a 200-point Coons curve.
+ */
+export interface Geometry {
+  /** The buffer and the view (offset, scale, pixel ratio) these positions are for. */
+  samples: Float64Array;
+  view: string;
+  /** x and y of each sample. */
+  xy: Float64Array;
+  /** The first sample of each arc, and one past the last sample at the end. */
+  starts: number[];
+  /** x0, y0, x1, y1 of each arc's samples. */
+  boxes: Float64Array;
+}
+
+function viewKey(v: View): string {
+  return `${v.ox} ${v.oy} ${v.scale} ${v.dpr}`;
+}
+
+/** The geometry of `s` on `v`, worked out afresh. */
+export function geometryOf(v: View, s: Float64Array): Geometry {
+  const n = Math.floor(s.length / 4);
+  const xy = new Float64Array(2 * n);
+  placeSamples(xy, v, s, 0, n);
+  const starts: number[] = [];
+  for (let i = 0; i < n; i++) if (i === 0 || s[i * 4] !== s[(i - 1) * 4]) starts.push(i);
+  starts.push(n);
+  const g: Geometry = {
+    samples: s,
+    view: viewKey(v),
+    xy,
+    starts,
+    boxes: new Float64Array(4 * (starts.length - 1)),
+  };
+  boxArcs(g, 0, starts.length - 1);
+  return g;
+}
+
+/** Device positions of samples [from, to) of `s` into `xy`. */
+function placeSamples(xy: Float64Array, v: View, s: Float64Array, from: number, to: number) {
+  const d = v.dpr;
+  for (let i = from; i < to; i++) {
+    xy[2 * i] = v.sx(s[i * 4 + 2] ?? 0) * d;
+    xy[2 * i + 1] = v.sy(s[i * 4 + 3] ?? 0) * d;
+  }
+}
+
+/** Bounding boxes of arcs [from, to) from their samples' positions. */
+function boxArcs(g: Geometry, from: number, to: number): void {
+  for (let a = from; a < to; a++) {
+    let x0 = Number.POSITIVE_INFINITY;
+    let y0 = Number.POSITIVE_INFINITY;
+    let x1 = Number.NEGATIVE_INFINITY;
+    let y1 = Number.NEGATIVE_INFINITY;
+    const end = g.starts[a + 1] as number;
+    for (let i = g.starts[a] as number; i < end; i++) {
+      const x = g.xy[2 * i] as number;
+      const y = g.xy[2 * i + 1] as number;
+      if (x < x0) x0 = x;
+      if (x > x1) x1 = x;
+      if (y < y0) y0 = y;
+      if (y > y1) y1 = y;
+    }
+    g.boxes.set([x0, y0, x1, y1], 4 * a);
+  }
+}
+
+/** The arc that sample `i` belongs to (`starts` is sorted). */
+function arcOf(g: Geometry, i: number): number {
+  let lo = 0;
+  let hi = g.starts.length - 2;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if ((g.starts[mid] as number) <= i) lo = mid;
+    else hi = mid - 1;
+  }
+  return lo;
+}
+
+/**
  * Redraws the part of the picture that changed from `old` to `now` (same length): the box
  * around the samples that differ, before and after, with every piece that reaches into it.
- * Returns that box, or null when nothing differs.
+ * `geo` is the geometry of `old` when known; it is brought to `now` (or made afresh) and
+ * returned with the box, which is null when nothing differs.
  */
-function redrawChanged(ink: Ink, v: View, old: Float64Array, now: Float64Array): Box | null {
+export function redrawChanged(
+  ink: Ink,
+  v: View,
+  old: Float64Array,
+  now: Float64Array,
+  geo: Geometry | null,
+): { box: Box | null; geo: Geometry } {
   const n = Math.floor(now.length / 4);
   let first = -1;
   let last = -1;
+  let arcsMoved = false;
   for (let i = 0; i < n; i++) {
     const o = i * 4;
     if (
@@ -97,37 +190,96 @@ function redrawChanged(ink: Ink, v: View, old: Float64Array, now: Float64Array):
     ) {
       if (first < 0) first = i;
       last = i;
+      if (old[o] !== now[o]) arcsMoved = true;
     }
   }
-  if (first < 0) return null;
+  const known = geo !== null && geo.samples === old && geo.view === viewKey(v) && !arcsMoved;
+  if (first < 0) {
+    if (known) geo.samples = now;
+    return { box: null, geo: known ? geo : geometryOf(v, now) };
+  }
+  const from = Math.max(0, first - 1);
+  const to = Math.min(n - 1, last + 1);
   const d = v.dpr;
   const pad = (DOT_R * v.k + 1.25 * v.k) * d + 2;
   let x0 = Number.POSITIVE_INFINITY;
   let y0 = Number.POSITIVE_INFINITY;
   let x1 = Number.NEGATIVE_INFINITY;
   let y1 = Number.NEGATIVE_INFINITY;
-  for (const s of [old, now]) {
-    for (let i = Math.max(0, first - 1); i <= Math.min(n - 1, last + 1); i++) {
-      const x = v.sx(s[i * 4 + 2] ?? 0) * d;
-      const y = v.sy(s[i * 4 + 3] ?? 0) * d;
-      if (x < x0) x0 = x;
-      if (x > x1) x1 = x;
-      if (y < y0) y0 = y;
-      if (y > y1) y1 = y;
-    }
+  const extend = (x: number, y: number) => {
+    if (x < x0) x0 = x;
+    if (x > x1) x1 = x;
+    if (y < y0) y0 = y;
+    if (y > y1) y1 = y;
+  };
+  // Where the changed samples were: from the kept geometry, or worked out from `old`.
+  for (let i = from; i <= to; i++) {
+    if (known) extend(geo.xy[2 * i] as number, geo.xy[2 * i + 1] as number);
+    else extend(v.sx(old[i * 4 + 2] ?? 0) * d, v.sy(old[i * 4 + 3] ?? 0) * d);
   }
+  let g: Geometry;
+  if (known) {
+    g = geo;
+    g.samples = now;
+    placeSamples(g.xy, v, now, from, to + 1);
+    boxArcs(g, arcOf(g, from), arcOf(g, to) + 1);
+  } else {
+    g = geometryOf(v, now);
+  }
+  for (let i = from; i <= to; i++) extend(g.xy[2 * i] as number, g.xy[2 * i + 1] as number);
   x0 -= pad;
   y0 -= pad;
   x1 += pad;
   y1 += pad;
   ink.clipAndClear(x0, y0, x1, y1);
-  drawRange(ink, v, now, 0, n, [x0 - pad, y0 - pad, x1 + pad, y1 + pad]);
+  drawArcsIn(ink, v, g, [x0 - pad, y0 - pad, x1 + pad, y1 + pad]);
   ink.unclip();
-  return [x0, y0, x1, y1];
+  return { box: [x0, y0, x1, y1], geo: g };
+}
+
+/** Draws the pieces of the arcs whose box reaches into `box`: as `drawRange`, fewer visited. */
+function drawArcsIn(ink: Ink, v: View, g: Geometry, box: Box): void {
+  const [bx0, by0, bx1, by1] = box;
+  const { xy, starts, boxes, samples } = g;
+  const lineW = 1.25 * v.k * v.dpr;
+  const r = dotRadius(v, samples);
+  for (let a = 0; a < starts.length - 1; a++) {
+    const o = 4 * a;
+    if (
+      (boxes[o + 2] as number) < bx0 ||
+      (boxes[o] as number) > bx1 ||
+      (boxes[o + 3] as number) < by0 ||
+      (boxes[o + 1] as number) > by1
+    )
+      continue;
+    const begin = starts[a] as number;
+    const end = starts[a + 1] as number;
+    for (let i = begin; i < end; i++) {
+      const x = xy[2 * i] as number;
+      const y = xy[2 * i + 1] as number;
+      if (i > begin) {
+        const px = xy[2 * i - 2] as number;
+        const py = xy[2 * i - 1] as number;
+        if (
+          Math.max(px, x) >= bx0 &&
+          Math.min(px, x) <= bx1 &&
+          Math.max(py, y) >= by0 &&
+          Math.min(py, y) <= by1
+        )
+          ink.line(px, py, x, y, lineW);
+      }
+      if (x >= bx0 && x <= bx1 && y >= by0 && y <= by1) ink.dot(x, y, r);
+    }
+  }
+}
+
+/** Dot radius in device pixels: smaller when the curve has very many samples. */
+function dotRadius(v: View, s: Float64Array): number {
+  return (s.length / 4 > 20_000 ? 1.6 : DOT_R) * v.k * v.dpr;
 }
 
 /** Draws samples [from, to): the thin joining line (within arcs) and a dot for each. */
-function drawRange(
+export function drawRange(
   ink: Ink,
   v: View,
   s: Float64Array,
@@ -155,7 +307,7 @@ function drawRange(
     const by = py(i);
     if (near(ax, ay, bx, by)) ink.line(ax, ay, bx, by, lineW);
   }
-  const r = (s.length / 4 > 20_000 ? 1.6 : DOT_R) * v.k * d;
+  const r = dotRadius(v, s);
   for (let i = from; i < to; i++) {
     const x = px(i);
     const y = py(i);
