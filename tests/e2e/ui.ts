@@ -122,6 +122,15 @@ export function keys(chord: string): void {
 
 /** Types a full path into the native (GTK) file dialog that has just opened, and confirms it. */
 /** The visible windows other than the app's own (its file dialogs), by X window id. */
+/** The X window that has the keyboard focus ("" when xdotool cannot tell). */
+function focusedWindow(): string {
+  try {
+    return execFileSync("xdotool", ["getwindowfocus"], { encoding: "utf8" }).trim();
+  } catch {
+    return "";
+  }
+}
+
 function dialogWindows(): string[] {
   let ids: string[];
   try {
@@ -152,7 +161,13 @@ export async function answerDialog(b: Browser, path: string, kind: "open" | "sav
   await b.pause(600); // it takes its keyboard focus a moment after it is mapped
   xdo("mousemove", "600", "400");
   const dialog = dialogs.at(-1);
-  if (dialog) xdo("windowfocus", dialog);
+  if (dialog) {
+    xdo("windowfocus", dialog);
+    for (let i = 0; i < 20 && focusedWindow() !== dialog; i++) {
+      await b.pause(100);
+      xdo("windowfocus", dialog);
+    }
+  }
   if (kind === "open") {
     keys("ctrl+l"); // the location field
   } else {
