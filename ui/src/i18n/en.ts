@@ -74,6 +74,8 @@ export const en = {
   "weights.more": "+ … ({n} terms)",
   "msg.kindsFailed": "The curve types could not be loaded: {error}",
   "ui.listEmpty": "Placed points, vectors and plotted samples appear here.",
+  "ui.canvasLabel":
+    "Canvas. A left click or a tap places a point; a right click or a held finger places the vector of a Hermite point; drag a point to move it. Tab selects points, arrow keys move them, Enter types coordinates, Delete removes.",
   "ui.listLabel": "Points, vectors and plotted samples",
   "count.pointsVectors.one": "{n} point and vector",
   "count.pointsVectors.few": "{n} points and vectors",

@@ -81,6 +81,8 @@ export const hu: Catalog = {
   "msg.kindsFailed": "A görbetípusokat nem sikerült betölteni: {error}",
   "ui.listEmpty":
     "Itt jelennek meg az elhelyezett pontok és vektorok, valamint a kirajzolt mintapontok.",
+  "ui.canvasLabel":
+    "Vászon. Bal kattintás vagy koppintás elhelyez egy pontot; jobb kattintás vagy az ujj nyomva tartása egy Hermite-pont vektorát helyezi el; húzással a pont mozgatható. A Tab kijelöli a pontokat, a nyilak mozgatják őket, az Enter koordinátákat kér, a Delete töröl.",
   "ui.listLabel": "Pontok, vektorok és kirajzolt mintapontok",
   "count.pointsVectors.one": "{n} pont és vektor",
   "count.pointsVectors.few": "{n} pont és vektor",

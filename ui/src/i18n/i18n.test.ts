@@ -1,3 +1,5 @@
+import { readFileSync } from "node:fs";
+import { resolve } from "node:path";
 import { describe, expect, it } from "vitest";
 import { en } from "./en";
 import {
@@ -114,6 +116,7 @@ describe("the texts outside the guidance", () => {
     const keys = [
       "ui.listEmpty",
       "ui.listLabel",
+      "ui.canvasLabel",
       "ui.arcNone",
       "count.degree",
       "speed.instant",
@@ -145,6 +148,20 @@ describe("the texts outside the guidance", () => {
     setLanguage("en");
     applyStatic(document);
     expect(list.dataset.empty).toBe("Placed points, vectors and plotted samples appear here.");
+  });
+
+  it("name the canvas for a screen reader in the chosen language, with touch too", () => {
+    const html = readFileSync(resolve(__dirname, "../../index.html"), "utf8");
+    document.body.innerHTML = '<canvas id="canvas" aria-label="Canvas"></canvas>';
+    const canvas = document.getElementById("canvas") as HTMLElement;
+    setLanguage("hu");
+    applyStatic(document);
+    expect(canvas.getAttribute("aria-label")).toMatch(/^Vászon\. .*koppintás/);
+    setLanguage("en");
+    applyStatic(document);
+    expect(canvas.getAttribute("aria-label")).toContain("a tap places a point");
+    // The page's own text, read before the catalog is applied, is the English one.
+    expect(html).toContain(`aria-label="${en["ui.canvasLabel"]}"`);
   });
 
   it("name the Play button for each state", () => {

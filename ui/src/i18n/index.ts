@@ -256,6 +256,7 @@ export function applyStatic(doc: Document): void {
   for (const opt of doc.querySelectorAll<HTMLOptionElement>("#ex-task option")) {
     opt.textContent = t(`ex.task${opt.value}` as MessageKey);
   }
+  doc.getElementById("canvas")?.setAttribute("aria-label", t("ui.canvasLabel"));
   doc.getElementById("exercise-canvas")?.setAttribute("aria-label", t("ex.canvas"));
   const preset = doc.getElementById("csv-preset");
   for (const opt of preset?.querySelectorAll("option") ?? []) {

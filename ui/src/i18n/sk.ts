@@ -78,6 +78,8 @@ export const sk: Catalog = {
   "weights.more": "+ … (spolu členov: {n})",
   "msg.kindsFailed": "Typy kriviek sa nepodarilo načítať: {error}",
   "ui.listEmpty": "Tu sa zobrazia umiestnené body, vektory a vykreslené vzorky.",
+  "ui.canvasLabel":
+    "Plátno. Ľavé kliknutie alebo ťuknutie umiestni bod; pravé kliknutie alebo podržaný prst umiestni vektor Hermitovho bodu; ťahaním bod posuniete. Tab vyberá body, šípky ich posúvajú, Enter zadá súradnice, Delete bod odstráni.",
   "ui.listLabel": "Body, vektory a vykreslené vzorky",
   "count.pointsVectors.one": "{n} bod a vektor",
   "count.pointsVectors.few": "{n} body a vektory",
