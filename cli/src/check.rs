@@ -1,12 +1,11 @@
 //! `curvelab check`: score a class's submissions against a key (a project or an exercise file).
 
-use std::fmt::Write as _;
 use std::fs;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use curvelab_core::{Comparison, Project, DEFAULT_TOLERANCE};
+use curvelab_core::{Comparison, EntryKind, Project, SummaryLine, DEFAULT_TOLERANCE};
 
 use crate::input::{self, Failure, InputError};
 use crate::progress::Progress;
@@ -25,7 +24,8 @@ pub(crate) struct CheckArgs {
     /// the exercise's own, else 10.
     #[arg(long, value_name = "D", value_parser = parse_tolerance)]
     tolerance: Option<f64>,
-    /// Also write the results as CSV (file,verdict,max,mean,tolerance,line,error).
+    /// Also write the results as CSV, as the app's review does
+    /// (file,type,points,verdict,max,mean,tolerance,line,error).
     #[arg(long, value_name = "OUT.csv")]
     summary: Option<PathBuf>,
 }
@@ -55,6 +55,14 @@ enum Outcome {
     Broken(InputError),
 }
 
+/// One submission: its result, and its curve type and point count when it could be read.
+#[derive(Debug)]
+struct Checked {
+    curve: Option<String>,
+    points: Option<usize>,
+    outcome: Outcome,
+}
+
 /// Runs `curvelab check`.
 pub(crate) fn run(args: &CheckArgs) -> Result<bool, Failure> {
     let (key, own_tolerance) = load_key(&args.key).map_err(|err| {
@@ -70,24 +78,21 @@ pub(crate) fn run(args: &CheckArgs) -> Result<bool, Failure> {
     let stdout = std::io::stdout();
     let mut out = stdout.lock();
     for file in &args.submissions {
-        let outcome = match check_one(&key, file, tolerance) {
-            Ok(c) => Outcome::Scored(c),
-            Err(e) => Outcome::Broken(e),
-        };
+        let checked = check_one(&key, file, tolerance);
         progress.clear();
-        let _ = writeln!(out, "{}", line(file, &outcome));
+        let _ = writeln!(out, "{}", line(file, &checked.outcome));
         let _ = out.flush();
-        results.push((file.clone(), outcome));
+        results.push((file.clone(), checked));
         progress.advance();
     }
     progress.finish();
     let passed = results
         .iter()
-        .filter(|(_, o)| matches!(o, Outcome::Scored(c) if c.pass))
+        .filter(|(_, c)| matches!(c.outcome, Outcome::Scored(c) if c.pass))
         .count();
     let broken = results
         .iter()
-        .filter(|(_, o)| matches!(o, Outcome::Broken(_)))
+        .filter(|(_, c)| matches!(c.outcome, Outcome::Broken(_)))
         .count();
     let failed = results.len() - passed - broken;
     eprintln!(
@@ -123,10 +128,34 @@ fn load_key(path: &Path) -> Result<(Project, Option<f64>), InputError> {
     Ok((key, tolerance))
 }
 
-fn check_one(key: &Project, file: &Path, tolerance: f64) -> Result<Comparison, InputError> {
-    let bytes = input::read_bounded(file)?;
-    let submission = curvelab_core::read_csv(&bytes).map_err(|e| input::core_error(file, &e))?;
-    curvelab_core::compare(key, &submission, tolerance).map_err(|e| input::core_error(file, &e))
+fn check_one(key: &Project, file: &Path, tolerance: f64) -> Checked {
+    let broken = |e| Checked {
+        curve: None,
+        points: None,
+        outcome: Outcome::Broken(e),
+    };
+    let bytes = match input::read_bounded(file) {
+        Ok(bytes) => bytes,
+        Err(e) => return broken(e),
+    };
+    let submission = match curvelab_core::read_csv(&bytes) {
+        Ok(p) => p,
+        Err(e) => return broken(input::core_error(file, &e)),
+    };
+    Checked {
+        curve: submission.curve.map(|k| k.id().to_owned()),
+        points: Some(
+            submission
+                .entries
+                .iter()
+                .filter(|e| e.kind == EntryKind::P)
+                .count(),
+        ),
+        outcome: match curvelab_core::compare(key, &submission, tolerance) {
+            Ok(c) => Outcome::Scored(c),
+            Err(e) => Outcome::Broken(input::core_error(file, &e)),
+        },
+    }
 }
 
 /// The report line of one file.
@@ -143,37 +172,27 @@ fn line(file: &Path, outcome: &Outcome) -> String {
     }
 }
 
-/// `file,verdict,max,mean,tolerance,line,error`, one row per submission.
-fn summary_csv(results: &[(PathBuf, Outcome)], tolerance: f64) -> String {
-    let mut csv = String::from("file,verdict,max,mean,tolerance,line,error\n");
-    for (file, outcome) in results {
-        let name = quoted(&file.display().to_string());
-        let _ = match outcome {
-            Outcome::Scored(c) => writeln!(
-                csv,
-                "{name},{},{:.3},{:.3},{tolerance},,",
-                if c.pass { "pass" } else { "fail" },
-                c.max,
-                c.mean
-            ),
-            Outcome::Broken(err) => writeln!(
-                csv,
-                "{name},error,,,{tolerance},{},{}",
-                err.line().map_or_else(String::new, |l| l.to_string()),
-                quoted(err.message())
-            ),
-        };
-    }
-    csv
-}
-
-/// A CSV field, quoted when it holds a delimiter, a quote or a line break.
-fn quoted(field: &str) -> String {
-    if field.contains([',', '"', '\n', '\r', ';']) {
-        format!("\"{}\"", field.replace('"', "\"\""))
-    } else {
-        field.to_owned()
-    }
+/// The summary CSV (`curvelab_core::summary_csv`), one line per submission in the order given.
+fn summary_csv(results: &[(PathBuf, Checked)], tolerance: f64) -> String {
+    let lines: Vec<SummaryLine> = results
+        .iter()
+        .map(|(file, c)| {
+            let (score, error, line) = match &c.outcome {
+                Outcome::Scored(s) => (Some(*s), None, None),
+                Outcome::Broken(e) => (None, Some(e.message().to_owned()), e.line()),
+            };
+            SummaryLine {
+                file: file.display().to_string(),
+                curve: c.curve.clone(),
+                points: c.points,
+                tolerance: Some(tolerance),
+                score,
+                error,
+                line,
+            }
+        })
+        .collect();
+    curvelab_core::summary_csv(&lines)
 }
 
 /// Parses `--tolerance`: a number of canvas units, 0 or more.
@@ -189,13 +208,6 @@ fn parse_tolerance(text: &str) -> Result<f64, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn summary_fields_with_commas_are_quoted() {
-        assert_eq!(quoted("a,b"), "\"a,b\"", "comma");
-        assert_eq!(quoted("say \"hi\""), "\"say \"\"hi\"\"\"", "quote");
-        assert_eq!(quoted("plain.csv"), "plain.csv", "plain");
-    }
 
     #[test]
     fn tolerances_are_numbers_of_zero_or_more() {

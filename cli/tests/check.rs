@@ -191,13 +191,13 @@ fn a_class_of_200_is_scored_and_every_broken_file_reported() {
     let mut rows = summary.lines();
     assert_eq!(
         rows.next(),
-        Some("file,verdict,max,mean,tolerance,line,error"),
+        Some(curvelab_core::SUMMARY_HEADER),
         "{summary}"
     );
     let verdicts: HashMap<&str, &str> = rows
         .map(|r| {
-            let mut f = r.splitn(3, ',');
-            (f.next().unwrap_or(""), f.next().unwrap_or(""))
+            let f: Vec<&str> = r.splitn(5, ',').collect();
+            (f[0], f.get(3).copied().unwrap_or(""))
         })
         .collect();
     assert_eq!(verdicts.len(), 200, "{summary}");
@@ -209,7 +209,14 @@ fn a_class_of_200_is_scored_and_every_broken_file_reported() {
         };
         assert_eq!(verdicts.get(name.as_str()), Some(&want), "{name}");
     }
-    assert!(summary.contains("broken-001-nan.csv,error,,,10,3,\"column 3: \"\"NaN\"\" is not a number: coordinates must be finite numbers\"\n"), "{summary}");
+    // Files that could be read say their type and point count, as the app's summary does.
+    for row in summary.lines().skip(1) {
+        let f: Vec<&str> = row.splitn(5, ',').collect();
+        if f[3] != "error" {
+            assert!(!f[2].is_empty() && f[2].parse::<usize>().is_ok(), "points: {row}");
+        }
+    }
+    assert!(summary.contains("broken-001-nan.csv,,,error,,,10,3,\"column 3: \"\"NaN\"\" is not a number: coordinates must be finite numbers\"\n"), "{summary}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

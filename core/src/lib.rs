@@ -26,6 +26,7 @@ mod project;
 #[cfg(feature = "render")]
 mod render;
 mod sample;
+mod summary;
 
 pub use compare::{compare, Comparison, DEFAULT_TOLERANCE};
 pub use csv_io::{
@@ -54,3 +55,4 @@ pub use sample::{
     sample, sample_arcs_into, sample_into, step_ts, step_ts_from, ArcSampling, Sample, Step,
     MAX_SAMPLES,
 };
+pub use summary::{summary_csv, SummaryLine, SUMMARY_HEADER};

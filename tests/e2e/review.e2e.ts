@@ -303,11 +303,12 @@ describe("reviewing a class's submissions", () => {
       { timeout: 10_000, timeoutMsg: "the summary was not written" },
     );
     const lines = readFileSync(file, "utf8").trimEnd().split("\n");
-    expect(lines[0]).toBe("file,type,points,max,mean,pass,error");
+    // The columns of `curvelab check --summary`.
+    expect(lines[0]).toBe("file,type,points,verdict,max,mean,tolerance,line,error");
     expect(lines.length).toBe(21);
-    expect(lines[1]).toMatch(/^student\d\d\.csv,bezier-3,4,0\.000,0\.000,yes,$/);
+    expect(lines[1]).toMatch(/^student\d\d\.csv,bezier-3,4,pass,0\.000,0\.000,\d+(\.\d+)?,,$/);
     const broken = lines.find((l) => l.startsWith("student07.csv"));
-    expect(broken).toMatch(/^student07\.csv,,,,,,"student07\.csv: line 5, column 5: /);
+    expect(broken).toMatch(/^student07\.csv,,,error,,,\d+(\.\d+)?,5,"line 5, column 5: /);
   });
 
   it("lists a dropped folder's CSV files as a drop does", async () => {

@@ -431,15 +431,18 @@ export interface ReviewKey {
   tolerance: number;
 }
 
-/** One line of the review summary, in the gallery's order. */
+/** One line of the review summary, in the gallery's order (the columns of `curvelab check`). */
 export interface SummaryRow {
   file: string;
   curve: CurveId | null;
-  points: number;
-  max: number | null;
-  mean: number | null;
-  pass: boolean | null;
+  /** Null when the file could not be read. */
+  points: number | null;
+  /** The key's tolerance, when a key is chosen. */
+  tolerance: number | null;
+  comparison: Comparison | null;
   error: string | null;
+  /** The line of the file where reading it failed. */
+  line: number | null;
 }
 
 /** The payload of "curvelab://review": the CSV files of a dropped set of files or folder. */

@@ -263,13 +263,13 @@ describe("the review gallery", () => {
       file: "s3.csv",
       curve: "bezier-2",
       points: 3,
-      max: 0.5,
-      mean: 0.25,
-      pass: true,
+      tolerance: 10,
+      comparison: { max: 0.5, mean: 0.25, tolerance: 10, pass: true },
       error: null,
+      line: null,
     });
-    expect(rows[4]).toMatchObject({ file: "bad.csv", max: null, pass: null });
-    expect(rows[4]?.error).toMatch(/line 4, column 3/);
+    expect(rows[4]).toMatchObject({ file: "bad.csv", points: null, comparison: null, line: 4 });
+    expect(rows[4]?.error).toBe('line 4, column 3: "1.234,5" is not a number');
     expect($("review-message").textContent).toBe("Summary written to /home/t/summary.csv");
   });
 

@@ -333,15 +333,16 @@ class ReviewScreen implements Review {
   private async exportSummary(): Promise<void> {
     const rows: api.SummaryRow[] = this.state.items.map((e) => {
       const s = e.summary;
-      const c = s?.comparison;
+      const unread = !s || (s.error !== undefined && s.points === 0 && s.curve === null);
       return {
         file: e.name,
         curve: s?.curve ?? null,
-        points: s?.points ?? 0,
-        max: c?.max ?? null,
-        mean: c?.mean ?? null,
-        pass: c ? c.pass : null,
-        error: s?.error?.message ?? null,
+        points: unread ? null : s.points,
+        tolerance: this.key ? this.tolerance : null,
+        comparison: s?.comparison ?? null,
+        // The file's name is the first column already.
+        error: s?.error ? withoutPrefix(s.error.message, `${e.name}: `) : null,
+        line: s?.error?.line ?? null,
       };
     });
     try {
@@ -414,4 +415,9 @@ class ReviewScreen implements Review {
     this.opened = null;
     this.els.banner.hidden = true;
   }
+}
+
+/** `text` without `prefix` at its start. */
+function withoutPrefix(text: string, prefix: string): string {
+  return text.startsWith(prefix) ? text.slice(prefix.length) : text;
 }

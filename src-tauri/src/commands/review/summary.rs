@@ -1,57 +1,52 @@
-//! The summary of a review as CSV: one line per submission, for a spreadsheet or the course's records.
+//! The summary of a review as CSV, in the columns `curvelab check --summary` writes too
+//! (`curvelab_core::summary_csv`).
 
+use curvelab_core::{Comparison, SummaryLine};
 use serde::Deserialize;
 
-/// One line of the summary, as the gallery shows it.
+/// One line of the summary, as the gallery knows it.
 #[derive(Debug, Clone, Deserialize)]
 pub(crate) struct SummaryRow {
     file: String,
     curve: Option<String>,
-    points: usize,
-    max: Option<f64>,
-    mean: Option<f64>,
-    pass: Option<bool>,
+    /// `None` when the file could not be read.
+    points: Option<usize>,
+    /// The key's tolerance, when a key is chosen.
+    tolerance: Option<f64>,
+    comparison: Option<SummaryScore>,
     error: Option<String>,
+    line: Option<usize>,
 }
 
-/// The summary as CSV: `file,type,points,max,mean,pass,error`, distances to 3 decimals.
+/// A submission's distances to the key, as the review gave them to the page.
+#[derive(Debug, Clone, Copy, Deserialize)]
+pub(crate) struct SummaryScore {
+    max: f64,
+    mean: f64,
+    tolerance: f64,
+    pass: bool,
+}
+
+/// The summary as CSV: `curvelab_core::SUMMARY_HEADER` and one line per row, in their order.
 pub(super) fn summary_csv(rows: &[SummaryRow]) -> String {
-    let mut out = String::from("file,type,points,max,mean,pass,error\n");
-    for row in rows {
-        let distance = |d: Option<f64>| d.map_or_else(String::new, |d| format!("{d:.3}"));
-        let fields = [
-            field(&row.file),
-            field(row.curve.as_deref().unwrap_or("")),
-            if row.error.is_some() && row.points == 0 {
-                String::new()
-            } else {
-                row.points.to_string()
-            },
-            distance(row.max),
-            distance(row.mean),
-            row.pass
-                .map_or_else(String::new, |p| if p { "yes" } else { "no" }.to_owned()),
-            field(row.error.as_deref().unwrap_or("")),
-        ];
-        out.push_str(&fields.join(","));
-        out.push('\n');
-    }
-    out
-}
-
-/// A CSV field: quoted when it holds a delimiter, a quote or a line break; a leading `=`, `+`,
-/// `-` or `@` is kept as text so that a spreadsheet does not run it as a formula.
-fn field(text: &str) -> String {
-    let guarded = if text.starts_with(['=', '+', '-', '@']) {
-        format!("'{text}")
-    } else {
-        text.to_owned()
-    };
-    if guarded.contains([',', '"', '\n', '\r', ';']) {
-        format!("\"{}\"", guarded.replace('"', "\"\""))
-    } else {
-        guarded
-    }
+    let lines: Vec<SummaryLine> = rows
+        .iter()
+        .map(|r| SummaryLine {
+            file: r.file.clone(),
+            curve: r.curve.clone(),
+            points: r.points,
+            tolerance: r.comparison.map(|c| c.tolerance).or(r.tolerance),
+            score: r.comparison.map(|c| Comparison {
+                max: c.max,
+                mean: c.mean,
+                tolerance: c.tolerance,
+                pass: c.pass,
+            }),
+            error: r.error.clone(),
+            line: r.line,
+        })
+        .collect();
+    curvelab_core::summary_csv(&lines)
 }
 
 #[cfg(test)]
@@ -59,35 +54,28 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_summary_quotes_what_needs_it_and_leaves_unknowns_empty() {
-        let rows = [
-            SummaryRow {
-                file: "anna.csv".into(),
-                curve: Some("bezier-2".into()),
-                points: 3,
-                max: Some(1.23456),
-                mean: Some(0.5),
-                pass: Some(true),
-                error: None,
-            },
-            SummaryRow {
-                file: "=bob, \"2\".csv".into(),
-                curve: None,
-                points: 0,
-                max: None,
-                mean: None,
-                pass: None,
-                error: Some("bad.csv: line 4, column 3: \"1.234,5\" is not a number".into()),
-            },
-        ];
+    fn the_gallery_rows_become_the_cores_summary() {
+        let rows: Vec<SummaryRow> = serde_json::from_str(
+            r#"[
+              {"file": "anna.csv", "curve": "bezier-2", "points": 3, "tolerance": 10,
+               "comparison": {"max": 1.23456, "mean": 0.5, "tolerance": 10, "pass": true},
+               "error": null, "line": null},
+              {"file": "=bob, \"2\".csv", "curve": null, "points": null, "tolerance": 10,
+               "comparison": null,
+               "error": "bad.csv: line 4, column 3: \"1.234,5\" is not a number", "line": 4},
+              {"file": "cyril.csv", "curve": "coons-n", "points": 6, "tolerance": null,
+               "comparison": null, "error": null, "line": null}
+            ]"#,
+        )
+        .expect("rows as the page sends them");
         let text = summary_csv(&rows);
-        let lines: Vec<&str> = text.lines().collect();
         assert_eq!(
-            lines,
+            text.lines().collect::<Vec<_>>(),
             [
-                "file,type,points,max,mean,pass,error",
-                "anna.csv,bezier-2,3,1.235,0.500,yes,",
-                "\"'=bob, \"\"2\"\".csv\",,,,,,\"bad.csv: line 4, column 3: \"\"1.234,5\"\" is not a number\"",
+                curvelab_core::SUMMARY_HEADER,
+                "anna.csv,bezier-2,3,pass,1.235,0.500,10,,",
+                "\"'=bob, \"\"2\"\".csv\",,,error,,,10,4,\"bad.csv: line 4, column 3: \"\"1.234,5\"\" is not a number\"",
+                "cyril.csv,coons-n,6,,,,,,",
             ],
             "{text}"
         );
