@@ -234,6 +234,8 @@ function mountCloseGuard(): void {
 
 /** Caches the page's files so it opens offline after the first visit. */
 function registerServiceWorker(): void {
-  if (!("serviceWorker" in navigator) || win.location.protocol === "file:") return;
+  // The development server (`npm run dev:web`) has no sw.js, and serves every change fresh.
+  if (!("serviceWorker" in navigator) || win.location.protocol === "file:" || import.meta.env.DEV)
+    return;
   navigator.serviceWorker.register("./sw.js").catch(() => undefined);
 }
