@@ -3,12 +3,18 @@
 #   scripts/setup.sh          what the app needs (system libraries, npm packages)
 #   scripts/setup.sh --test   the same, plus what the test suite needs (Xvfb, WebKitWebDriver,
 #                             tauri-driver, Chromium)
+#   scripts/setup.sh --bench  the same as --test, plus PyGObject and WebKitGTK's introspection
+#                             data, for the bare WebKitGTK page of `npm run bench:ui`
 # Both add the wasm32 target and wasm-bindgen-cli, for the core compiled to WebAssembly.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 want_test=false
-[ "${1:-}" = "--test" ] && want_test=true
+want_bench=false
+case "${1:-}" in
+  --test) want_test=true ;;
+  --bench) want_test=true want_bench=true ;;
+esac
 
 say() { printf 'setup: %s\n' "$*"; }
 
@@ -23,6 +29,7 @@ fi
 
 packages=("${app_packages[@]}")
 $want_test && packages+=("${test_packages[@]}")
+$want_bench && packages+=(python3-gi gir1.2-webkit2-4.1)
 
 if command -v dpkg-query >/dev/null 2>&1; then
   missing=()

@@ -1,0 +1,188 @@
+#!/usr/bin/python3
+"""The floor under CurveLab's drag benchmark: the same pointer moves over a bare WebKitGTK page.
+
+No CurveLab, no Tauri: a GTK 3 window with one WebKitGTK view and a page that only marks each
+pointer move and asks for the next animation frame (where it draws a dot). Timed as
+tests/bench/drag.bench.ts times the app: from the middle of each xdotool run that moves the
+pointer, to the page's pointer handler and to the first animation frame after it, on the same
+wall clock. Run by `npm run bench:ui` after the app's benchmarks; writes its rows into
+docs/performance.md. Needs Xvfb, xdotool, PyGObject and WebKitGTK's introspection data
+(`scripts/setup.sh --bench`).
+
+  /usr/bin/python3 scripts/bench-webkit.py            three launches, rows into the document
+  /usr/bin/python3 scripts/bench-webkit.py --page F   one launch on $DISPLAY, raw times into F
+"""
+
+import glob
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+DOC = REPO / "docs" / "performance.md"
+BEGIN, END = "<!-- webkit-floor:begin -->", "<!-- webkit-floor:end -->"
+LAUNCHES = 3
+
+PAGE = """<!doctype html><html><body style="margin:0;overflow:hidden;background:#fafafa">
+<canvas id="c" width="1280" height="800"></canvas><script>
+const handled = [], frames = [];
+const ctx = document.getElementById("c").getContext("2d");
+addEventListener("pointermove", (e) => {
+  handled.push([performance.timeOrigin + performance.now(), e.screenX, e.screenY]);
+  requestAnimationFrame(() => {
+    frames.push(performance.timeOrigin + performance.now());
+    ctx.fillRect(e.clientX, e.clientY, 2, 2);
+  });
+});
+window.report = () => JSON.stringify({ handled, frames });
+</script></body></html>"""
+
+
+def wall_ms() -> float:
+    return time.time() * 1000.0
+
+
+def page(out: str) -> None:
+    """One launch: the window, 150 moves over it, the page's times written to `out`."""
+    import threading
+
+    import gi
+
+    gi.require_version("Gtk", "3.0")
+    gi.require_version("WebKit2", "4.1")
+    from gi.repository import GLib, Gtk, WebKit2
+
+    sent = []
+
+    def send() -> None:
+        time.sleep(2.0)  # the page is loaded and drawn
+        for i in range(1, 151):
+            x, y = 500 + i % 50, 400 - i // 3
+            t0 = wall_ms()
+            subprocess.run(["xdotool", "mousemove", str(x), str(y)], check=True)
+            sent.append([(t0 + wall_ms()) / 2, x, y])
+            time.sleep(0.008)
+        time.sleep(0.5)
+        GLib.idle_add(finish)
+
+    def finish() -> bool:
+        def done(view, result) -> None:
+            value = view.evaluate_javascript_finish(result)
+            Path(out).write_text(json.dumps({"sent": sent, **json.loads(value.to_string())}))
+            Gtk.main_quit()
+
+        view.evaluate_javascript("report()", -1, None, None, None, done)
+        return False
+
+    win = Gtk.Window()
+    win.set_default_size(1280, 800)
+    win.move(0, 0)
+    view = WebKit2.WebView()
+    view.load_html(PAGE, "http://localhost/")
+    win.add(view)
+    win.show_all()
+    threading.Thread(target=send, daemon=True).start()
+    Gtk.main()
+
+
+def percentile(values: list, p: float) -> float:
+    return values[min(len(values) - 1, int(p / 100 * len(values)))]
+
+
+def row(what: str, raw: dict) -> str:
+    """A row of the drag table for one launch (the columns of tests/bench/drag.bench.ts)."""
+    sent, frames = raw["sent"], raw["frames"]
+    index = {(x, y): i for i, (_, x, y) in enumerate(sent)}
+    handled = [(at, index[(x, y)]) for at, x, y in raw["handled"] if (x, y) in index]
+    ms, to_handler, first = [], [], 0
+    for i, (at, _, _) in enumerate(sent):
+        h = next((h for h in handled if h[1] >= i), None)
+        if h is None:
+            continue
+        frame = next((f for f in frames if f >= h[0]), None)
+        if frame is None:
+            continue
+        ms.append(frame - at)
+        to_handler.append(h[0] - at)
+        if next((f for f in frames if f >= at), None) == frame:
+            first += 1
+    if len(ms) < 5:
+        sys.exit(f"bench-webkit: only {len(ms)} moves reached the page")
+    ms.sort()
+    to_handler.sort()
+    return (
+        f"| {what} | — | {len(ms)} | {percentile(to_handler, 50):.1f} | {percentile(ms, 50):.1f} "
+        f"| {percentile(ms, 95):.1f} | {ms[-1]:.1f} | {100 * first / len(ms):.0f} % | ±0 |"
+    )
+
+
+def launches() -> list:
+    """Runs the page LAUNCHES times on a display of its own; the raw times of each."""
+    read, write = os.pipe()
+    xvfb = subprocess.Popen(
+        ["Xvfb", "-displayfd", str(write), "-screen", "0", "1280x800x24", "-nolisten", "tcp"],
+        pass_fds=(write,),
+        stderr=subprocess.DEVNULL,
+    )
+    os.close(write)
+    with os.fdopen(read) as f:
+        display = ":" + f.readline().strip()
+    env = dict(os.environ, DISPLAY=display)
+    # As the app does on a machine without a GPU render node (src-tauri/src/lib.rs).
+    if not glob.glob("/dev/dri/renderD*"):
+        env.setdefault("WEBKIT_DISABLE_DMABUF_RENDERER", "1")
+    out = []
+    try:
+        with tempfile.TemporaryDirectory() as tmp:
+            for k in range(LAUNCHES):
+                file = os.path.join(tmp, f"launch{k}.json")
+                subprocess.run([sys.executable, __file__, "--page", file], env=env, check=True,
+                               timeout=120)
+                out.append(json.loads(Path(file).read_text()))
+    finally:
+        xvfb.terminate()
+    return out
+
+
+def main() -> None:
+    if sys.argv[1:2] == ["--page"]:
+        page(sys.argv[2])
+        return
+    rows = [row(f"a bare WebKitGTK page, no CurveLab (launch {k + 1})", raw)
+            for k, raw in enumerate(launches())]
+    print("\n".join(rows))
+    webkit = subprocess.run(["dpkg-query", "-W", "-f=${Version}", "libwebkit2gtk-4.1-0"],
+                            capture_output=True, text=True).stdout.strip() or "unknown"
+    section = "\n".join([
+        BEGIN,
+        "### The same moves over a bare WebKitGTK page",
+        "",
+        "`scripts/bench-webkit.py` (run by `npm run bench:ui` after the app): a GTK 3 window with",
+        "one WebKitGTK view and a page that only marks each pointer move and draws a dot at the",
+        "next animation frame. No CurveLab, no Tauri. Timed as the table above, to that frame;",
+        f"WebKitGTK {webkit}, its own Xvfb display, one row per launch.",
+        f"Measured on {time.strftime('%Y-%m-%d', time.gmtime())}, load average"
+        f" {os.getloadavg()[0]:.1f} at the end.",
+        "",
+        "| page | re-plotted | moves | to the handler, median ms | median ms | p95 ms | max ms"
+        " | shown at the next redraw | clocks within |",
+        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+        *rows,
+        END,
+    ])
+    text = DOC.read_text()
+    if BEGIN in text:
+        text = text[: text.index(BEGIN)] + section + text[text.index(END) + len(END):]
+    else:
+        anchor = "<!-- drag:end -->"
+        at = text.index(anchor) + len(anchor)
+        text = text[:at] + "\n\n" + section + text[at:]
+    DOC.write_text(text)
+
+
+if __name__ == "__main__":
+    main()
