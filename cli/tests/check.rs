@@ -213,7 +213,10 @@ fn a_class_of_200_is_scored_and_every_broken_file_reported() {
     for row in summary.lines().skip(1) {
         let f: Vec<&str> = row.splitn(5, ',').collect();
         if f[3] != "error" {
-            assert!(!f[2].is_empty() && f[2].parse::<usize>().is_ok(), "points: {row}");
+            assert!(
+                !f[2].is_empty() && f[2].parse::<usize>().is_ok(),
+                "points: {row}"
+            );
         }
     }
     assert!(summary.contains("broken-001-nan.csv,,,error,,,10,3,\"column 3: \"\"NaN\"\" is not a number: coordinates must be finite numbers\"\n"), "{summary}");
