@@ -97,6 +97,8 @@ function build() {
     "--target",
     "web",
     "--no-typescript",
+    "--remove-name-section",
+    "--remove-producers-section",
     "--out-dir",
     "wasm/pkg.new",
     join(target, "wasm32-unknown-unknown", "wasm", "curvelab_wasm.wasm"),
@@ -108,6 +110,8 @@ function build() {
     run(process.execPath, [
       wasmOpt,
       "-Oz",
+      "--strip-debug",
+      "--strip-target-features",
       ...[
         "bulk-memory",
         "nontrapping-float-to-int",
