@@ -137,21 +137,30 @@ def percentile(values: list, p: float) -> float:
     return values[min(len(values) - 1, int(p / 100 * len(values)))]
 
 
-def row(what: str, raw: dict) -> str:
-    """A row of the drag table for one launch (the columns of tests/bench/drag.bench.ts)."""
-    sent, frames = raw["sent"], raw["frames"]
+def answered(raw: dict) -> list:
+    """For each sent move that reached the window: (when it was sent, when it was handled), the
+    handled move being the first one at or after it (matched by position), as drag.bench.ts."""
+    sent = raw["sent"]
     index = {(x, y): i for i, (_, x, y) in enumerate(sent)}
     handled = [(at, index[(x, y)]) for at, x, y in raw["handled"] if (x, y) in index]
-    ms, to_handler, first = [], [], 0
+    out = []
     for i, (at, _, _) in enumerate(sent):
         h = next((h for h in handled if h[1] >= i), None)
-        if h is None:
-            continue
-        frame = next((f for f in frames if f >= h[0]), None)
+        if h is not None:
+            out.append((at, h[0]))
+    return out
+
+
+def row(what: str, raw: dict) -> str:
+    """A row of the drag table for one launch (the columns of tests/bench/drag.bench.ts)."""
+    frames = raw["frames"]
+    ms, to_handler, first = [], [], 0
+    for at, handled in answered(raw):
+        frame = next((f for f in frames if f >= handled), None)
         if frame is None:
             continue
         ms.append(frame - at)
-        to_handler.append(h[0] - at)
+        to_handler.append(handled - at)
         if next((f for f in frames if f >= at), None) == frame:
             first += 1
     if len(ms) < 5:
@@ -164,22 +173,9 @@ def row(what: str, raw: dict) -> str:
     )
 
 
-def to_handler(raw: dict) -> list:
-    """For each sent move, ms until the first handled move at or after it."""
-    sent = raw["sent"]
-    index = {(x, y): i for i, (_, x, y) in enumerate(sent)}
-    handled = [(at, index[(x, y)]) for at, x, y in raw["handled"] if (x, y) in index]
-    out = []
-    for i, (at, _, _) in enumerate(sent):
-        h = next((h for h in handled if h[1] >= i), None)
-        if h is not None:
-            out.append(h[0] - at)
-    return sorted(out)
-
-
 def gtk_row(what: str, raws: list) -> str:
     """A row of the drawing-area table: all launches of one kind together."""
-    ms = sorted(m for raw in raws for m in to_handler(raw))
+    ms = sorted(handled - at for raw in raws for at, handled in answered(raw))
     if len(ms) < 5:
         sys.exit(f"bench-webkit: only {len(ms)} moves reached the drawing area")
     return (

@@ -144,13 +144,7 @@ fn check_one(key: &Project, file: &Path, tolerance: f64) -> Checked {
     };
     Checked {
         curve: submission.curve.map(|k| k.id().to_owned()),
-        points: Some(
-            submission
-                .entries
-                .iter()
-                .filter(|e| e.kind == EntryKind::P)
-                .count(),
-        ),
+        points: Some(submission.count(EntryKind::P)),
         outcome: match curvelab_core::compare(key, &submission, tolerance) {
             Ok(c) => Outcome::Scored(c),
             Err(e) => Outcome::Broken(input::core_error(file, &e)),

@@ -37,7 +37,7 @@ const CURVE_SEGMENTS: usize = 1024;
 const QUERY_POINTS: usize = 512;
 
 /// How close a submission's curve is to the key's, in canvas units.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Comparison {
     /// The largest distance between the curves (discrete Hausdorff).
     pub max: f64,

@@ -66,6 +66,11 @@ impl Project {
         self.entries.iter().map(|e| e.point).collect()
     }
 
+    /// How many entries of `kind` there are (control points P, or Hermite vectors V).
+    pub fn count(&self, kind: EntryKind) -> usize {
+        self.entries.iter().filter(|e| e.kind == kind).count()
+    }
+
     /// The value of the metadata line `# key: value`, if any (the key in any case).
     pub fn meta(&self, key: &str) -> Option<&str> {
         self.metadata

@@ -203,11 +203,7 @@ fn parse_answer(text: &str, project: &Project) -> Result<(Vec<usize>, bool), Str
             .iter()
             .position(|e| e.kind == kind && e.index == index)
         else {
-            let points = project
-                .entries
-                .iter()
-                .filter(|e| e.kind == EntryKind::P)
-                .count();
+            let points = project.count(EntryKind::P);
             let has = match (points, project.entries.len() > points) {
                 (0, _) => "none".to_owned(),
                 (n, false) => format!("P0 … P{}", n - 1),

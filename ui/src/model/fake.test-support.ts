@@ -113,7 +113,7 @@ export class FakeBackend implements Backend {
     arcs: ArcSampling[],
     moved?: number,
   ): Promise<Float64Array> {
-    this.calls.push(moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved });
+    this.calls.push(curveCall(curve, points, arcs, moved));
     if (this.fail) throw { kind: "invalid-input", message: this.fail };
     return this.samplesOf(curve, points, arcs, moved);
   }
@@ -126,7 +126,7 @@ export class FakeBackend implements Backend {
   ): Float64Array | null {
     if (!this.now || this.fail) return null;
     this.nowCalls++;
-    this.calls.push(moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved });
+    this.calls.push(curveCall(curve, points, arcs, moved));
     return this.samplesOf(curve, points, arcs, moved);
   }
 
@@ -176,4 +176,9 @@ export class FakeBackend implements Backend {
 /** Lets pending promise callbacks run. */
 export async function flush(): Promise<void> {
   for (let i = 0; i < 10; i++) await Promise.resolve();
+}
+
+/** A `sample_curve` request as `calls` keeps it: `moved` only when given. */
+function curveCall(curve: CurveId, points: Xy[], arcs: ArcSampling[], moved?: number) {
+  return moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved };
 }

@@ -5,6 +5,8 @@ import type { View } from "./view";
 
 /** Sample dot radius in CSS pixels. */
 export const DOT_R = 2.4;
+/** Width of the line joining the samples, in CSS pixels. */
+const LINE_W = 1.25;
 
 /** A rectangle in device pixels: x0, y0, x1, y1. */
 export type Box = [number, number, number, number];
@@ -201,7 +203,7 @@ export function redrawChanged(
   const from = Math.max(0, first - 1);
   const to = Math.min(n - 1, last + 1);
   const d = v.dpr;
-  const pad = (DOT_R * v.k + 1.25 * v.k) * d + 2;
+  const pad = (DOT_R + LINE_W) * v.k * d + 2;
   let x0 = Number.POSITIVE_INFINITY;
   let y0 = Number.POSITIVE_INFINITY;
   let x1 = Number.NEGATIVE_INFINITY;
@@ -241,7 +243,7 @@ export function redrawChanged(
 function drawArcsIn(ink: Ink, v: View, g: Geometry, box: Box): void {
   const [bx0, by0, bx1, by1] = box;
   const { xy, starts, boxes, samples } = g;
-  const lineW = 1.25 * v.k * v.dpr;
+  const lineW = lineWidth(v);
   const r = dotRadius(v, samples);
   for (let a = 0; a < starts.length - 1; a++) {
     const o = 4 * a;
@@ -273,44 +275,26 @@ function drawArcsIn(ink: Ink, v: View, g: Geometry, box: Box): void {
   }
 }
 
+/** Width of the line joining the samples, in device pixels. */
+function lineWidth(v: View): number {
+  return LINE_W * v.k * v.dpr;
+}
+
 /** Dot radius in device pixels: smaller when the curve has very many samples. */
 function dotRadius(v: View, s: Float64Array): number {
   return (s.length / 4 > 20_000 ? 1.6 : DOT_R) * v.k * v.dpr;
 }
 
 /** Draws samples [from, to): the thin joining line (within arcs) and a dot for each. */
-export function drawRange(
-  ink: Ink,
-  v: View,
-  s: Float64Array,
-  from: number,
-  to: number,
-  box?: [number, number, number, number],
-): void {
+export function drawRange(ink: Ink, v: View, s: Float64Array, from: number, to: number): void {
   const d = v.dpr;
   const px = (i: number) => v.sx(s[i * 4 + 2] ?? 0) * d;
   const py = (i: number) => v.sy(s[i * 4 + 3] ?? 0) * d;
-  // Only pieces that reach into `box` (the rest lies outside the clip anyway).
-  const near = box
-    ? (ax: number, ay: number, bx: number, by: number) =>
-        Math.max(ax, bx) >= box[0] &&
-        Math.min(ax, bx) <= box[2] &&
-        Math.max(ay, by) >= box[1] &&
-        Math.min(ay, by) <= box[3]
-    : () => true;
-  const lineW = 1.25 * v.k * d;
+  const lineW = lineWidth(v);
   for (let i = Math.max(1, from); i < to; i++) {
     if (s[i * 4] !== s[(i - 1) * 4]) continue;
-    const ax = px(i - 1);
-    const ay = py(i - 1);
-    const bx = px(i);
-    const by = py(i);
-    if (near(ax, ay, bx, by)) ink.line(ax, ay, bx, by, lineW);
+    ink.line(px(i - 1), py(i - 1), px(i), py(i), lineW);
   }
   const r = dotRadius(v, s);
-  for (let i = from; i < to; i++) {
-    const x = px(i);
-    const y = py(i);
-    if (near(x, y, x, y)) ink.dot(x, y, r);
-  }
+  for (let i = from; i < to; i++) ink.dot(px(i), py(i), r);
 }

@@ -26,6 +26,11 @@ export function distanceText(d: number): string {
   return fmtNumber(d, 2);
 }
 
+/** True when the submission's file could not be read at all (not just not scored). */
+export function isUnreadable(s: Submission): boolean {
+  return s.error?.kind === "csv" || s.error?.kind === "io";
+}
+
 /** The error message of a submission without the file name it starts with. */
 export function errorDetail(s: Submission): string {
   const message = s.error?.message ?? "";
@@ -37,8 +42,7 @@ export function errorDetail(s: Submission): string {
 export function cardLabel(e: Entry): string {
   const s = e.summary;
   if (!s) return `${e.name}, ${t("review.pending")}`;
-  if (s.error && (s.error.kind === "csv" || s.error.kind === "io"))
-    return `${e.name}, ${t("review.unreadable")}: ${errorDetail(s)}`;
+  if (isUnreadable(s)) return `${e.name}, ${t("review.unreadable")}: ${errorDetail(s)}`;
   const parts = [e.name, curveLabel(s.curve), countText(s)];
   if (s.error) parts.push(`${t("review.problem")}: ${errorDetail(s)}`);
   const c = s.comparison;
@@ -223,8 +227,8 @@ export class Gallery {
 
   private wantThumb(entry: Entry): void {
     const s = entry.summary;
-    if (!s || (s.error && (s.error.kind === "csv" || s.error.kind === "io"))) return;
-    if (s.error) return; // a curve that cannot be made has no picture
+    // An unreadable file, or a curve that cannot be made, has no picture.
+    if (!s || s.error) return;
     this.thumbs.want(entry.path);
   }
 
@@ -275,7 +279,7 @@ export class Gallery {
     const meta = q(".card-meta");
     const verdict = q(".card-verdict");
     const error = q(".card-error");
-    const unreadable = !!s?.error && (s.error.kind === "csv" || s.error.kind === "io");
+    const unreadable = !!s && isUnreadable(s);
     card.dataset.status = !s
       ? "pending"
       : unreadable

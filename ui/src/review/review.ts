@@ -6,7 +6,7 @@ import { fmtNumber, onLanguage, t, tn } from "../i18n";
 import { parseNumber } from "../input/keyboard";
 import { errorText } from "../model/edit";
 import type { Model } from "../model/project";
-import { Gallery } from "./gallery";
+import { errorDetail, Gallery, isUnreadable } from "./gallery";
 import { canOpen, type Entry, ReviewState, type SortMode } from "./state";
 import { Thumbnails } from "./thumbs";
 import { buildReview, type ReviewElements } from "./view";
@@ -333,7 +333,7 @@ class ReviewScreen implements Review {
   private async exportSummary(): Promise<void> {
     const rows: api.SummaryRow[] = this.state.items.map((e) => {
       const s = e.summary;
-      const unread = !s || (s.error !== undefined && s.points === 0 && s.curve === null);
+      const unread = !s || isUnreadable(s);
       return {
         file: e.name,
         curve: s?.curve ?? null,
@@ -341,7 +341,7 @@ class ReviewScreen implements Review {
         tolerance: this.key ? this.tolerance : null,
         comparison: s?.comparison ?? null,
         // The file's name is the first column already.
-        error: s?.error ? withoutPrefix(s.error.message, `${e.name}: `) : null,
+        error: s?.error ? errorDetail(s) : null,
         line: s?.error?.line ?? null,
       };
     });
@@ -415,9 +415,4 @@ class ReviewScreen implements Review {
     this.opened = null;
     this.els.banner.hidden = true;
   }
-}
-
-/** `text` without `prefix` at its start. */
-function withoutPrefix(text: string, prefix: string): string {
-  return text.startsWith(prefix) ? text.slice(prefix.length) : text;
 }

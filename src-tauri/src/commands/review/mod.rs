@@ -209,8 +209,8 @@ fn inspect(path: &Path, key: Option<&Key>, tolerance: f64) -> Submission {
         }
     };
     out.curve = project.curve.map(CurveKind::id);
-    out.points = count(&project, EntryKind::P);
-    out.vectors = count(&project, EntryKind::V);
+    out.points = project.count(EntryKind::P);
+    out.vectors = project.count(EntryKind::V);
     let scored = match key {
         Some(key) => curvelab_core::compare(&key.project, &project, tolerance).map(Some),
         None => project
@@ -222,10 +222,6 @@ fn inspect(path: &Path, key: Option<&Key>, tolerance: f64) -> Submission {
         Err(err) => out.error = Some(about(&name, &err)),
     }
     out
-}
-
-fn count(project: &Project, kind: EntryKind) -> usize {
-    project.entries.iter().filter(|e| e.kind == kind).count()
 }
 
 /// Reads the project at `path`; errors name the file (and its line and column).
@@ -341,8 +337,8 @@ fn read_key(path: &Path) -> CmdResult<Key> {
         path: path.display().to_string(),
         name,
         curve: project.curve.map(CurveKind::id),
-        points: count(&project, EntryKind::P),
-        vectors: count(&project, EntryKind::V),
+        points: project.count(EntryKind::P),
+        vectors: project.count(EntryKind::V),
         tolerance,
     };
     Ok(Key { info, project })

@@ -13,18 +13,9 @@ pub(crate) struct SummaryRow {
     points: Option<usize>,
     /// The key's tolerance, when a key is chosen.
     tolerance: Option<f64>,
-    comparison: Option<SummaryScore>,
+    comparison: Option<Comparison>,
     error: Option<String>,
     line: Option<usize>,
-}
-
-/// A submission's distances to the key, as the review gave them to the page.
-#[derive(Debug, Clone, Copy, Deserialize)]
-pub(crate) struct SummaryScore {
-    max: f64,
-    mean: f64,
-    tolerance: f64,
-    pass: bool,
 }
 
 /// The summary as CSV: `curvelab_core::SUMMARY_HEADER` and one line per row, in their order.
@@ -36,12 +27,7 @@ pub(super) fn summary_csv(rows: &[SummaryRow]) -> String {
             curve: r.curve.clone(),
             points: r.points,
             tolerance: r.comparison.map(|c| c.tolerance).or(r.tolerance),
-            score: r.comparison.map(|c| Comparison {
-                max: c.max,
-                mean: c.mean,
-                tolerance: c.tolerance,
-                pass: c.pass,
-            }),
+            score: r.comparison,
             error: r.error.clone(),
             line: r.line,
         })
