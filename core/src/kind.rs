@@ -19,6 +19,30 @@ pub enum CurveFamily {
     Coons,
 }
 
+/// How many arcs a kind's control points make, once there are enough of them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub enum ArcRule {
+    /// One arc through all the points (a Bézier of degree points − 1).
+    One,
+    /// An arc fewer than points by this many: 1 for Hermite (an arc between two points), 3 for
+    /// Coons (an arc per four consecutive points).
+    PointsLess(usize),
+}
+
+/// The letters a kind's parts are named by, in the list, on the canvas and in the formulas.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PartNames {
+    /// The control points: `P0`, `P1`, …
+    pub point: &'static str,
+    /// The tangent vectors placed after each point (Hermite: `V0`, `V1`, …), if the kind has any.
+    pub vector: Option<&'static str>,
+    /// The points where the arcs join, when they are not control points and the canvas shows
+    /// them (Coons: `R(0)`, `R(1)`, …; see [`Curve::r_points`](crate::Curve::r_points)).
+    pub joint: Option<&'static str>,
+}
+
 /// One of the ten curve types, named as the paper names them.
 ///
 /// "Degree" counts arcs for Hermite (each arc is a cubic) and the polynomial
@@ -115,6 +139,43 @@ impl CurveKind {
         }
     }
 
+    /// Whether the curve passes through its control points (Hermite), and so is listed under
+    /// interpolation; else it approximates them (Bézier, Coons).
+    pub const fn interpolates(self) -> bool {
+        matches!(self.family(), CurveFamily::Hermite)
+    }
+
+    /// The n-point kind of the same family: the kind a file of another point count than this
+    /// fixed kind takes is read as. An n-point kind is its own.
+    pub const fn n_kind(self) -> Self {
+        match self.family() {
+            CurveFamily::Hermite => Self::HermiteN,
+            CurveFamily::Bezier => Self::BezierN,
+            CurveFamily::Coons => Self::CoonsN,
+        }
+    }
+
+    /// How many arcs the control points make (see [`arcs_for`](Self::arcs_for)).
+    pub const fn arc_rule(self) -> ArcRule {
+        match self.family() {
+            CurveFamily::Hermite => ArcRule::PointsLess(1),
+            CurveFamily::Bezier => ArcRule::One,
+            CurveFamily::Coons => ArcRule::PointsLess(3),
+        }
+    }
+
+    /// The letters of the kind's parts.
+    pub const fn part_names(self) -> PartNames {
+        PartNames {
+            point: "P",
+            vector: if self.has_vectors() { Some("V") } else { None },
+            joint: match self.family() {
+                CurveFamily::Coons => Some("R"),
+                CurveFamily::Hermite | CurveFamily::Bezier => None,
+            },
+        }
+    }
+
     /// Whether the user places a vector tip after each point (Hermite).
     pub const fn has_vectors(self) -> bool {
         matches!(self.family(), CurveFamily::Hermite)
@@ -166,10 +227,9 @@ impl CurveKind {
         if points < self.min_points() {
             return 0;
         }
-        match self.family() {
-            CurveFamily::Hermite => points - 1,
-            CurveFamily::Bezier => 1,
-            CurveFamily::Coons => points - 3,
+        match self.arc_rule() {
+            ArcRule::One => 1,
+            ArcRule::PointsLess(k) => points.saturating_sub(k),
         }
     }
 
@@ -257,6 +317,15 @@ mod tests {
         assert_eq!(CurveKind::BezierN.arcs_for(10), 1, "a Bézier is one arc");
         assert_eq!(CurveKind::CoonsN.arcs_for(20), 17, "Coons: n - 3 arcs");
         assert_eq!(CurveKind::CoonsN.arcs_for(3), 0, "too few for Coons");
+    }
+
+    #[test]
+    fn every_kind_names_its_own_n_kind() {
+        for kind in CurveKind::ALL {
+            let n = kind.n_kind();
+            assert_eq!(n.family(), kind.family(), "{kind:?}");
+            assert_eq!(n.fixed_points(), None, "{kind:?}: {n:?} takes any count");
+        }
     }
 
     #[test]

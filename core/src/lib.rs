@@ -57,7 +57,7 @@ pub use exercise::{
     generate, is_exercise, read_exercise, score, write_exercise, Exercise, Task, Verdict,
     SKETCH_TOLERANCE,
 };
-pub use kind::{CurveFamily, CurveKind};
+pub use kind::{ArcRule, CurveFamily, CurveKind, PartNames};
 pub use limits::{MAX_CSV_BYTES, MAX_CSV_ENTRIES, MAX_CSV_LINES, MAX_POINTS, MAX_SAMPLES};
 pub use point::{Point, Vec2};
 pub use project::{Entry, EntryKind, Project};

@@ -53,6 +53,26 @@ export interface KindInfo {
   minPoints: number;
   /** The most control points P (the core's limit, for the n-point kinds too). */
   maxPoints: number;
+  /** Entries of the placed list per control point (a point and its vector tip: 2). */
+  entriesPerPoint: number;
+  /** How many arcs the points make: one, or an arc fewer than points by `pointsLess`. */
+  arcs: ArcRule;
+  /** Listed under interpolation (the curve passes through its points), else approximation. */
+  interpolates: boolean;
+  /** The n-point kind of the same family, which a file of another point count is read as. */
+  nKind: CurveId;
+  /** The letters of the labels: points, vectors (if any), the points where arcs join (if shown). */
+  parts: PartNames;
+}
+
+/** How many arcs a curve type's points make (the core's `ArcRule`). */
+export type ArcRule = "one" | { pointsLess: number };
+
+/** The letters a curve type's parts are named by (the core's `PartNames`). */
+export interface PartNames {
+  point: string;
+  vector: string | null;
+  joint: string | null;
 }
 
 /** What went wrong, in a sentence a student can read. */

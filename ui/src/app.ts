@@ -144,7 +144,7 @@ class Ui {
         hovered: this.hovered,
         indices: this.indices,
         label: (i) => m.label(i),
-        rPoints: m.kind.family === "coons" ? this.rPoints() : [],
+        rPoints: m.kind.parts.joint !== null ? this.rPoints() : [],
         moving: m.dragging ? m.selected : null,
       }),
       samples: () => ({ samples: m.samples, plotted: m.plotted, ofMove: m.samplesOfMove }),

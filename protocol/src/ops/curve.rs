@@ -1,6 +1,8 @@
 //! The curve operations: the kinds, sampling and evaluation.
 
-use curvelab_core::{basis, step_ts_from, Construction, CurveFamily, CurveKind, Step};
+use curvelab_core::{
+    basis, step_ts_from, ArcRule, Construction, CurveFamily, CurveKind, PartNames, Step,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::dto::{xy, CurveDto, Xy};
@@ -18,6 +20,17 @@ pub struct KindInfo {
     min_points: usize,
     /// The most control points P the core takes for this kind: the interface's limit too.
     max_points: usize,
+    // The rest of the kind's rules, so that the interface keeps none of its own.
+    /// Entries of the placed list per control point (a Hermite point and its vector tip: 2).
+    entries_per_point: usize,
+    /// How many arcs the points make.
+    arcs: ArcRule,
+    /// Listed under interpolation (the curve passes through its points), else approximation.
+    interpolates: bool,
+    /// The n-point kind of the same family, which a file of another point count is read as.
+    n_kind: CurveKind,
+    /// The letters of the list's and the canvas's labels.
+    parts: PartNames,
 }
 
 /// The app's version.
@@ -37,6 +50,11 @@ pub fn curve_kinds() -> Vec<KindInfo> {
             fixed_points: k.fixed_points(),
             min_points: k.min_points(),
             max_points: k.max_points(),
+            entries_per_point: k.entries_per_point(),
+            arcs: k.arc_rule(),
+            interpolates: k.interpolates(),
+            n_kind: k.n_kind(),
+            parts: k.part_names(),
         })
         .collect()
 }
@@ -218,4 +236,18 @@ pub fn basis_table(request: BasisRequest) -> CmdResult<BasisTable> {
         }
     }
     Ok(BasisTable { ts, values })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::checked_in::assert_checked_in;
+
+    /// The UI's tests build their fake core from this file, so that it cannot drift from the
+    /// kinds the real one sends.
+    #[test]
+    fn the_kinds_the_ui_tests_read_are_the_cores() {
+        let kinds = serde_json::to_value(curve_kinds()).expect("JSON");
+        assert_checked_in("ui/src/model/curve-kinds.json", &kinds);
+    }
 }

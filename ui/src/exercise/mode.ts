@@ -1,9 +1,10 @@
 // Exercise mode: the paper's four tasks (the paper: see README.md) or an exercise file, the
 // student's answer on a canvas of its own, and the core's verdict. Leaving it shows the normal canvas again, untouched.
-import type { Checked, ExerciseDto, Xy } from "../api";
+import type { Checked, ExerciseDto, KindInfo, Xy } from "../api";
 import * as api from "../api";
 import { fmtNumber, onLanguage, t, translateSentence } from "../i18n";
 import { errorText } from "../model/edit";
+import { entryKind, entryLabel, kindById } from "../model/kinds";
 import { req } from "../panels/chooser";
 import { readTheme } from "../render/theme";
 import { clampToPlane, snap, View } from "../render/view";
@@ -18,6 +19,8 @@ const GRAB_PX = 12;
 /** Exercise mode over the stage: its bar, canvas and verdict. */
 export class ExerciseMode {
   private ex: ExerciseDto | null = null;
+  /** The curve type of `ex`, as the core describes it. */
+  private kind: KindInfo | null = null;
   private answer: Xy[] = [];
   private sketch: Xy[] = [];
   private checked: Checked | null = null;
@@ -75,6 +78,7 @@ export class ExerciseMode {
   /** Shows exercise mode with `ex`. */
   async enter(ex: ExerciseDto): Promise<void> {
     const samples = await api.sampleCurve(ex.curve, ex.points, [{ step: 0.005 }]);
+    this.kind = kindById(await api.curveKinds(), ex.curve);
     this.ex = ex;
     this.keyCurve = polylineOf(samples);
     this.rPoints = ex.curve.startsWith("coons") ? rOf(samples) : [];
@@ -218,30 +222,30 @@ export class ExerciseMode {
       answerCurve: this.answerCurve,
       solution: [],
     };
-    if (!ex) return f;
-    const hermite = ex.curve.startsWith("hermite");
+    const kind = this.kind;
+    if (!ex || !kind) return f;
+    const isVector = (i: number) => entryKind(kind, i) === "V";
     const pointOf = (i: number): Xy | undefined => {
       // Where entry i is for the student: the key's when shown, the answer's when placed.
       const h = ex.hidden.indexOf(i);
       return h < 0 ? ex.points[i] : this.answer[h];
     };
-    const labelOf = (i: number) =>
-      hermite ? `${i % 2 === 0 ? "P" : "V"}${Math.floor(i / 2)}` : `P${i}`;
+    const labelOf = (i: number) => entryLabel(kind, i);
     ex.points.forEach((p, i) => {
       if (ex.hidden.includes(i)) return;
-      const from = hermite && i % 2 === 1 ? pointOf(i - 1) : undefined;
+      const from = isVector(i) ? pointOf(i - 1) : undefined;
       if (from) f.givenVectors.push({ from, to: p, label: labelOf(i) });
       else f.given.push({ p, label: labelOf(i) });
     });
     this.answer.forEach((p, h) => {
       const i = ex.hidden[h] as number;
-      const from = hermite && i % 2 === 1 ? pointOf(i - 1) : undefined;
+      const from = isVector(i) ? pointOf(i - 1) : undefined;
       f.answer.push(from ? { p, label: labelOf(i), from } : { p, label: labelOf(i) });
     });
     if (this.solution) {
       for (const i of ex.hidden) {
         const p = ex.points[i] as Xy;
-        const from = hermite && i % 2 === 1 ? ex.points[i - 1] : undefined;
+        const from = isVector(i) ? ex.points[i - 1] : undefined;
         f.solution.push(from ? { p, label: labelOf(i), from } : { p, label: labelOf(i) });
       }
     }

@@ -1,5 +1,6 @@
 // Small pure helpers of the project model: inserted entries, sentences, comparisons.
 import type { KindInfo, Xy } from "../api";
+import { en, type MessageKey } from "../i18n/en";
 import { type CodedError, formatError } from "../i18n/errors";
 
 /**
@@ -18,10 +19,9 @@ export function midwayEntries(points: readonly Xy[], per: number, p: number): Xy
   return [mid, [Math.round(mid[0] + dx), Math.round(mid[1] + dy)]];
 }
 
-/** "A Hermite curve", "A Bézier curve", "A Coons curve". */
+/** "A Hermite curve", …: the English catalog's name of the kind's family (`family.<id>`). */
 export function familyNoun(k: KindInfo): string {
-  const name = { hermite: "Hermite", bezier: "Bézier", coons: "Coons" }[k.family];
-  return `A ${name} curve`;
+  return en[`family.${k.family}` as MessageKey] ?? k.label;
 }
 
 export function sameXyList(a: readonly Xy[], b: readonly Xy[]): boolean {

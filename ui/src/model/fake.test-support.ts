@@ -1,104 +1,14 @@
 // A fake core for the model's tests: the same KindInfo as the real one, straight-line "curves".
 import type { ArcSampling, CurveId, Evaluation, KindInfo, Xy } from "../api";
 import type { Backend } from "./backend";
-import { arcCount, kindById } from "./kinds";
+import kindsJson from "./curve-kinds.json?raw";
+import { arcCount, entriesPerPoint, kindById } from "./kinds";
 
-/** The core's `MAX_POINTS`, the most points of an n-point kind. */
-const CORE_MAX_POINTS = 5000;
-
-/** The ten kinds as the core describes them. */
-export const KINDS: KindInfo[] = [
-  {
-    id: "hermite-1",
-    label: "Hermite, first degree",
-    family: "hermite",
-    hasVectors: true,
-    fixedPoints: 2,
-    minPoints: 2,
-    maxPoints: 2,
-  },
-  {
-    id: "hermite-2",
-    label: "Hermite, second degree",
-    family: "hermite",
-    hasVectors: true,
-    fixedPoints: 3,
-    minPoints: 3,
-    maxPoints: 3,
-  },
-  {
-    id: "hermite-3",
-    label: "Hermite, third degree",
-    family: "hermite",
-    hasVectors: true,
-    fixedPoints: 4,
-    minPoints: 4,
-    maxPoints: 4,
-  },
-  {
-    id: "hermite-n",
-    label: "Hermite, n-th degree",
-    family: "hermite",
-    hasVectors: true,
-    fixedPoints: null,
-    minPoints: 2,
-    maxPoints: CORE_MAX_POINTS,
-  },
-  {
-    id: "bezier-1",
-    label: "Bézier, first degree",
-    family: "bezier",
-    hasVectors: false,
-    fixedPoints: 2,
-    minPoints: 2,
-    maxPoints: 2,
-  },
-  {
-    id: "bezier-2",
-    label: "Bézier, second degree",
-    family: "bezier",
-    hasVectors: false,
-    fixedPoints: 3,
-    minPoints: 3,
-    maxPoints: 3,
-  },
-  {
-    id: "bezier-3",
-    label: "Bézier, third degree",
-    family: "bezier",
-    hasVectors: false,
-    fixedPoints: 4,
-    minPoints: 4,
-    maxPoints: 4,
-  },
-  {
-    id: "bezier-n",
-    label: "Bézier, n-th degree",
-    family: "bezier",
-    hasVectors: false,
-    fixedPoints: null,
-    minPoints: 2,
-    maxPoints: CORE_MAX_POINTS,
-  },
-  {
-    id: "coons-4",
-    label: "Coons cubic, 4 points",
-    family: "coons",
-    hasVectors: false,
-    fixedPoints: 4,
-    minPoints: 4,
-    maxPoints: 4,
-  },
-  {
-    id: "coons-n",
-    label: "Coons cubic, n points",
-    family: "coons",
-    hasVectors: false,
-    fixedPoints: null,
-    minPoints: 4,
-    maxPoints: CORE_MAX_POINTS,
-  },
-];
+/**
+ * The ten kinds as the core describes them: its `curve_kinds` reply, checked in by a test of the
+ * protocol crate (`curve-kinds.json`), so that this fake cannot drift from the real core.
+ */
+export const KINDS: KindInfo[] = JSON.parse(kindsJson);
 
 /** The t values of one arc, as the core makes them. */
 export function tsOf(a: ArcSampling): number[] {
@@ -150,7 +60,7 @@ export class FakeBackend implements Backend {
     moved?: number,
   ): Float64Array {
     const kind = kindById(KINDS, curve);
-    const per = kind.hasVectors ? 2 : 1;
+    const per = entriesPerPoint(kind);
     const n = arcCount(kind, points.length / per);
     const out: number[] = [];
     for (let j = 0; j < n; j++) {

@@ -1,4 +1,5 @@
 import { describe, expect, it } from "vitest";
+import type { KindInfo } from "../api";
 import { KINDS } from "./fake.test-support";
 import { arcCount, entryLabel, kindById, requiredEntries, targetFor } from "./kinds";
 
@@ -25,5 +26,19 @@ describe("kinds", () => {
     expect(targetFor(kindById(KINDS, "hermite-n"), 5, 9)).toBe(3);
     expect(targetFor(kindById(KINDS, "coons-n"), 2, 9)).toBe(4);
     expect(targetFor(kindById(KINDS, "bezier-n"), 0, 7)).toBe(7);
+  });
+
+  it("takes a kind's arcs and letters from the core's description alone", () => {
+    // A kind the interface has never seen: interpolating, an arc fewer than points by three.
+    const fresh: KindInfo = {
+      ...kindById(KINDS, "coons-n"),
+      interpolates: true,
+      arcs: { pointsLess: 3 },
+      parts: { point: "Q", vector: null, joint: null },
+    };
+    expect(arcCount(fresh, 7)).toBe(4);
+    expect(arcCount(fresh, 3), "too few points").toBe(0);
+    expect(entryLabel(fresh, 2)).toBe("Q2");
+    expect(arcCount({ ...fresh, arcs: "one" }, 9)).toBe(1);
   });
 });

@@ -6,7 +6,7 @@ export type EntryKind = "P" | "V";
 
 /** How many list entries one control point takes (Hermite: P and its V tip). */
 export function entriesPerPoint(kind: KindInfo): number {
-  return kind.hasVectors ? 2 : 1;
+  return kind.entriesPerPoint;
 }
 
 /** The most entries of the placed list the core takes for this kind. */
@@ -29,27 +29,21 @@ export function requiredEntries(kind: KindInfo, target: number): number {
   return requiredPoints(kind, target) * entriesPerPoint(kind);
 }
 
-/** The kind of the entry at list index `i`. */
+/** The kind of the entry at list index `i`: each point's entry comes first, then its vector's. */
 export function entryKind(kind: KindInfo, i: number): EntryKind {
-  return kind.hasVectors && i % 2 === 1 ? "V" : "P";
+  return kind.hasVectors && i % entriesPerPoint(kind) !== 0 ? "V" : "P";
 }
 
-/** The label of the entry at list index `i`: P0, V0, P1, … */
+/** The label of the entry at list index `i`, in the core's letters: P0, V0, P1, … */
 export function entryLabel(kind: KindInfo, i: number): string {
-  const per = entriesPerPoint(kind);
-  return `${entryKind(kind, i)}${Math.floor(i / per)}`;
+  const letter = entryKind(kind, i) === "V" ? kind.parts.vector : kind.parts.point;
+  return `${letter ?? kind.parts.point}${Math.floor(i / entriesPerPoint(kind))}`;
 }
 
-/** The number of arcs a curve of `points` control points has. */
+/** The number of arcs a curve of `points` control points has (none when too few). */
 export function arcCount(kind: KindInfo, points: number): number {
-  switch (kind.family) {
-    case "hermite":
-      return Math.max(0, points - 1);
-    case "bezier":
-      return points >= 2 ? 1 : 0;
-    case "coons":
-      return Math.max(0, points - 3);
-  }
+  if (points < kind.minPoints) return 0;
+  return kind.arcs === "one" ? 1 : Math.max(0, points - kind.arcs.pointsLess);
 }
 
 /** The count to propose for an n-point kind when switching to it with `entries` placed. */

@@ -446,8 +446,7 @@ export class Model {
     if (opened.curve === null && !isVariable(current)) {
       const wanted = requiredEntries(current, this.target);
       if (opened.points.length !== wanted) {
-        const n = this.kinds.find((k) => k.family === current.family && isVariable(k));
-        if (n) curve = n.id;
+        curve = current.nKind;
       }
     }
     this.curve = curve;

@@ -11,8 +11,8 @@ export function mountChooser(doc: Document, model: Model): void {
   // Built in the current language (the remembered one may not be English); a change of
   // language relabels them with the rest of the page (applyStatic).
   const groups: [string, MessageKey, (k: KindInfo) => boolean][] = [
-    ["interpolation", "ui.interpolation", (k) => k.family === "hermite"],
-    ["approximation", "ui.approximation", (k) => k.family !== "hermite"],
+    ["interpolation", "ui.interpolation", (k) => k.interpolates],
+    ["approximation", "ui.approximation", (k) => !k.interpolates],
   ];
   for (const [name, title, pick] of groups) {
     const g = doc.createElement("div");
@@ -81,16 +81,17 @@ export function mountChooser(doc: Document, model: Model): void {
   sync();
 }
 
-/** One line about what the count means for this type, in the current language. */
+/**
+ * One line about what the count means for this type, in the current language: the points (with
+ * their vectors), then the arcs, or the degree of a curve that is one arc through all its points.
+ */
 export function describe(k: KindInfo, points: number): string {
-  switch (k.family) {
-    case "hermite":
-      return `${tn("count.pointsVectors", points)}, ${tn("count.arcs", points - 1)}`;
-    case "bezier":
-      return `${tn("count.points", points)}, ${t("count.degree", { n: points - 1 })}`;
-    case "coons":
-      return `${tn("count.points", points)}, ${tn("count.arcs", points - 3)}`;
-  }
+  const placed = tn(k.hasVectors ? "count.pointsVectors" : "count.points", points);
+  const arcs =
+    k.arcs === "one"
+      ? t("count.degree", { n: points - 1 })
+      : tn("count.arcs", points - k.arcs.pointsLess);
+  return `${placed}, ${arcs}`;
 }
 
 /** The element with `id`; a missing one is a programming error. */

@@ -13,7 +13,7 @@ export interface PointsState {
   hovered: number | null;
   indices: boolean;
   label: (i: number) => string;
-  /** Coons R(j) points (arc starts and the last arc's end). */
+  /** The points where the arcs join when the kind names them (Coons R(j)), from the core. */
   rPoints: readonly Xy[];
   /** The entry being dragged, if any. */
   moving?: number | null;
@@ -38,7 +38,7 @@ export function drawPoints(
 ): void {
   const k = v.k;
   const R = POINT_R * k;
-  const per = s.kind.hasVectors ? 2 : 1;
+  const per = s.kind.entriesPerPoint;
   const pts = s.points;
   const m = s.moving ?? null;
   const wanted = (moves: boolean) => part === "all" || (part === "moving") === moves;
@@ -132,7 +132,7 @@ export function drawPoints(
     ctx.strokeStyle = ROLE.construction;
     ctx.stroke();
     if (s.indices && s.rPoints.length <= 400) {
-      labelAt(ctx, `R${j}`, x, y - 10 * k, ROLE.construction, th, "bottom", k);
+      labelAt(ctx, `${s.kind.parts.joint}${j}`, x, y - 10 * k, ROLE.construction, th, "bottom", k);
     }
   }
 
@@ -165,7 +165,7 @@ export function drawPoints(
 export function movingBox(v: View, s: PointsState): [number, number, number, number] | null {
   const m = s.moving ?? null;
   if (m === null) return null;
-  const per = s.kind.hasVectors ? 2 : 1;
+  const per = s.kind.entriesPerPoint;
   const pts = s.points;
   const at: Xy[] = [];
   if (per === 2) {
