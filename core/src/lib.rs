@@ -67,6 +67,7 @@ pub use render::{
     render_pixmap, render_png, Palette, RenderOptions, Rgb, Scene, Theme, MAX_RENDER_COORDINATE,
     MAX_SCALE, MIN_SCALE,
 };
+pub use render::{UiRole, UI_ROLES};
 pub use sample::{
     sample, sample_arcs_into, sample_into, step_ts, step_ts_from, ArcSampling, Sample, Step,
 };

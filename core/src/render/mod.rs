@@ -14,7 +14,7 @@ mod stamp;
 mod text;
 mod view;
 
-pub use palette::{Palette, Rgb, Theme};
+pub use palette::{Palette, Rgb, Theme, UiRole, UI_ROLES};
 
 use crate::{Code, CurveFamily, CurveKind, Error, Point, Result, Sample};
 

@@ -86,6 +86,62 @@ impl Theme {
     }
 }
 
+/// One role of the app's interface and its colours there. The canvas and the formulas draw a
+/// role in its colour of the light picture in both themes (so that the screen and a saved image
+/// agree); the text of the panels uses a shade of it that reads on the panel's background.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct UiRole {
+    /// The role's name in the interface (`point` becomes `--role-point`, `ROLE.point`).
+    pub name: &'static str,
+    /// The colour on the canvas and in the formulas, in both themes.
+    pub canvas: Rgb,
+    /// The colour of the role's text in the panels, light and dark theme: the same hue, dark
+    /// (or light) enough to read, 4.5:1 on the panels; `None` for a role that has no text.
+    pub text: Option<[Rgb; 2]>,
+    /// A deeper shade, for the basis plot's second function of the same role.
+    pub deep: Option<Rgb>,
+}
+
+/// The roles of the interface, in the order the generated files list them: the one table the
+/// interface's style sheet, canvas, formulas and plot read (`ui/src/roles.gen.css` and
+/// `ui/src/roles.gen.ts` are written from it; a test of this crate compares them).
+pub const UI_ROLES: [UiRole; 5] = {
+    let light = Theme::Light.palette();
+    let dark = Theme::Dark.palette();
+    [
+        UiRole {
+            name: "point",
+            canvas: light.points,
+            text: Some([Rgb(0x1a, 0x5f, 0xd0), dark.points]),
+            deep: Some(Rgb(0x0a, 0x3d, 0x91)),
+        },
+        UiRole {
+            name: "vector",
+            canvas: light.vectors,
+            text: Some([Rgb(0xbc, 0x39, 0x08), dark.vectors]),
+            deep: Some(Rgb(0x8a, 0x2c, 0x05)),
+        },
+        UiRole {
+            name: "curve",
+            canvas: light.curve,
+            text: Some([light.curve, dark.curve]),
+            deep: None,
+        },
+        UiRole {
+            name: "construction",
+            canvas: light.construction,
+            text: Some([Rgb(0x73, 0x40, 0xd0), dark.construction]),
+            deep: None,
+        },
+        UiRole {
+            name: "polygon",
+            canvas: light.polygon,
+            text: None,
+            deep: None,
+        },
+    ]
+};
+
 #[cfg(test)]
 mod tests {
     use super::*;

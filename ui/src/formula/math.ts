@@ -1,6 +1,7 @@
 // TeX to MathML with Temml, with every style attribute removed (the CSP allows no inline styles).
 import "temml/dist/Temml-Local.css";
 import temml from "temml";
+import { ROLE } from "../roles.gen";
 
 /** MathML markup for `tex`, without style attributes; an error message in <merror> when it fails. */
 export function mathml(tex: string, display = true): string {
@@ -15,9 +16,9 @@ export function mathml(tex: string, display = true): string {
 
 /** The colours formulas may use (\\color{…}), and the CSS class each becomes. */
 export const COLOR_CLASSES: Record<string, string> = {
-  "#1f6feb": "math-point",
-  "#d9480f": "math-vector",
-  "#cf222e": "math-curve",
+  [ROLE.point]: "math-point",
+  [ROLE.vector]: "math-vector",
+  [ROLE.curve]: "math-curve",
 };
 
 /**

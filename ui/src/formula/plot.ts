@@ -1,12 +1,13 @@
 // The small basis-function plot: one curve per function over t ∈ [0, 1], a marker at t.
+import { ROLE, ROLE_DEEP } from "../roles.gen";
 import type { BasisTable } from "./basis";
 
 /** The colour of basis function `i`: the role colour of the entry it weights, in shades. */
 export function basisColor(family: string, i: number, count: number): string {
   if (family === "hermite")
     return i < 2
-      ? (["#1f6feb", "#0a3d91"][i] ?? "#1f6feb")
-      : (["#d9480f", "#8a2c05"][i - 2] ?? "#d9480f");
+      ? ([ROLE.point, ROLE_DEEP.point][i] ?? ROLE.point)
+      : ([ROLE.vector, ROLE_DEEP.vector][i - 2] ?? ROLE.vector);
   // Control points are blue on the canvas: shades from light to dark in index order.
   const k = count <= 1 ? 0 : i / (count - 1);
   const light = Math.round(62 - 34 * k);

@@ -1,5 +1,6 @@
 // The formulas of the ten curve types as TeX: the general form and the form with numbers at t.
 import type { CurveFamily, CurveId, Evaluation, Xy } from "../api";
+import { ROLE } from "../roles.gen";
 
 /** How numbers are written into a formula (the locale's decimal mark). */
 export interface NumberStyle {
@@ -219,7 +220,7 @@ export function numTex(x: number, s: NumberStyle): string {
 }
 
 /** The colour of each role in formulas (the canvas's role colours). */
-export const ROLE_TEX_COLOR = { P: "#1f6feb", V: "#d9480f" } as const;
+export const ROLE_TEX_COLOR = { P: ROLE.point, V: ROLE.vector } as const;
 
 /** The name of the curve function on `arc` ("H", "H_{2}", "B", "C_{1}"). */
 export function headTex(curve: CurveId, arc: number): string {

@@ -1,13 +1,7 @@
 // One colour per role, the same in canvas, list and exported image; theme colours from the CSS.
 
-/** Role colours (fixed, both themes). */
-export const ROLE = {
-  point: "#1f6feb",
-  vector: "#d9480f",
-  curve: "#cf222e",
-  construction: "#8250df",
-  polygon: "#8c959f",
-} as const;
+/** Role colours (fixed, both themes): the core's table (`roles.gen.ts`). */
+export { ROLE } from "../roles.gen";
 
 /** Theme-dependent canvas colours, read from CSS custom properties. */
 export interface Theme {
