@@ -16,7 +16,6 @@ import { mark, timed } from "./marks";
 import { errorText } from "./model/edit";
 import { isVariable } from "./model/kinds";
 import { Model } from "./model/project";
-import { sampleAt } from "./model/sampling";
 import { mountChooser, req } from "./panels/chooser";
 import { mountCollapse } from "./panels/collapse";
 import { fmtT, ListView } from "./panels/list";
@@ -124,7 +123,10 @@ class Ui {
   private refusedText = "";
   private messageTimer: number | undefined;
   private readoutKey = "";
-  private rCache: { buffer: Float64Array | null; points: Xy[] } = { buffer: null, points: [] };
+  /** The core's R(j) (`Curve::r_points`) of the samples `rFor`, and whether it is being asked. */
+  private rPointsOfCore: Xy[] = [];
+  private rFor: Float64Array | null = null;
+  private rBusy = false;
   /** Opens an exercise file that was opened or dropped (set by `start`). */
   openExercise: ((p: api.OpenedProject) => void) | null = null;
 
@@ -175,19 +177,36 @@ class Ui {
     this.loop = new Loop(model, sink);
   }
 
-  /** Coons R(j): the start of every arc and the end of the last, read from the samples. */
+  /**
+   * The points where the arcs join (Coons R(j)), as the core computes them for the current
+   * samples; asked for once per sampling, one request at a time, the last one kept until then.
+   */
   private rPoints(): Xy[] {
-    const s = this.model.samples;
-    if (this.rCache.buffer === s) return this.rCache.points;
-    const n = this.model.total;
-    const out: Xy[] = [];
-    for (let i = 0; i < n; i++) {
-      const row = sampleAt(s, i);
-      if (row.t === 0) out.push([row.x, row.y]);
-      if (i === n - 1 && row.t === 1) out.push([row.x, row.y]);
+    const m = this.model;
+    const s = m.samples;
+    if (this.rFor === s || this.rBusy) return this.rPointsOfCore;
+    this.rFor = s;
+    if (m.total === 0) {
+      this.rPointsOfCore = [];
+      return this.rPointsOfCore;
     }
-    this.rCache = { buffer: s, points: out };
-    return out;
+    this.rBusy = true;
+    api
+      .evalPoint(m.curve, m.curvePoints, 0, 0)
+      .then(
+        (ev) => {
+          if (this.rFor === s) this.rPointsOfCore = ev.rPoints;
+        },
+        () => {
+          if (this.rFor === s) this.rPointsOfCore = [];
+        },
+      )
+      .finally(() => {
+        this.rBusy = false;
+        this.scene.invalidatePoints();
+        this.loop.wake();
+      });
+    return this.rPointsOfCore;
   }
 
   mount(): void {

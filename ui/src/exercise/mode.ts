@@ -81,7 +81,11 @@ export class ExerciseMode {
     this.kind = kindById(await api.curveKinds(), ex.curve);
     this.ex = ex;
     this.keyCurve = polylineOf(samples);
-    this.rPoints = ex.curve.startsWith("coons") ? rOf(samples) : [];
+    // The points where the arcs join, as the core computes them (Coons R(j); none for others).
+    this.rPoints =
+      this.kind.parts.joint === null
+        ? []
+        : (await api.evalPoint(ex.curve, ex.points, 0, 0)).rPoints;
     this.answer = [];
     this.sketch = [];
     this.solution = false;
@@ -341,16 +345,4 @@ function names(ex: ExerciseDto): string {
 
 function fmt(v: number): string {
   return fmtNumber(Math.round(v * 10) / 10);
-}
-
-/** Coons R(j): where each arc starts, and where the last ends, from flat samples. */
-function rOf(samples: Float64Array): Xy[] {
-  const out: Xy[] = [];
-  for (let i = 0; i + 3 < samples.length; i += 4) {
-    const t = samples[i + 1];
-    const p: Xy = [samples[i + 2] as number, samples[i + 3] as number];
-    if (t === 0) out.push(p);
-    if (t === 1 && i + 4 >= samples.length) out.push(p);
-  }
-  return out;
 }
