@@ -15,8 +15,8 @@ export interface ExerciseFrame {
   givenVectors: { from: Xy; to: Xy; label: string }[];
   /** The solution's curve as a polyline, when it is shown. */
   keyCurve: Xy[] | null;
-  /** Coons R(0), R(1), … when shown. */
-  rPoints: Xy[];
+  /** The points where the arcs join, with their labels (Coons R(0), R(1), …), when shown. */
+  joints: { p: Xy; label: string }[];
   /** The answer's placed points with their labels, and Hermite vectors drawn from their point. */
   answer: { p: Xy; label: string; from?: Xy }[];
   /** The sketch being drawn, or drawn. */
@@ -116,10 +116,10 @@ export function drawExercise(
     dot(g.p, ROLE.point, 6);
     label(g.p, g.label, ROLE.point);
   }
-  f.rPoints.forEach((r, i) => {
-    dot(r, ROLE.construction, 7, true);
-    label(r, `R(${i})`, ROLE.construction);
-  });
+  for (const j of f.joints) {
+    dot(j.p, ROLE.construction, 7, true);
+    label(j.p, j.label, ROLE.construction);
+  }
   placed(f.solution, ROLE.curve, [6, 4]);
   placed(f.answer, ANSWER);
 }

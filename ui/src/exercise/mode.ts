@@ -220,7 +220,7 @@ export class ExerciseMode {
       given: [],
       givenVectors: [],
       keyCurve: null,
-      rPoints: this.rPoints,
+      joints: [],
       answer: [],
       sketch: this.sketch,
       answerCurve: this.answerCurve,
@@ -228,6 +228,7 @@ export class ExerciseMode {
     };
     const kind = this.kind;
     if (!ex || !kind) return f;
+    f.joints = this.rPoints.map((p, j) => ({ p, label: `${kind.parts.joint}(${j})` }));
     const isVector = (i: number) => entryKind(kind, i) === "V";
     const pointOf = (i: number): Xy | undefined => {
       // Where entry i is for the student: the key's when shown, the answer's when placed.
