@@ -1,5 +1,5 @@
 // The built-in examples: CSV texts bundled at build time, read by the core like an opened file.
-import type { OpenedProject } from "../api";
+import type { KindInfo, OpenedProject } from "../api";
 import type { Lang } from "../i18n";
 
 /** One bundled example. */
@@ -49,9 +49,13 @@ export function exampleTitle(ex: Example, lang: Lang): string {
   return fallback ?? ex.id;
 }
 
-/** How many control points and vectors an opened project has. */
-export function countEntries(p: OpenedProject): { points: number; vectors: number } {
-  const hermite = p.curve?.startsWith("hermite") ?? false;
-  if (!hermite) return { points: p.points.length, vectors: 0 };
-  return { points: Math.ceil(p.points.length / 2), vectors: Math.floor(p.points.length / 2) };
+/** How many control points and vectors an opened project has, by the rules of its kind. */
+export function countEntries(
+  p: OpenedProject,
+  kinds: readonly KindInfo[],
+): { points: number; vectors: number } {
+  const kind = kinds.find((k) => k.id === p.curve);
+  if (!kind?.hasVectors) return { points: p.points.length, vectors: 0 };
+  const points = Math.ceil(p.points.length / kind.entriesPerPoint);
+  return { points, vectors: p.points.length - points };
 }

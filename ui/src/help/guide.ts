@@ -66,7 +66,7 @@ export function mountGuidance(
       }
       exercises?.leave();
       model.load(opened);
-      const { points, vectors } = countEntries(opened);
+      const { points, vectors } = countEntries(opened, model.kinds);
       model.say(
         vectors > 0
           ? t("msg.exampleVectors", { count: points, vectors, name: ex.file })

@@ -1,4 +1,5 @@
 import { describe, expect, it } from "vitest";
+import { KINDS } from "../model/fake.test-support";
 import { countEntries, EXAMPLES, exampleTitle } from "./examples";
 import { bodyKey, KEYS, readMemory, TOUR } from "./tour";
 
@@ -74,11 +75,11 @@ describe("the examples", () => {
       [2, 2],
       [3, 3],
     ];
-    expect(countEntries({ ...p, curve: "hermite-1", points: pts })).toEqual({
+    expect(countEntries({ ...p, curve: "hermite-1", points: pts }, KINDS)).toEqual({
       points: 2,
       vectors: 2,
     });
-    expect(countEntries({ ...p, curve: "coons-4", points: pts })).toEqual({
+    expect(countEntries({ ...p, curve: "coons-4", points: pts }, KINDS)).toEqual({
       points: 4,
       vectors: 0,
     });
