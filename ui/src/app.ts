@@ -9,7 +9,8 @@ import { setAttr, setDisabled, setText } from "./dom";
 import { mountMakeExercise } from "./exercise/make";
 import { ExerciseMode } from "./exercise/mode";
 import { mountHintsToggle, mountLanguage } from "./help/hints";
-import { decimalComma, onLanguage, playAria, playLabel, t, translateSentence } from "./i18n";
+import { decimalComma, onLanguage, playAria, playLabel, t } from "./i18n";
+import { type Message, msg, wordMessage } from "./i18n/message";
 import { mountCanvasKeys, mountShortcuts, parseNumber } from "./input/keyboard";
 import { mountPointer } from "./input/pointer";
 import { mark, timed } from "./marks";
@@ -64,11 +65,12 @@ export async function start(doc: Document): Promise<void> {
   const exercises = new ExerciseMode(
     doc,
     win,
-    (text, level) => model.say(text, level),
+    (message, level) => model.say(message, level),
     () => model.forgetFile(),
   );
   ui.openExercise = (p) => {
-    if (p.exercise) void exercises.enter(p.exercise).then(() => model.say(`Opened ${p.name}`));
+    if (p.exercise)
+      void exercises.enter(p.exercise).then(() => model.say(msg("msg.opened", { name: p.name })));
   };
   ui.mount();
   exercises.mount();
@@ -121,7 +123,7 @@ class Ui {
   private evalKey = "";
   private evalBusy = false;
   private refusedUntil = 0;
-  private refusedText = "";
+  private refusedText: Message | null = null;
   private messageTimer: number | undefined;
   private readoutKey = "";
   private rCache: { buffer: Float64Array | null; points: Xy[] } = { buffer: null, points: [] };
@@ -267,8 +269,8 @@ class Ui {
       this.updateHint();
       this.loop.wake();
     });
-    model.events.on("message", (msg) => this.message(msg.text, msg.level));
-    model.events.on("refused", (text) => this.refused(text));
+    model.events.on("message", (n) => this.message(n.message, n.level));
+    model.events.on("refused", (m) => this.refused(m));
     model.events.on("dirty", (d) => {
       api.setDirty(d).catch(() => undefined);
     });
@@ -369,8 +371,8 @@ class Ui {
     place(hint, px + 16, py - 16 - hint.offsetHeight, w, h, px, py);
   }
 
-  private refused(text: string): void {
-    this.refusedText = text;
+  private refused(m: Message): void {
+    this.refusedText = m;
     this.refusedUntil = performance.now() + 2500;
     this.updateHint();
     this.win.setTimeout(() => this.updateHint(), 2600);
@@ -379,20 +381,20 @@ class Ui {
   private updateHint(): void {
     const hint = req(this.doc, "hint");
     const refused = performance.now() < this.refusedUntil;
-    const text = refused ? this.refusedText : this.model.hint();
-    const shown = translateSentence(text, this.touchInput);
+    const said = refused ? this.refusedText : this.model.hint();
+    const shown = said === null ? "" : wordMessage(said, this.touchInput);
     if (hint.textContent === shown && hint.classList.contains("refused") === refused) return;
     hint.textContent = shown;
     hint.classList.toggle("refused", refused);
-    hint.classList.toggle("empty", text === "");
+    hint.classList.toggle("empty", shown === "");
     this.cursor(...this.lastCursor); // its size changed: place it again
   }
 
   // ---- messages ------------------------------------------------------------------------------
 
-  private message(text: string, level: "info" | "error"): void {
+  private message(m: Message, level: "info" | "error"): void {
     const el = req(this.doc, "message");
-    el.textContent = translateSentence(text);
+    el.textContent = wordMessage(m);
     el.className = level === "error" ? "error" : "info";
     this.doc.body.classList.add("has-message");
     if (this.messageTimer !== undefined) this.win.clearTimeout(this.messageTimer);
@@ -552,7 +554,7 @@ class Ui {
           this.loop.wake();
         }
       })
-      .catch((e) => this.message(errorText(e), "error"))
+      .catch((e) => this.message({ error: e }, "error"))
       .finally(() => {
         this.evalBusy = false;
         this.requestEval(); // finish with the latest
@@ -598,7 +600,7 @@ class Ui {
       const x = parseNumber((req(this.doc, "edit-x") as HTMLInputElement).value);
       const y = parseNumber((req(this.doc, "edit-y") as HTMLInputElement).value);
       if (x === null || y === null) {
-        this.message("Type two numbers, for example 120 or 120,5", "error");
+        this.message(msg("msg.twoNumbers"), "error");
         return;
       }
       if (this.editing !== null) void this.model.moveTo(this.editing, clampToPlane([x, y]));

@@ -1,9 +1,8 @@
 // "Make an exercise from this curve": choose what the student places (or a sketch), then try
 // the exercise in exercise mode, where it can be saved as an exercise file.
 import * as api from "../api";
-import { t } from "../i18n";
+import { msg } from "../i18n/message";
 import { parseNumber } from "../input/keyboard";
-import { errorText } from "../model/edit";
 import type { Model } from "../model/project";
 import { req } from "../panels/chooser";
 import type { ExerciseMode } from "./mode";
@@ -19,7 +18,7 @@ export function mountMakeExercise(doc: Document, model: Model, mode: ExerciseMod
   };
   req(doc, "make-exercise").addEventListener("click", () => {
     if (!model.complete) {
-      model.say(t("ex.makeNeedCurve"), "error");
+      model.say(msg("ex.makeNeedCurve"), "error");
       return;
     }
     list.replaceChildren(
@@ -53,7 +52,7 @@ export function mountMakeExercise(doc: Document, model: Model, mode: ExerciseMod
       : [...list.querySelectorAll<HTMLInputElement>("input:checked")].map((b) => Number(b.value));
     const tol = tolerance.value.trim() === "" ? null : parseNumber(tolerance.value);
     if (tolerance.value.trim() !== "" && (tol === null || tol < 0)) {
-      model.say(t("ex.toleranceBad"), "error");
+      model.say(msg("ex.toleranceBad"), "error");
       return;
     }
     const dto = { ...model.dto(), arcs: [] };
@@ -63,6 +62,6 @@ export function mountMakeExercise(doc: Document, model: Model, mode: ExerciseMod
         close();
         return mode.enter(ex);
       })
-      .catch((err) => model.say(errorText(err), "error"));
+      .catch((err) => model.say({ error: err }, "error"));
   });
 }

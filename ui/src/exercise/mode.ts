@@ -2,8 +2,8 @@
 // student's answer on a canvas of its own, and the core's verdict. Leaving it shows the normal canvas again, untouched.
 import type { Checked, ExerciseDto, Xy } from "../api";
 import * as api from "../api";
-import { fmtNumber, onLanguage, t, translateSentence } from "../i18n";
-import { errorText } from "../model/edit";
+import { fmtNumber, onLanguage, t } from "../i18n";
+import { type Message, msg } from "../i18n/message";
 import { req } from "../panels/chooser";
 import { readTheme } from "../render/theme";
 import { clampToPlane, snap, View } from "../render/view";
@@ -34,7 +34,7 @@ export class ExerciseMode {
   constructor(
     private readonly doc: Document,
     private readonly win: Window,
-    private readonly say: (text: string, level?: "info" | "error") => void,
+    private readonly say: (message: Message, level?: "info" | "error") => void,
     /** Called each time exercise mode shows an exercise. */
     private readonly entered: () => void = () => undefined,
   ) {
@@ -102,7 +102,7 @@ export class ExerciseMode {
     const seedField = req(this.doc, "ex-seed") as HTMLInputElement;
     const seed = Number(seedField.value.trim());
     if (!Number.isInteger(seed) || seed < 0 || seed > MAX_SEED || seedField.value.trim() === "") {
-      this.say(t("ex.seedBad", { max: MAX_SEED }), "error");
+      this.say(msg("ex.seedBad", { max: MAX_SEED }), "error");
       return;
     }
     await this.guard(async () => this.enter(await api.generateExercise(task, seed)));
@@ -113,7 +113,7 @@ export class ExerciseMode {
       const opened = await api.openExercise();
       if (!opened) return;
       await this.enter(opened.exercise);
-      this.say(t("ex.opened", { name: opened.name }));
+      this.say(msg("ex.opened", { name: opened.name }));
     });
   }
 
@@ -123,7 +123,7 @@ export class ExerciseMode {
     await this.guard(async () => {
       const preset = (req(this.doc, "csv-preset") as HTMLSelectElement).value as api.CsvPreset;
       const path = await api.saveExercise(ex, preset);
-      if (path) this.say(t("ex.saved", { path }));
+      if (path) this.say(msg("ex.saved", { path }));
     });
   }
 
@@ -151,7 +151,7 @@ export class ExerciseMode {
     try {
       await what();
     } catch (e) {
-      this.say(errorText(e), "error");
+      this.say({ error: e }, "error");
     } finally {
       this.busy = false;
     }
@@ -194,7 +194,7 @@ export class ExerciseMode {
 
   private showVerdict(text: string, pass?: boolean): void {
     const el = req(this.doc, "ex-verdict");
-    el.textContent = translateSentence(text);
+    el.textContent = text;
     if (pass === undefined) delete el.dataset.pass;
     else el.dataset.pass = String(pass);
     if (pass !== undefined && this.checked) {

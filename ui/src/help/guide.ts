@@ -4,6 +4,7 @@ import * as api from "../api";
 import { FormulaPanel } from "../formula/panel";
 import { applyStatic, language, onLanguage, t } from "../i18n";
 import { formatError } from "../i18n/errors";
+import { msg } from "../i18n/message";
 import { timed } from "../marks";
 import type { Model } from "../model/project";
 import { countEntries, EXAMPLES, type Example, exampleTitle } from "./examples";
@@ -61,7 +62,7 @@ export function mountGuidance(
       // the editor's canvas, never hidden behind an exercise that was showing.
       if (opened.exercise && exercises) {
         await exercises.enter(opened.exercise);
-        model.say(t("ex.opened", { name: ex.file }));
+        model.say(msg("ex.opened", { name: ex.file }));
         return;
       }
       exercises?.leave();
@@ -69,12 +70,12 @@ export function mountGuidance(
       const { points, vectors } = countEntries(opened);
       model.say(
         vectors > 0
-          ? t("msg.exampleVectors", { count: points, vectors, name: ex.file })
-          : t("msg.example", { count: points, name: ex.file }),
+          ? msg("msg.exampleVectors", { count: points, vectors, name: ex.file })
+          : msg("msg.example", { count: points, name: ex.file }),
       );
     } catch (e) {
       model.say(
-        t("msg.exampleFailed", { name: ex.file, error: formatError(api.toApiError(e)) }),
+        msg("msg.exampleFailed", { name: ex.file, error: formatError(api.toApiError(e)) }),
         "error",
       );
     }

@@ -1,6 +1,5 @@
 // Small pure helpers of the project model: inserted entries, sentences, comparisons.
 import type { KindInfo, Xy } from "../api";
-import { type CodedError, formatError } from "../i18n/errors";
 
 /**
  * The entries to insert between control point `p` and the next: the midpoint (whole units), and
@@ -28,14 +27,4 @@ export function sameXyList(a: readonly Xy[], b: readonly Xy[]): boolean {
   return a.length === b.length && a.every((p, i) => p[0] === b[i]?.[0] && p[1] === b[i]?.[1]);
 }
 
-/** The sentence to show for anything a backend call rejected with, in the current language. */
-export function errorText(e: unknown): string {
-  if (
-    typeof e === "object" &&
-    e !== null &&
-    typeof (e as { message?: unknown }).message === "string"
-  ) {
-    return formatError(e as CodedError);
-  }
-  return String(e);
-}
+export { errorText } from "../i18n/message";

@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
 import type { Xy } from "../api";
+import { type Message, msg, wordMessage } from "../i18n/message";
 import { FakeBackend, flush, KINDS } from "./fake.test-support";
 import { Model } from "./project";
 import { sampleAt } from "./sampling";
@@ -27,7 +28,7 @@ describe("placement", () => {
     const { m, b } = model("bezier-3");
     for (const p of P.slice(0, 3)) expect(m.place("P", p)).toBeNull();
     expect(m.simState, `state ${m.simState}`).toBe("idle");
-    expect(m.hint()).toBe("Place P3 with a left click (4 of 4)");
+    expect(m.hint()).toEqual(msg("hint.placeP", { i: 3, k: 4, n: 4 }));
     expect(m.place("P", P[3] as Xy)).toBeNull();
     await flush();
     expect(b.calls.length, `calls ${b.calls.length}`).toBe(1);
@@ -38,42 +39,42 @@ describe("placement", () => {
 
   it("refuses a fifth point on a complete fixed curve and a vector on a Bézier curve", async () => {
     const { m } = model("bezier-1");
-    expect(m.place("V", [1, 1])).toMatch(/no vectors/);
+    expect(m.place("V", [1, 1])).toEqual(msg("hint.noVectors", { kind: "bezier-1" }));
     expect(m.points.length).toBe(0);
     m.place("P", [1, 1]);
     m.place("P", [2, 2]);
-    expect(m.place("P", [3, 3])).toMatch(/All points are placed/);
+    expect(m.place("P", [3, 3])).toEqual(msg("hint.allPlaced"));
     expect(m.points.length, `points ${m.points.length}`).toBe(2);
   });
 
   it("hermite alternates P and V and a refused click leaves no trace", async () => {
     const { m } = model("hermite-1");
-    const refused: string[] = [];
+    const refused: Message[] = [];
     m.events.on("refused", (r) => refused.push(r));
-    expect(m.place("V", [5, 5])).toBe("Place P0 with a left click first");
+    expect(m.place("V", [5, 5])).toEqual(msg("hint.placePFirst", { i: 0 }));
     expect(m.points.length).toBe(0);
     expect(m.place("P", [10, 10])).toBeNull();
-    expect(m.hint()).toBe("Now place the vector of P0 with a right click");
-    expect(m.place("P", [20, 20])).toBe("Now place the vector of P0 with a right click");
+    expect(m.hint()).toEqual(msg("hint.placeV", { i: 0 }));
+    expect(m.place("P", [20, 20])).toEqual(msg("hint.placeV", { i: 0 }));
     expect(m.points, JSON.stringify(m.points)).toEqual([[10, 10]]);
     expect(m.place("V", [30, 30])).toBeNull();
-    expect(m.place("V", [40, 40])).toBe("Place P1 with a left click first");
+    expect(m.place("V", [40, 40])).toEqual(msg("hint.placePFirst", { i: 1 }));
     expect(m.place("P", [50, 50])).toBeNull();
     expect(m.place("V", [60, 60])).toBeNull();
     expect(m.complete).toBe(true);
     expect(m.label(3)).toBe("V1");
-    expect(refused.length, refused.join("|")).toBe(3);
+    expect(refused.length, JSON.stringify(refused)).toBe(3);
   });
 
   it("n-point kinds use the chosen count and enforce the minimum", () => {
     const { m } = model("coons-n");
-    expect(m.setTarget(3)).toBe("A Coons curve needs at least 4 points");
-    expect(m.setTarget(2.5)).toMatch(/whole number/);
+    expect(m.setTarget(3)).toEqual(msg("msg.minPoints", { family: "coons", n: 4 }));
+    expect(m.setTarget(2.5)).toEqual(msg("msg.wholeNumber"));
     expect(m.setTarget(6)).toBeNull();
     expect(m.required).toBe(6);
     expect(m.arcTotal).toBe(3);
     const h = model("hermite-n").m;
-    expect(h.setTarget(1)).toBe("A Hermite curve needs at least 2 points");
+    expect(h.setTarget(1)).toEqual(msg("msg.minPoints", { family: "hermite", n: 2 }));
     expect(h.setTarget(3)).toBeNull();
     expect(h.required, `required ${h.required}`).toBe(6);
   });
@@ -82,13 +83,13 @@ describe("placement", () => {
     // A core that takes at most 3 points of an n-point curve: the model has no limit of its own.
     const kinds = KINDS.map((k) => (k.fixedPoints === null ? { ...k, maxPoints: 3 } : k));
     const h = new Model(new FakeBackend(), kinds, "hermite-n");
-    expect(h.setTarget(4)).toBe("A Hermite curve can have at most 3 points");
+    expect(h.setTarget(4)).toEqual(msg("msg.maxPoints", { family: "hermite", n: 3 }));
     expect(h.setTarget(3)).toBeNull();
     const b = new Model(new FakeBackend(), kinds, "bezier-n");
     expect(b.setTarget(3)).toBeNull();
     for (const p of P.slice(0, 3)) expect(b.place("P", p)).toBeNull();
     await flush();
-    expect(await b.insertAfter(0)).toBe("A project holds at most 3 points");
+    expect(await b.insertAfter(0)).toEqual(msg("msg.maxProject", { n: 3 }));
     expect(b.points.length, "nothing inserted").toBe(3);
   });
 });
@@ -149,7 +150,7 @@ describe("simulation", () => {
   it("a backend error is said and leaves no simulation", async () => {
     const { m, b } = model("bezier-1");
     const msgs: string[] = [];
-    m.events.on("message", (x) => msgs.push(x.text));
+    m.events.on("message", (x) => msgs.push(wordMessage(x.message)));
     b.fail = "Points must be finite.";
     m.place("P", [0, 0]);
     m.place("P", [1, 1]);
@@ -219,8 +220,8 @@ describe("Δt recording", () => {
 describe("type switching", () => {
   it("keeps the points, re-plots, and says how many more are needed", async () => {
     const { m, b } = model("bezier-3");
-    const msgs: string[] = [];
-    m.events.on("message", (x) => msgs.push(x.text));
+    const msgs: Message[] = [];
+    m.events.on("message", (x) => msgs.push(x.message));
     for (const p of P.slice(0, 4)) m.place("P", p);
     await flush();
     m.setCurve("hermite-1");
@@ -230,10 +231,10 @@ describe("type switching", () => {
     expect(b.calls.at(-1)?.curve).toBe("hermite-1");
     m.setCurve("hermite-3");
     expect(m.simState).toBe("idle");
-    expect(msgs.at(-1), msgs.join("|")).toBe(
-      "Hermite, third degree needs 4 more points and vectors: continue placing",
+    expect(msgs.at(-1), JSON.stringify(msgs)).toEqual(
+      msg("msg.needsPointsVectors", { kind: "hermite-3", n: 4 }),
     );
-    expect(m.hint()).toBe("Place P2 with a left click (3 of 4)");
+    expect(m.hint()).toEqual(msg("hint.placeP", { i: 2, k: 3, n: 4 }));
     m.setCurve("bezier-n");
     expect(m.target, "n follows the placed points").toBe(4);
     expect(m.complete).toBe(true);
@@ -241,17 +242,15 @@ describe("type switching", () => {
 
   it("a fixed kind with extra points uses the first ones only", async () => {
     const { m, b } = model("bezier-n");
-    const msgs: string[] = [];
-    m.events.on("message", (x) => msgs.push(x.text));
+    const msgs: Message[] = [];
+    m.events.on("message", (x) => msgs.push(x.message));
     m.setTarget(6);
     for (const p of P) m.place("P", p);
     await flush();
     m.setCurve("bezier-2");
     await flush();
     expect(b.calls.at(-1)?.points, JSON.stringify(b.calls.at(-1))).toEqual(P.slice(0, 3));
-    expect(msgs.at(-1)).toBe(
-      "Bézier, second degree uses the first 3 points; the other 3 entries stay in the list, dimmed",
-    );
+    expect(msgs.at(-1)).toEqual(msg("msg.usesFirst", { kind: "bezier-2", n: 3, extra: 3 }));
     expect(m.points.length).toBe(6);
   });
 
@@ -369,7 +368,7 @@ describe("editing and undo", () => {
     expect(m.target).toBe(3);
     expect(m.selected).toBe(1);
     const fixed = model("bezier-2").m;
-    expect(await fixed.insertAfter(0)).toMatch(/fixed number/);
+    expect(await fixed.insertAfter(0)).toEqual(msg("msg.insertFixed", { kind: "bezier-2" }));
   });
 
   it("an opened project replaces the current one, replays its ts and is undoable", async () => {

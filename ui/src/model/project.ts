@@ -1,7 +1,8 @@
 // The project a student works on (curve type, placed points, per-arc sampling) and its simulation.
 import type { ArcSampling, Chosen, CurveId, KindInfo, OpenedProject, ProjectDto, Xy } from "../api";
+import { type Message, msg } from "../i18n/message";
 import type { Backend } from "./backend";
-import { errorText, familyNoun, midwayEntries, sameXyList } from "./edit";
+import { midwayEntries, sameXyList } from "./edit";
 import { Emitter } from "./emitter";
 import { History } from "./history";
 import {
@@ -38,9 +39,11 @@ export interface Snapshot {
   arcs: ArcSampling[];
 }
 
+export type { Message } from "../i18n/message";
+
 /** A message for the user; `level` picks its colour. */
-export interface Message {
-  text: string;
+export interface Notice {
+  message: Message;
   level: "info" | "error";
 }
 
@@ -55,7 +58,7 @@ export interface ModelEvents {
   /** The simulation state changed. */
   sim: SimState;
   /** Something to tell the user. */
-  message: Message;
+  message: Notice;
   /** The selected entry changed. */
   selection: number | null;
   /** Unsaved changes appeared or were saved. */
@@ -65,7 +68,7 @@ export interface ModelEvents {
   /** A drag started (true) or ended and its last re-plot is on screen (false). */
   drag: boolean;
   /** A placement was refused; the payload says why. */
-  refused: string;
+  refused: Message;
 }
 
 /** The default Δt of a new simulation. */
@@ -178,16 +181,16 @@ export class Model {
     return entryLabel(this.kind, i);
   }
 
-  /** The sentence at the cursor: what to place next. */
-  hint(): string {
+  /** The hint at the cursor: what to place next, or null when all is placed. */
+  hint(): Message | null {
     const k = this.kind;
     const n = this.points.length;
-    if (this.complete) return "";
+    if (this.complete) return null;
     const per = entriesPerPoint(k);
     const idx = Math.floor(n / per);
     const need = requiredPoints(k, this.target);
-    if (entryKind(k, n) === "V") return `Now place the vector of P${idx} with a right click`;
-    return `Place P${idx} with a left click (${idx + 1} of ${need})`;
+    if (entryKind(k, n) === "V") return msg("hint.placeV", { i: idx });
+    return msg("hint.placeP", { i: idx, k: idx + 1, n: need });
   }
 
   /** The project as the core needs it for export and images. */
@@ -197,8 +200,8 @@ export class Model {
 
   // ---- placing -------------------------------------------------------------------------------
 
-  /** Places the next entry; returns null, or the sentence saying why the click was refused. */
-  place(what: EntryKind, xy: Xy): string | null {
+  /** Places the next entry; returns null, or the message saying why the click was refused. */
+  place(what: EntryKind, xy: Xy): Message | null {
     const refusal = this.placementRefusal(what);
     if (refusal !== null) {
       this.events.emit("refused", refusal);
@@ -211,22 +214,16 @@ export class Model {
     return null;
   }
 
-  private placementRefusal(what: EntryKind): string | null {
+  private placementRefusal(what: EntryKind): Message | null {
     const k = this.kind;
-    if (this.complete) {
-      return "All points are placed: drag a point to move it, or press Reset to start again";
-    }
-    if (this.points.length >= maxEntries(k)) {
-      return `A project holds at most ${k.maxPoints} points`;
-    }
+    if (this.complete) return msg("hint.allPlaced");
+    if (this.points.length >= maxEntries(k)) return msg("msg.maxProject", { n: k.maxPoints });
     const next = entryKind(k, this.points.length);
     if (what === next) return null;
     const idx = Math.floor(this.points.length / entriesPerPoint(k));
-    if (what === "V" && !k.hasVectors) {
-      return `${k.label} has no vectors: place points with a left click`;
-    }
-    if (what === "V") return `Place P${idx} with a left click first`;
-    return `Now place the vector of P${idx} with a right click`;
+    if (what === "V" && !k.hasVectors) return msg("hint.noVectors", { kind: k.id });
+    if (what === "V") return msg("hint.placePFirst", { i: idx });
+    return msg("hint.placeV", { i: idx });
   }
 
   // ---- curve type and count ------------------------------------------------------------------
@@ -243,15 +240,13 @@ export class Model {
     this.afterStructureChange(true);
   }
 
-  /** Sets how many points an n-point curve has; returns an error sentence when refused. */
-  setTarget(n: number): string | null {
+  /** Sets how many points an n-point curve has; returns the message saying why when refused. */
+  setTarget(n: number): Message | null {
     const k = this.kind;
-    if (!isVariable(k)) return `${k.label} always has ${k.fixedPoints} points`;
-    if (!Number.isInteger(n)) return "The number of points must be a whole number";
-    if (n < k.minPoints) {
-      return `${familyNoun(k)} needs at least ${k.minPoints} points`;
-    }
-    if (n > k.maxPoints) return `${familyNoun(k)} can have at most ${k.maxPoints} points`;
+    if (!isVariable(k)) return msg("msg.fixedCount", { kind: k.id, n: k.fixedPoints ?? 0 });
+    if (!Number.isInteger(n)) return msg("msg.wholeNumber");
+    if (n < k.minPoints) return msg("msg.minPoints", { family: k.family, n: k.minPoints });
+    if (n > k.maxPoints) return msg("msg.maxPoints", { family: k.family, n: k.maxPoints });
     if (n === this.target) return null;
     this.checkpoint();
     this.target = n;
@@ -266,9 +261,7 @@ export class Model {
     if (extra > 0) {
       const per = entriesPerPoint(this.kind);
       const used = this.required / per;
-      this.say(
-        `${this.kind.label} uses the first ${used} points; the other ${extra} entries stay in the list, dimmed`,
-      );
+      this.say(msg("msg.usesFirst", { kind: this.curve, n: used, extra }));
     }
     if (this.complete) {
       if (animate) this.startFresh();
@@ -278,11 +271,10 @@ export class Model {
     this.clearSimulation();
     const missing = this.required - this.points.length;
     if (this.points.length > 0) {
-      const what = this.kind.hasVectors ? "points and vectors" : "points";
-      const unit = missing === 1 ? "one more" : `${missing} more`;
-      this.say(
-        `${this.kind.label} needs ${unit} ${missing === 1 ? "entry" : what}: continue placing`,
-      );
+      const kind = this.curve;
+      if (missing === 1) this.say(msg("msg.needsOne", { kind }));
+      else if (this.kind.hasVectors) this.say(msg("msg.needsPointsVectors", { kind, n: missing }));
+      else this.say(msg("msg.needsPoints", { kind, n: missing }));
     }
   }
 
@@ -397,17 +389,15 @@ export class Model {
   }
 
   /** Inserts a point (Hermite: with a vector) halfway between entry `i`'s point and the next. */
-  async insertAfter(i: number): Promise<string | null> {
+  async insertAfter(i: number): Promise<Message | null> {
     const k = this.kind;
-    if (!isVariable(k))
-      return `Points can be inserted into the n-point curves; ${k.label} has a fixed number`;
+    if (!isVariable(k)) return msg("msg.insertFixed", { kind: k.id });
     const per = entriesPerPoint(k);
     const p = Math.floor(i / per);
     const a = this.points[p * per];
     const b = this.points[(p + 1) * per];
-    if (!a || !b) return "Select a point that has a next point to insert between them";
-    if (this.points.length + per > maxEntries(k))
-      return `A project holds at most ${k.maxPoints} points`;
+    if (!a || !b) return msg("msg.insertSelect");
+    if (this.points.length + per > maxEntries(k)) return msg("msg.maxProject", { n: k.maxPoints });
     const inserted = midwayEntries(this.points, per, p);
     this.checkpoint();
     this.points.splice((p + 1) * per, 0, ...inserted);
@@ -467,7 +457,7 @@ export class Model {
       this.startWith(fitArcs(replay, this.arcTotal, this.step), false);
     } else {
       this.clearSimulation();
-      this.say(`${opened.name} has too few points for ${k.label}: continue placing`);
+      this.say(msg("msg.tooFew", { name: opened.name, kind: k.id }));
     }
   }
 
@@ -572,7 +562,7 @@ export class Model {
       );
     } catch (e) {
       if (gen !== this.generation) return;
-      this.say(errorText(e), "error");
+      this.say({ error: e }, "error");
       this.clearSimulation();
       return;
     }
@@ -608,7 +598,7 @@ export class Model {
       return true;
     } catch (e) {
       if (gen !== this.generation) return false;
-      this.say(errorText(e), "error");
+      this.say({ error: e }, "error");
       this.clearSimulation();
       return false;
     }
@@ -753,7 +743,7 @@ export class Model {
       const ok = await this.fetch(gen);
       if (ok) this.events.emit("samples", undefined);
     } catch (e) {
-      this.say(errorText(e), "error");
+      this.say({ error: e }, "error");
     } finally {
       if (gen === this.generation) this.resampling = false;
     }
@@ -800,7 +790,7 @@ export class Model {
   }
 
   /** Tells the user something. */
-  say(text: string, level: Message["level"] = "info"): void {
-    this.events.emit("message", { text, level });
+  say(message: Message, level: Notice["level"] = "info"): void {
+    this.events.emit("message", { message, level });
   }
 }

@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
 import { setLanguage } from "../i18n";
+import { wordMessage } from "../i18n/message";
 import { FakeBackend, KINDS } from "../model/fake.test-support";
 import { Model } from "../model/project";
 import { mountChooser } from "./chooser";
@@ -12,7 +13,7 @@ function mount() {
     <p id="count-note"></p>`;
   const m = new Model(new FakeBackend(), KINDS, "hermite-1");
   const msgs: string[] = [];
-  m.events.on("message", (x) => msgs.push(x.text));
+  m.events.on("message", (x) => msgs.push(wordMessage(x.message)));
   mountChooser(document, m);
   return { m, msgs };
 }
@@ -103,8 +104,6 @@ describe("curve chooser", () => {
     const count = document.getElementById("point-count") as HTMLInputElement;
     count.value = "";
     document.getElementById("set-count")?.click();
-    expect(msgs.at(-1), "the model speaks English; the screen translates").toBe(
-      "Type how many points the curve has",
-    );
+    expect(msgs.at(-1), "worded by the catalog").toBe("Type how many points the curve has");
   });
 });

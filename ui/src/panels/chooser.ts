@@ -2,6 +2,7 @@
 import type { KindInfo } from "../api";
 import { setDisabled, setText } from "../dom";
 import { CATALOGS, type MessageKey, onLanguage, t, tn } from "../i18n";
+import { msg } from "../i18n/message";
 import { isVariable } from "../model/kinds";
 import type { Model } from "../model/project";
 
@@ -49,7 +50,7 @@ export function mountChooser(doc: Document, model: Model): void {
   const apply = () => {
     const raw = count.value.trim();
     const n = Number(raw);
-    const err = raw === "" ? "Type how many points the curve has" : model.setTarget(n);
+    const err = raw === "" ? msg("msg.typeCount") : model.setTarget(n);
     if (err) model.say(err, "error");
     sync();
   };

@@ -1,6 +1,7 @@
 import { emit } from "@tauri-apps/api/event";
 import { clearMocks, mockIPC } from "@tauri-apps/api/mocks";
 import { afterEach, describe, expect, it } from "vitest";
+import { wordMessage } from "../i18n/message";
 import { FakeBackend, flush, KINDS } from "../model/fake.test-support";
 import { Model } from "../model/project";
 import { mountToolbar } from "./toolbar";
@@ -22,7 +23,7 @@ function mount(calls: { cmd: string; payload: unknown }[]) {
     <select id="csv-preset"><option value="canonical"></option><option value="spreadsheet"></option></select>`;
   const m = new Model(new FakeBackend(), KINDS, "bezier-1");
   const msgs: { text: string; level: string }[] = [];
-  m.events.on("message", (x) => msgs.push(x));
+  m.events.on("message", (x) => msgs.push({ text: wordMessage(x.message), level: x.level }));
   const actions = mountToolbar(document, m);
   return { m, msgs, actions };
 }

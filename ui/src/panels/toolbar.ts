@@ -3,7 +3,7 @@
 
 import type { CsvPreset } from "../api";
 import * as api from "../api";
-import { errorText } from "../model/edit";
+import { msg } from "../i18n/message";
 import type { Model } from "../model/project";
 import { req } from "./chooser";
 import { mountOverflow } from "./overflow";
@@ -40,7 +40,7 @@ export function mountToolbar(
     try {
       await what();
     } catch (e) {
-      model.say(errorText(e), "error");
+      model.say({ error: e }, "error");
     } finally {
       busy = false;
     }
@@ -54,7 +54,7 @@ export function mountToolbar(
     }
     model.load(p);
     model.markSaved();
-    model.say(`Opened ${p.name}`);
+    model.say(msg("msg.opened", { name: p.name }));
   };
 
   const actions: FileActions = {
@@ -66,7 +66,7 @@ export function mountToolbar(
     exportCsv: (saveAs) =>
       void guard(async () => {
         if (!model.complete) {
-          model.say("Place all the points first: there is no curve to export yet", "error");
+          model.say(msg("msg.noCurveExport"), "error");
           return;
         }
         const file = saveAs ? null : (model.file?.handle ?? null);
@@ -74,19 +74,19 @@ export function mountToolbar(
         const saved = await api.exportProject(model.dto(), csv, file, model.suggestedName);
         if (saved) {
           model.markSaved(saved);
-          model.say(`Exported to ${saved.shown}`);
+          model.say(msg("msg.exported", { path: saved.shown }));
         }
       }),
     saveImage: () =>
       void guard(async () => {
         if (!model.complete) {
-          model.say("Place all the points first: there is no curve to save yet", "error");
+          model.say(msg("msg.noCurveImage"), "error");
           return;
         }
         const indices = (req(doc, "indices") as HTMLInputElement).checked;
         const name = model.suggestedName.replace(/\.(csv|txt)$/i, "") || "curve";
         const path = await api.saveImage(model.dto(), 2, true, indices, `${name}.png`);
-        if (path) model.say(`Image saved to ${path}`);
+        if (path) model.say(msg("msg.imageSaved", { path }));
       }),
   };
 
@@ -104,6 +104,6 @@ export function mountToolbar(
     mountOverflow(doc, win, { bar, more, menu });
 
   api.onOpened(opened).catch(() => undefined);
-  api.onOpenFailed((f) => model.say(errorText(f.error), "error")).catch(() => undefined);
+  api.onOpenFailed((f) => model.say({ error: f.error }, "error")).catch(() => undefined);
   return actions;
 }

@@ -3,6 +3,7 @@
 import "./review.css";
 import * as api from "../api";
 import { fmtNumber, onLanguage, t, tn } from "../i18n";
+import { msg } from "../i18n/message";
 import { parseNumber } from "../input/keyboard";
 import { errorText } from "../model/edit";
 import type { Model } from "../model/project";
@@ -85,7 +86,7 @@ class ReviewScreen implements Review {
     on(els.backToGallery, () => this.show());
     doc.getElementById("review-show")?.addEventListener("click", () => {
       if (api.reviewAvailable()) this.show();
-      else this.model.say(t("web.reviewDesktop"), "error");
+      else this.model.say(msg("web.reviewDesktop"), "error");
     });
 
     els.sort.addEventListener("change", () => {
@@ -432,7 +433,7 @@ class ReviewScreen implements Review {
       const p = await api.openFile(entry.file);
       this.model.load(p);
       this.model.markSaved();
-      this.model.say(`Opened ${p.name}`);
+      this.model.say(msg("msg.opened", { name: p.name }));
     } catch (e) {
       this.say(errorText(e), "error");
       return;
