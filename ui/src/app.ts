@@ -149,7 +149,12 @@ class Ui {
         rPoints: m.kind.family === "coons" ? this.rPoints() : [],
         moving: m.dragging ? m.selected : null,
       }),
-      samples: () => ({ samples: m.samples, plotted: m.plotted, ofMove: m.samplesOfMove }),
+      samples: () => ({
+        samples: m.samples,
+        plotted: m.plotted,
+        ofMove: m.samplesOfMove,
+        replaced: m.replaced,
+      }),
       overlay: () => {
         const c = m.current();
         return {

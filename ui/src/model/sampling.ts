@@ -26,12 +26,31 @@ export function sampleAt(samples: Float64Array, i: number): SampleRow {
 }
 
 /**
+ * How a sample buffer differs from the one it replaced, `base`: the samples [from, to) of `base`
+ * were replaced, the ones before `from` are kept as they were, and so are the ones after `to`
+ * when both buffers are of the same length. The painter redraws only that part.
+ */
+export interface Replaced {
+  base: Float64Array;
+  from: number;
+  to: number;
+}
+
+/**
  * `samples` with the samples of the arcs that `part` holds replaced by `part` (the core's answer
  * for the arcs one moved point shapes). Both are flat [arc, t, x, y] buffers ordered by arc.
  */
 export function spliceArcs(samples: Float64Array, part: Float64Array): Float64Array {
+  return splice(samples, part).samples;
+}
+
+/** `spliceArcs`, with the range of `samples` it replaced. */
+export function splice(
+  samples: Float64Array,
+  part: Float64Array,
+): { samples: Float64Array; replaced: Replaced } {
   const n = sampleCount(part);
-  if (n === 0) return samples;
+  if (n === 0) return { samples, replaced: { base: samples, from: 0, to: 0 } };
   const first = part[0] as number;
   const last = part[(n - 1) * 4] as number;
   const total = sampleCount(samples);
@@ -43,7 +62,7 @@ export function spliceArcs(samples: Float64Array, part: Float64Array): Float64Ar
   out.set(samples.subarray(0, from * 4), 0);
   out.set(part.subarray(0, n * 4), from * 4);
   out.set(samples.subarray(to * 4), (from + n) * 4);
-  return out;
+  return { samples: out, replaced: { base: samples, from, to } };
 }
 
 /** Makes `arcs` exactly `n` long: cut, or padded with a uniform `step`. */

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { drawRange, geometryOf, redrawChanged } from "./curve";
+import { CurvePainter, drawRange, geometryOf, redrawChanged } from "./curve";
 import { Ink } from "./ink";
 import { View } from "./view";
 
@@ -49,6 +49,8 @@ describe("redrawing a dragged curve", () => {
       zigzag(8, 60, { 3: [300, 0, 0] }),
       zigzag(8, 60, { 3: [300, 0, 0], 7: [0, 30, 0] }),
     ];
+    /** The samples each step replaced, as the model's splice reports them: one arc's. */
+    const replaced = [null, 3, 3, 3, 7].map((a) => [(a ?? 0) * 60, ((a ?? 0) + 1) * 60]);
     for (const keep of [true, false]) {
       const ink = fresh(steps[0] as Float64Array);
       let geo = keep ? geometryOf(v, steps[0] as Float64Array) : null;
@@ -59,6 +61,7 @@ describe("redrawing a dragged curve", () => {
           steps[k - 1] as Float64Array,
           steps[k] as Float64Array,
           geo,
+          ...(replaced[k] as [number, number]),
         );
         expect(r.box, `step ${k} changed something`).not.toBeNull();
         geo = keep ? r.geo : null;
@@ -74,7 +77,7 @@ describe("redrawing a dragged curve", () => {
   it("keeps the geometry in step with the samples", () => {
     const a = zigzag(8, 60);
     const b = zigzag(8, 60, { 5: [0, 0, 70] });
-    const { geo } = redrawChanged(fresh(a), v, a, b, geometryOf(v, a));
+    const { geo } = redrawChanged(fresh(a), v, a, b, geometryOf(v, a), 300, 360);
     const now = geometryOf(v, b);
     expect(geo.samples).toBe(b);
     expect([...geo.xy]).toEqual([...now.xy]);
@@ -82,8 +85,44 @@ describe("redrawing a dragged curve", () => {
     expect(geo.starts).toEqual(now.starts);
   });
 
-  it("reports no box when nothing moved", () => {
+  it("reports no box when nothing was replaced", () => {
     const a = zigzag(4, 30);
-    expect(redrawChanged(fresh(a), v, a, a.slice(), geometryOf(v, a)).box).toBeNull();
+    expect(redrawChanged(fresh(a), v, a, a.slice(), geometryOf(v, a), 30, 30).box).toBeNull();
+  });
+});
+
+describe("the curve painter", () => {
+  const v = new View();
+  v.resize(500, 350, 1.5);
+  /** A context that takes the painter's pixels and keeps none. */
+  const ctx = {
+    canvas: { width: 750, height: 525 },
+    createImageData: (w: number, h: number) => ({ data: new Uint8ClampedArray(w * h * 4) }),
+    putImageData: () => undefined,
+  } as unknown as CanvasRenderingContext2D;
+
+  it("redraws only the box of the samples the model says it replaced", () => {
+    const p = new CurvePainter();
+    const a = zigzag(8, 60);
+    const b = zigzag(8, 60, { 3: [0, 0, 90] });
+    p.sync(ctx, v, a, 480);
+    expect(p.sync(ctx, v, b, 480, { base: a, from: 180, to: 240 })).toBe(false);
+    expect(p.changed, "a box, not the whole layer").toBeInstanceOf(Array);
+    const c = zigzag(8, 60, { 3: [0, 0, -40] });
+    p.sync(ctx, v, c, 480);
+    expect(p.changed, "told nothing: the whole layer").toBe("all");
+    const d = zigzag(8, 60, { 3: [0, 0, 10] });
+    p.sync(ctx, v, d, 480, { base: a, from: 180, to: 240 });
+    expect(p.changed, "told of another buffer than the drawn one: the whole layer").toBe("all");
+  });
+
+  it("keeps the drawn samples when the replaced ones all come after them", () => {
+    const p = new CurvePainter();
+    const a = zigzag(4, 30);
+    p.sync(ctx, v, a, 40);
+    const b = zigzag(4, 30, { 2: [0, 0, 50] });
+    expect(p.sync(ctx, v, b, 41, { base: a, from: 40, to: 120 }), "not from scratch").toBe(false);
+    const c = zigzag(4, 30, { 0: [0, 0, 50] });
+    expect(p.sync(ctx, v, c, 42, { base: b, from: 10, to: 120 }), "from scratch").toBe(true);
   });
 });

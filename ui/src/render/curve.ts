@@ -1,4 +1,5 @@
 // The plotted samples on their own layer, drawn incrementally: only what is new each frame.
+import type { Replaced } from "../model/sampling";
 import { Ink } from "./ink";
 import { ROLE } from "./theme";
 import type { View } from "./view";
@@ -30,9 +31,17 @@ export class CurvePainter {
   /**
    * Brings the layer to `plotted` samples of `samples`: draws only the new ones, or everything
    * again when the buffer was replaced with different content or the count went back.
+   * `replaced` says which samples of the buffer drawn before differ (the model's splice, or a
+   * Δt change that keeps what is plotted); without it a new buffer is drawn afresh.
    * Returns true when it redrew from scratch.
    */
-  sync(ctx: CanvasRenderingContext2D, v: View, samples: Float64Array, plotted: number): boolean {
+  sync(
+    ctx: CanvasRenderingContext2D,
+    v: View,
+    samples: Float64Array,
+    plotted: number,
+    replaced: Replaced | null = null,
+  ): boolean {
     const { width, height } = ctx.canvas;
     let full = false;
     this.changed = null;
@@ -45,21 +54,26 @@ export class CurvePainter {
       const old = this.buffer;
       this.buffer = samples;
       const whole = Math.floor(samples.length / 4);
+      // What changed is known only when it is told from the buffer on the layer.
+      const known = old !== null && replaced !== null && replaced.base === old ? replaced : null;
       if (
         !full &&
         old &&
+        known &&
         old.length === samples.length &&
         this.drawn === whole &&
         plotted === whole
       ) {
         // The same number of samples, all shown: redraw only around the ones that moved.
-        const { box, geo } = redrawChanged(this.ink as Ink, v, old, samples, this.geo);
+        const { from, to } = known;
+        const { box, geo } = redrawChanged(this.ink as Ink, v, old, samples, this.geo, from, to);
         this.changed = box;
         this.geo = geo;
         (this.ink as Ink).flush(ctx);
         return false;
       }
-      full = full || !(old && samePrefix(old, samples, this.drawn));
+      // The samples drawn so far stay when they all come before the replaced ones.
+      full = full || !(known && this.drawn <= known.from);
     }
     if (plotted < this.drawn) full = true;
     const ink = this.ink;
@@ -76,12 +90,6 @@ export class CurvePainter {
     ink.flush(ctx);
     return full;
   }
-}
-
-function samePrefix(a: Float64Array, b: Float64Array, n: number): boolean {
-  if (a.length < n * 4 || b.length < n * 4) return false;
-  for (let i = 0; i < n * 4; i++) if (a[i] !== b[i]) return false;
-  return true;
 }
 
 /**
@@ -166,10 +174,10 @@ function arcOf(g: Geometry, i: number): number {
 }
 
 /**
- * Redraws the part of the picture that changed from `old` to `now` (same length): the box
- * around the samples that differ, before and after, with every piece that reaches into it.
- * `geo` is the geometry of `old` when known; it is brought to `now` (or made afresh) and
- * returned with the box, which is null when nothing differs.
+ * Redraws the part of the picture that changed from `old` to `now` (same length), where only
+ * the samples [from, to) were replaced: the box around them, before and after, with every piece
+ * that reaches into it. `geo` is the geometry of `old` when known; it is brought to `now` (or
+ * made afresh) and returned with the box, which is null when nothing was replaced.
  */
 export function redrawChanged(
   ink: Ink,
@@ -177,26 +185,17 @@ export function redrawChanged(
   old: Float64Array,
   now: Float64Array,
   geo: Geometry | null,
+  from0: number,
+  to0: number,
 ): { box: Box | null; geo: Geometry } {
   const n = Math.floor(now.length / 4);
-  let first = -1;
-  let last = -1;
+  const first = Math.max(0, from0);
+  const last = Math.min(n, to0) - 1;
+  // The arcs' boundaries stay where they were unless a replaced sample changed its arc.
   let arcsMoved = false;
-  for (let i = 0; i < n; i++) {
-    const o = i * 4;
-    if (
-      old[o] !== now[o] ||
-      old[o + 1] !== now[o + 1] ||
-      old[o + 2] !== now[o + 2] ||
-      old[o + 3] !== now[o + 3]
-    ) {
-      if (first < 0) first = i;
-      last = i;
-      if (old[o] !== now[o]) arcsMoved = true;
-    }
-  }
+  for (let i = first; i <= last; i++) if (old[i * 4] !== now[i * 4]) arcsMoved = true;
   const known = geo !== null && geo.samples === old && geo.view === viewKey(v) && !arcsMoved;
-  if (first < 0) {
+  if (last < first) {
     if (known) geo.samples = now;
     return { box: null, geo: known ? geo : geometryOf(v, now) };
   }

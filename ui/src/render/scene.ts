@@ -1,6 +1,7 @@
 // Composes the layers onto the visible canvas: grid, plotted curve, points, overlay.
 
 import { mark, timed } from "../marks";
+import type { Replaced } from "../model/sampling";
 import { type Box, CurvePainter } from "./curve";
 import { drawGrid } from "./grid";
 import { Layer } from "./layer";
@@ -12,8 +13,16 @@ import { View } from "./view";
 /** Where the scene reads what to draw. */
 export interface SceneSource {
   points(): PointsState;
-  /** The samples, and the number of the drag move they were sampled for (see `Model.moves`). */
-  samples(): { samples: Float64Array; plotted: number; ofMove: number };
+  /**
+   * The samples, the number of the drag move they were sampled for (see `Model.moves`), and
+   * which of them replaced the samples of the buffer before (see `Model.replaced`).
+   */
+  samples(): {
+    samples: Float64Array;
+    plotted: number;
+    ofMove: number;
+    replaced: Replaced | null;
+  };
   overlay(): OverlayState;
 }
 
@@ -149,7 +158,9 @@ export class Scene {
     let ofMove = 0;
     if (this.curveDirty) {
       const s = this.source.samples();
-      timed("scene.curve", () => this.painter.sync(this.curve.ctx, v, s.samples, s.plotted));
+      timed("scene.curve", () =>
+        this.painter.sync(this.curve.ctx, v, s.samples, s.plotted, s.replaced),
+      );
       changed = union(changed, this.painter.changed);
       const total = Math.floor(s.samples.length / 4);
       curveDrawn = total > 0 && s.plotted === total;

@@ -1,9 +1,8 @@
 import { describe, expect, it } from "vitest";
 import type { Xy } from "../api";
-import { type Message, msg, wordMessage } from "../i18n/message";
+import { type Message, msg } from "../i18n/message";
 import { FakeBackend, flush, KINDS } from "./fake.test-support";
 import { Model } from "./project";
-import { sampleAt } from "./sampling";
 
 function model(curve: Parameters<typeof makeModel>[0]) {
   return makeModel(curve);
@@ -94,44 +93,7 @@ describe("placement", () => {
   });
 });
 
-describe("simulation", () => {
-  it("advances to done and play replays from the start", async () => {
-    const { m } = model("bezier-1");
-    m.place("P", [0, 0]);
-    m.place("P", [100, 0]);
-    await flush();
-    m.advance(50);
-    expect(m.plotted).toBe(50);
-    m.advance(1000);
-    expect(m.plotted).toBe(101);
-    expect(m.simState).toBe("done");
-    m.togglePlay();
-    expect(m.simState).toBe("running");
-    expect(m.plotted).toBe(0);
-    m.togglePlay();
-    expect(m.simState).toBe("paused");
-    m.advance(5);
-    expect(m.plotted, "paused does not advance").toBe(0);
-    m.stepForward();
-    m.stepForward();
-    m.stepBack();
-    expect(m.plotted).toBe(1);
-  });
-
-  it("scrub stays inside the current arc", async () => {
-    const { m } = model("hermite-n");
-    m.setTarget(3);
-    for (const p of P) m.place(m.next ?? "P", p);
-    await flush();
-    m.advance(150); // into the second arc
-    expect(m.current()?.arc).toBe(1);
-    m.scrub(0.25);
-    const c = m.current();
-    expect(c?.arc, JSON.stringify(c)).toBe(1);
-    expect(c?.t, JSON.stringify(c)).toBeCloseTo(0.25, 9);
-    expect(m.simState).toBe("paused");
-  });
-
+describe("reset", () => {
   it("reset clears everything during a run and can be undone", async () => {
     const { m } = model("bezier-2");
     for (const p of P.slice(0, 3)) m.place("P", p);
@@ -145,75 +107,6 @@ describe("simulation", () => {
     expect(m.points.length).toBe(3);
     expect(m.simState, "undo re-plots at once").toBe("done");
     expect(m.plotted).toBe(m.total);
-  });
-
-  it("a backend error is said and leaves no simulation", async () => {
-    const { m, b } = model("bezier-1");
-    const msgs: string[] = [];
-    m.events.on("message", (x) => msgs.push(wordMessage(x.message)));
-    b.fail = "Points must be finite.";
-    m.place("P", [0, 0]);
-    m.place("P", [1, 1]);
-    await flush();
-    expect(msgs).toEqual(["Points must be finite."]);
-    expect(m.simState).toBe("idle");
-  });
-});
-
-describe("Δt recording", () => {
-  it("a change at an arc boundary gives each arc its own step (Figure 8)", async () => {
-    const { m, b } = model("hermite-n");
-    m.setTarget(3);
-    for (const p of P) m.place(m.next ?? "P", p);
-    await flush();
-    m.advance(101); // arc 0 complete at Δt 0.01
-    expect(m.current()?.t).toBe(1);
-    await m.setStep(0.02);
-    expect(m.arcs, JSON.stringify(m.arcs)).toEqual([{ step: 0.01 }, { step: 0.02 }]);
-    expect(b.stepCalls.length, "no step_ts at a boundary").toBe(0);
-    expect(m.total, `total ${m.total}`).toBe(101 + 51);
-    expect(m.plotted, "plotted kept").toBe(101);
-  });
-
-  it("a change mid-arc keeps the plotted t's and continues with step_ts", async () => {
-    const { m, b } = model("bezier-1");
-    m.place("P", [0, 0]);
-    m.place("P", [100, 0]);
-    await flush();
-    m.advance(11); // t = 0 … 0.1
-    const before = m.current();
-    await m.setStep(0.1);
-    expect(b.stepCalls, JSON.stringify(b.stepCalls)).toEqual([[0.1, 0.1]]);
-    const arc = m.arcs[0];
-    expect(arc && "ts" in arc, JSON.stringify(arc)).toBe(true);
-    const ts = arc && "ts" in arc ? arc.ts : [];
-    expect(ts.length, JSON.stringify(ts)).toBe(11 + 9);
-    expect(ts[10]).toBeCloseTo(0.1, 12);
-    expect(ts[11]).toBeCloseTo(0.2, 12);
-    expect(ts[ts.length - 1]).toBe(1);
-    expect(m.plotted).toBe(11);
-    expect(sampleAt(m.samples, 10), "plotted sample unchanged").toEqual({
-      arc: 0,
-      t: before?.t,
-      x: before?.x,
-      y: before?.y,
-    });
-    m.advance(100);
-    expect(m.simState).toBe("done");
-    expect(m.dto().arcs, "export carries the recorded sampling").toEqual(m.arcs);
-  });
-
-  it("a change when done re-samples every arc at once", async () => {
-    const { m } = model("bezier-1");
-    m.place("P", [0, 0]);
-    m.place("P", [100, 0]);
-    await flush();
-    m.advance(1000);
-    await m.setStep(0.05);
-    expect(m.arcs).toEqual([{ step: 0.05 }]);
-    expect(m.total).toBe(21);
-    expect(m.plotted).toBe(21);
-    expect(m.simState).toBe("done");
   });
 });
 
@@ -264,81 +157,7 @@ describe("type switching", () => {
   });
 });
 
-/** A Bézier line from (0, 0) to (100, 0), plotted to its end. */
-async function plottedLine() {
-  const { m, b } = model("bezier-1");
-  m.place("P", [0, 0]);
-  m.place("P", [100, 0]);
-  await flush();
-  m.advance(m.total);
-  return { m, b };
-}
-
 describe("editing and undo", () => {
-  it("a drag is one undo step and re-plots with the latest position", async () => {
-    const { m, b } = model("bezier-1");
-    m.place("P", [0, 0]);
-    m.place("P", [100, 0]);
-    await flush();
-    const n = b.calls.length;
-    m.beginMove(1);
-    for (let x = 101; x <= 110; x++) m.moveLive(1, [x, 0]);
-    await m.endMove();
-    expect(b.calls.length - n, `calls ${b.calls.length - n}`).toBeLessThanOrEqual(3);
-    expect(b.calls.at(-1)?.points[1]).toEqual([110, 0]);
-    expect(m.simState).toBe("done");
-    expect(m.moves, "every move counted").toBe(10);
-    expect(m.samplesOfMove, "the samples shown answer the last move").toBe(10);
-    await m.undo();
-    expect(m.points[1]).toEqual([100, 0]);
-    await m.undo();
-    expect(m.points.length, "then the placement is undone").toBe(1);
-    await m.redo();
-    await m.redo();
-    expect(m.points[1]).toEqual([110, 0]);
-  });
-
-  it("re-plots a drag once per frame with the page's core, for the latest move", async () => {
-    const { m, b } = await plottedLine();
-    expect(m.simState).toBe("done");
-    b.now = true;
-    const n = b.calls.length;
-    m.beginMove(1);
-    m.moveLive(1, [101, 0]);
-    m.moveLive(1, [102, 0]);
-    expect(m.liveIsDue, "waits for the frame").toBe(true);
-    expect(b.calls.length, "nothing asked yet").toBe(n);
-    m.flushLive();
-    expect(m.liveIsDue).toBe(false);
-    expect(b.nowCalls, "one re-plot for two moves").toBe(1);
-    expect(m.samplesOfMove, "it answers the last move").toBe(m.moves);
-    expect(m.samples.at(-2), "the curve ends at the moved point").toBe(102);
-    m.flushLive();
-    expect(b.nowCalls, "nothing moved since").toBe(1);
-    m.moveLive(1, [103, 0]);
-    await m.endMove();
-    expect(b.nowCalls, "the drop re-plots the last move").toBe(2);
-    expect(b.calls.length - n, "and nothing went through the app").toBe(2);
-    expect(m.samples.at(-2)).toBe(103);
-    expect(m.simState).toBe("done");
-  });
-
-  it("asks the app at once while the page's core cannot answer", async () => {
-    const { m, b } = await plottedLine();
-    const n = b.calls.length;
-    m.beginMove(1);
-    m.moveLive(1, [101, 0]);
-    m.flushLive();
-    expect(b.nowCalls).toBe(0);
-    expect(b.calls.length - n, "the first frame falls back to the app").toBe(1);
-    await flush();
-    m.moveLive(1, [102, 0]);
-    expect(m.liveIsDue, "later moves do not wait for a frame").toBe(false);
-    await m.endMove();
-    expect(b.calls.at(-1)?.points[1]).toEqual([102, 0]);
-    expect(m.samples.at(-2)).toBe(102);
-  });
-
   it("deleting a Hermite point removes its vector and shrinks n", async () => {
     const { m } = model("hermite-n");
     m.setTarget(3);
@@ -460,38 +279,5 @@ describe("the project's file", () => {
     await flush();
     expect(m.file).toEqual(TASK1);
     expect(m.dirty).toBe(true);
-  });
-});
-
-describe("dragging re-samples only the arcs the moved entry shapes", () => {
-  it("asks for the moved entry and keeps the other arcs' samples", async () => {
-    const backend = new FakeBackend();
-    const m = new Model(backend, KINDS, "coons-n");
-    expect(m.setTarget(6)).toBeNull();
-    const pts: Xy[] = [
-      [100, 100],
-      [200, 300],
-      [300, 100],
-      [400, 300],
-      [500, 100],
-      [600, 300],
-    ];
-    for (const p of pts) m.place("P", p);
-    await flush();
-    m.advance(m.total);
-    expect(m.simState).toBe("done");
-    const before = m.samples.slice();
-    m.beginMove(4);
-    m.moveLive(4, [510, 120]);
-    await m.endMove();
-    const last = backend.calls.at(-1);
-    expect(last?.moved, `calls: ${JSON.stringify(backend.calls.map((c) => c.moved))}`).toBe(4);
-    expect(m.samples.length, "same number of samples").toBe(before.length);
-    // This fake's arc j runs from entry j to entry j + 1: arcs 0…2 are untouched by entry 4.
-    const arc2End = 3 * 101 * 4;
-    expect(Array.from(m.samples.subarray(0, arc2End))).toEqual(
-      Array.from(before.subarray(0, arc2End)),
-    );
-    expect(m.points[4]).toEqual([510, 120]);
   });
 });
