@@ -5,30 +5,29 @@ import "./formula/formula.css";
 import "./help/guidance.css";
 import type { Evaluation, Xy } from "./api";
 import * as api from "./api";
-import { setAttr, setDisabled, setText } from "./dom";
+import { setText } from "./dom";
 import { mountMakeExercise } from "./exercise/make";
 import { ExerciseMode } from "./exercise/mode";
 import { mountHintsToggle, mountLanguage } from "./help/hints";
-import { decimalComma, onLanguage, playAria, playLabel, t } from "./i18n";
+import { onLanguage, t } from "./i18n";
 import { type Message, msg, wordMessage } from "./i18n/message";
-import { mountCanvasKeys, mountShortcuts, parseNumber } from "./input/keyboard";
+import { mountCanvasKeys, mountShortcuts } from "./input/keyboard";
 import { mountPointer } from "./input/pointer";
 import { mark, timed } from "./marks";
 import { errorText } from "./model/edit";
-import { isVariable } from "./model/kinds";
 import { Model } from "./model/project";
 import { sampleAt } from "./model/sampling";
 import { mountChooser, req } from "./panels/chooser";
 import { mountCollapse } from "./panels/collapse";
+import { type Controls, mountControls } from "./panels/controls";
+import { type CoordEditor, mountCoordEditor } from "./panels/coords";
 import { fmtT, ListView } from "./panels/list";
 import { arcReadout } from "./panels/readout";
 import { mountToolbar } from "./panels/toolbar";
 import { showWeights } from "./panels/weights";
 import { Scene } from "./render/scene";
-import { clampToPlane } from "./render/view";
 import { mountReview } from "./review/review";
 import { type FrameSink, Loop } from "./sim/loop";
-import { pointsPerSecond, speedText } from "./sim/speed";
 import { mountTitle } from "./title";
 
 /** Starts the app in `doc`. */
@@ -127,6 +126,8 @@ class Ui {
   private messageTimer: number | undefined;
   private readoutKey = "";
   private rCache: { buffer: Float64Array | null; points: Xy[] } = { buffer: null, points: [] };
+  private controls: Controls | null = null;
+  private coords: CoordEditor | null = null;
   /** Opens an exercise file that was opened or dropped (set by `start`). */
   openExercise: ((p: api.OpenedProject) => void) | null = null;
 
@@ -216,12 +217,12 @@ class Ui {
       open: files.open,
       exportCsv: files.exportCsv,
       saveImage: files.saveImage,
-      editCoordinates: (i: number) => this.editCoordinates(i),
+      editCoordinates: (i: number) => this.coords?.open(i),
     };
     mountShortcuts(this.win, model, actions);
     mountCanvasKeys(this.canvas, model, actions);
     this.mountControls();
-    this.mountCoordEditor();
+    this.coords = mountCoordEditor(doc, model, () => this.canvas.focus());
 
     const redrawPoints = () => {
       this.scene.invalidatePoints();
@@ -416,111 +417,38 @@ class Ui {
   // ---- controls ------------------------------------------------------------------------------
 
   private mountControls(): void {
-    const { doc, model } = this;
-    const on = (id: string, fn: () => void) => req(doc, id).addEventListener("click", fn);
-    on("reset", () => model.reset());
-    on("play", () => model.togglePlay());
-    on("step-back", () => model.stepBack());
-    on("step-forward", () => model.stepForward());
-    on("undo", () => void model.undo());
-    on("redo", () => void model.redo());
-    on("delete-point", () => {
-      if (model.selected !== null) void model.deleteEntry(model.selected);
+    this.controls = mountControls(this.doc, this.model, {
+      indices: (v) => {
+        this.indices = v;
+        this.scene.invalidatePoints();
+        this.loop.wake();
+      },
+      construction: (v) => {
+        this.construction = v;
+        this.evaluation = null;
+        this.evalKey = "";
+        this.requestEval();
+        this.scene.invalidateOverlay();
+        this.updateWeights();
+        this.loop.wake();
+      },
+      snapGrid: (v) => {
+        this.snapGrid = v;
+      },
+      speed: (pps) => {
+        this.loop.speed = pps;
+      },
     });
-    on("insert-point", async () => {
-      if (model.selected === null) return;
-      const err = await model.insertAfter(model.selected);
-      if (err) this.message(err, "error");
-    });
-
-    const check = (id: string, fn: (v: boolean) => void) => {
-      const el = req(doc, id) as HTMLInputElement;
-      el.addEventListener("change", () => fn(el.checked));
-      fn(el.checked);
-    };
-    check("indices", (v) => {
-      this.indices = v;
-      this.scene.invalidatePoints();
-      this.loop.wake();
-    });
-    check("construction", (v) => {
-      this.construction = v;
-      this.evaluation = null;
-      this.evalKey = "";
-      this.requestEval();
-      this.scene.invalidateOverlay();
-      this.updateWeights();
-      this.loop.wake();
-    });
-    check("snap-grid", (v) => {
-      this.snapGrid = v;
-    });
-
-    const speed = req(doc, "speed") as HTMLInputElement;
-    const speedOut = req(doc, "speed-readout");
-    const applySpeed = () => {
-      const v = Number(speed.value);
-      this.loop.speed = pointsPerSecond(v);
-      speedOut.textContent = speedText(v);
-      speed.setAttribute("aria-valuetext", speedText(v));
-    };
-    speed.addEventListener("input", applySpeed);
-    applySpeed();
     onLanguage(() => {
-      applySpeed();
       this.readoutKey = "";
       this.readouts();
       this.updateHint();
       this.updateWeights();
-      this.updateControls();
     });
-
-    const dt = req(doc, "dt") as HTMLInputElement;
-    const dtOut = req(doc, "dt-readout");
-    // The slider's value is Δt itself, rounded to its 0.001 grid.
-    const dtValue = () => Math.round(Number(dt.value) * 1000) / 1000;
-    const showDt = () => {
-      const text = dtValue()
-        .toFixed(3)
-        .replace(".", decimalComma() ? "," : ".");
-      dtOut.textContent = text;
-      dt.setAttribute("aria-valuetext", `Δt ${text}`);
-    };
-    dt.addEventListener("input", () => {
-      showDt();
-      void model.setStep(dtValue());
-    });
-    dt.value = String(model.step);
-    showDt();
-    onLanguage(showDt);
-
-    const scrub = req(doc, "t-scrub") as HTMLInputElement;
-    scrub.addEventListener("input", () => model.scrub(Number(scrub.value)));
   }
 
   private updateControls(): void {
-    const { doc, model } = this;
-    const s = model.simState;
-    const dis = (id: string, v: boolean) =>
-      setDisabled(req(doc, id) as HTMLButtonElement | HTMLInputElement, v);
-    const idle = s === "idle";
-    dis("reset", model.points.length === 0 && idle);
-    dis("play", idle);
-    dis("step-back", idle);
-    dis("step-forward", idle);
-    dis("t-scrub", idle);
-    dis("export", !model.complete);
-    dis("export-list", !model.complete);
-    dis("save-image", !model.complete);
-    dis("undo", !model.canUndo);
-    dis("redo", !model.canRedo);
-    dis("delete-point", model.selected === null);
-    dis("insert-point", model.selected === null || !isVariable(model.kind));
-    const play = req(doc, "play");
-    const label = playLabel(s);
-    setText(play, label);
-    // Its name is the word it shows (a name must hold the visible label); the title says more.
-    setAttr(play, "title", playAria(s));
+    this.controls?.update();
   }
 
   /** t, arc and scrubber readouts; cheap, runs each frame but touches the DOM only on change. */
@@ -574,47 +502,6 @@ class Ui {
       c ? { t: fmtT(c.t), arc: c.arc } : null,
       (i) => this.model.label(i),
     );
-  }
-
-  // ---- exact coordinates ---------------------------------------------------------------------
-
-  private editing: number | null = null;
-
-  private editCoordinates(i: number): void {
-    const p = this.model.points[i];
-    if (!p) return;
-    this.editing = i;
-    const form = req(this.doc, "coord-editor") as HTMLFormElement;
-    req(this.doc, "coord-editor-title").textContent = this.model.label(i);
-    (req(this.doc, "edit-x") as HTMLInputElement).value = String(p[0]);
-    (req(this.doc, "edit-y") as HTMLInputElement).value = String(p[1]);
-    form.hidden = false;
-    (req(this.doc, "edit-x") as HTMLInputElement).select();
-    (req(this.doc, "edit-x") as HTMLInputElement).focus();
-  }
-
-  private mountCoordEditor(): void {
-    const form = req(this.doc, "coord-editor") as HTMLFormElement;
-    const close = () => {
-      form.hidden = true;
-      this.editing = null;
-      this.canvas.focus();
-    };
-    form.addEventListener("submit", (e) => {
-      e.preventDefault();
-      const x = parseNumber((req(this.doc, "edit-x") as HTMLInputElement).value);
-      const y = parseNumber((req(this.doc, "edit-y") as HTMLInputElement).value);
-      if (x === null || y === null) {
-        this.message(msg("msg.twoNumbers"), "error");
-        return;
-      }
-      if (this.editing !== null) void this.model.moveTo(this.editing, clampToPlane([x, y]));
-      close();
-    });
-    req(this.doc, "edit-cancel").addEventListener("click", close);
-    form.addEventListener("keydown", (e) => {
-      if (e.key === "Escape") close();
-    });
   }
 }
 
