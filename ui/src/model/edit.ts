@@ -1,7 +1,5 @@
 // Small pure helpers of the project model: inserted entries, sentences, comparisons.
-import type { KindInfo, Xy } from "../api";
-import { en, type MessageKey } from "../i18n/en";
-import { type CodedError, formatError } from "../i18n/errors";
+import type { Xy } from "../api";
 
 /**
  * The entries to insert between control point `p` and the next: the midpoint (whole units), and
@@ -19,23 +17,8 @@ export function midwayEntries(points: readonly Xy[], per: number, p: number): Xy
   return [mid, [Math.round(mid[0] + dx), Math.round(mid[1] + dy)]];
 }
 
-/** "A Hermite curve", …: the English catalog's name of the kind's family (`family.<id>`). */
-export function familyNoun(k: KindInfo): string {
-  return en[`family.${k.family}` as MessageKey] ?? k.label;
-}
-
 export function sameXyList(a: readonly Xy[], b: readonly Xy[]): boolean {
   return a.length === b.length && a.every((p, i) => p[0] === b[i]?.[0] && p[1] === b[i]?.[1]);
 }
 
-/** The sentence to show for anything a backend call rejected with, in the current language. */
-export function errorText(e: unknown): string {
-  if (
-    typeof e === "object" &&
-    e !== null &&
-    typeof (e as { message?: unknown }).message === "string"
-  ) {
-    return formatError(e as CodedError);
-  }
-  return String(e);
-}
+export { errorText } from "../i18n/message";
