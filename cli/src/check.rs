@@ -3,7 +3,9 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use curvelab_core::{Comparison, EntryKind, Project, SummaryLine, DEFAULT_TOLERANCE};
+use curvelab_core::{
+    Comparison, EntryKind, KeyError, Project, SummaryLine, Tolerance, DEFAULT_TOLERANCE,
+};
 
 use crate::expand::expand;
 use crate::input::{self, shown_path, Failure, InputError};
@@ -23,7 +25,7 @@ pub(crate) struct CheckArgs {
     /// The largest distance (canvas units) a submission's curve may have from the key's:
     /// the exercise's own, else 10.
     #[arg(long, value_name = "D", value_parser = parse_tolerance)]
-    tolerance: Option<f64>,
+    tolerance: Option<Tolerance>,
     /// Also write the results as CSV, as the app's review does
     /// (file,type,points,verdict,max,mean,tolerance,line,error).
     #[arg(long, value_name = "OUT.csv")]
@@ -127,26 +129,21 @@ pub(crate) fn run(args: &CheckArgs) -> Result<bool, Failure> {
 }
 
 /// The key's project, and its own tolerance when it is an exercise.
-fn load_key(path: &Path) -> Result<(Project, Option<f64>), InputError> {
+fn load_key(path: &Path) -> Result<(Project, Option<Tolerance>), InputError> {
     let bytes = input::read_bounded(path)?;
-    let project = curvelab_core::read_csv(&bytes).map_err(|e| input::core_error(path, &e))?;
-    let (key, tolerance) = if curvelab_core::is_exercise(&project) {
-        let exercise =
-            curvelab_core::read_exercise(&bytes).map_err(|e| input::core_error(path, &e))?;
-        (exercise.key, Some(exercise.tolerance))
-    } else {
-        (project, None)
-    };
-    // The key must make a curve of its own.
-    curvelab_core::compare(&key, &key, 0.0).map_err(|e| {
-        let mut err = input::core_error(path, &e);
-        err.prefix("the key is not a curve: ");
-        err
-    })?;
-    Ok((key, tolerance))
+    match curvelab_core::read_key(&bytes) {
+        Ok(key) => Ok((key.project, key.tolerance)),
+        Err(KeyError::Unreadable(e)) => Err(input::core_error(path, &e)),
+        // The key must make a curve of its own.
+        Err(KeyError::NoCurve(e)) => {
+            let mut err = input::core_error(path, &e);
+            err.prefix("the key is not a curve: ");
+            Err(err)
+        }
+    }
 }
 
-fn check_one(key: &Project, file: &Path, tolerance: f64) -> Checked {
+fn check_one(key: &Project, file: &Path, tolerance: Tolerance) -> Checked {
     let broken = |e| Checked {
         curve: None,
         points: None,
@@ -185,7 +182,7 @@ fn line(file: &Path, outcome: &Outcome) -> String {
 }
 
 /// The summary CSV (`curvelab_core::summary_csv`), one line per submission in the order given.
-fn summary_csv(results: &[(PathBuf, Checked)], tolerance: f64) -> String {
+fn summary_csv(results: &[(PathBuf, Checked)], tolerance: Tolerance) -> String {
     let lines: Vec<SummaryLine> = results
         .iter()
         .map(|(file, c)| {
@@ -197,7 +194,7 @@ fn summary_csv(results: &[(PathBuf, Checked)], tolerance: f64) -> String {
                 file: file.display().to_string(),
                 curve: c.curve.clone(),
                 points: c.points,
-                tolerance: Some(tolerance),
+                tolerance: Some(tolerance.get()),
                 score,
                 error,
                 line,
@@ -208,13 +205,9 @@ fn summary_csv(results: &[(PathBuf, Checked)], tolerance: f64) -> String {
 }
 
 /// Parses `--tolerance`: a number of canvas units, 0 or more.
-fn parse_tolerance(text: &str) -> Result<f64, String> {
-    match text.trim().parse::<f64>() {
-        Ok(d) if d.is_finite() && d >= 0.0 => Ok(d),
-        _ => Err(format!(
-            "\"{text}\" is not a tolerance; expected a number of canvas units, 0 or more (such as 10)"
-        )),
-    }
+fn parse_tolerance(text: &str) -> Result<Tolerance, String> {
+    text.parse()
+        .map_err(|e: curvelab_core::ParseValueError| e.to_string())
 }
 
 #[cfg(test)]
@@ -223,7 +216,11 @@ mod tests {
 
     #[test]
     fn tolerances_are_numbers_of_zero_or_more() {
-        assert_eq!(parse_tolerance("12.5"), Ok(12.5), "a number");
+        assert_eq!(
+            parse_tolerance("12.5").map(Tolerance::get),
+            Ok(12.5),
+            "a number"
+        );
         for bad in ["-1", "NaN", "inf", "ten"] {
             assert!(parse_tolerance(bad).is_err(), "{bad}");
         }

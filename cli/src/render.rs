@@ -5,7 +5,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use curvelab_core::{CurveKind, RenderOptions, Scene, Step, MAX_SCALE, MIN_SCALE};
+use curvelab_core::{CurveKind, RenderOptions, Scale, Scene, Step};
 use curvelab_files::FileId;
 
 use crate::expand::expand;
@@ -41,7 +41,7 @@ pub(crate) struct RenderArgs {
     step: Option<Step>,
     /// Pixels per unit of the 1000 × 700 plane, 0.25 … 8: 1 gives 1000 × 700, 4 gives 4000 × 2800.
     #[arg(long, value_name = "S", default_value = "1", value_parser = parse_scale)]
-    scale: f32,
+    scale: Scale,
     /// Label the points P0, P1, …, V0, …, R0, ….
     #[arg(long)]
     indices: bool,
@@ -161,16 +161,9 @@ fn png_name(file: &Path) -> PathBuf {
 }
 
 /// Parses `--scale`: pixels per unit, from 0.25 to 8.
-fn parse_scale(text: &str) -> Result<f32, String> {
-    let scale: f32 = text
-        .trim()
-        .parse()
-        .map_err(|_| format!("\"{text}\" is not a number"))?;
-    if scale.is_finite() && (MIN_SCALE..=MAX_SCALE).contains(&scale) {
-        Ok(scale)
-    } else {
-        Err(curvelab_core::Error::BadScale(scale).to_string())
-    }
+fn parse_scale(text: &str) -> Result<Scale, String> {
+    text.parse()
+        .map_err(|e: curvelab_core::ParseValueError| e.to_string())
 }
 
 fn render_one(
@@ -192,7 +185,7 @@ mod tests {
 
     #[test]
     fn scales_are_checked_as_arguments() {
-        assert_eq!(parse_scale("2"), Ok(2.0), "a scale");
+        assert_eq!(parse_scale("2").map(Scale::get), Ok(2.0), "a scale");
         for bad in ["0.1", "100", "NaN", "inf", "two"] {
             assert!(parse_scale(bad).is_err(), "{bad}");
         }

@@ -6,7 +6,9 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use curvelab_core::{render_pixmap, render_png, CurveKind, Point, RenderOptions, Sample, Scene};
+use curvelab_core::{
+    render_pixmap, render_png, CurveKind, Point, RenderOptions, Sample, Scale, Scene,
+};
 
 /// 200 control points zig-zagging across the default view, the Coons arcs
 /// sampled at Δt = 0.01 (197 arcs × 101 samples) and the 198 R(j) points.
@@ -47,7 +49,7 @@ fn coons_200() -> Scene {
         })
         .collect();
     Scene {
-        kind: CurveKind::CoonsN,
+        kind: CurveKind::CoonsN.into(),
         placed,
         samples,
         r_points,
@@ -57,7 +59,7 @@ fn coons_200() -> Scene {
 fn render(c: &mut Criterion) {
     let scene = coons_200();
     let options = RenderOptions {
-        scale: 4.0,
+        scale: Scale::new(4.0).expect("a valid scale"),
         ..RenderOptions::default()
     };
     let mut group = c.benchmark_group("render");

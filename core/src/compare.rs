@@ -22,12 +22,86 @@
 //! - a project without a curve type (a freehand sketch, a plain list of
 //!   `x,y`) is taken as the polyline through its points in order.
 
-use crate::{ArcSampling, Curve, Error, Point, Project, Result, Step};
+use std::fmt;
+use std::str::FromStr;
+
+use crate::{ArcSampling, Curve, Error, ParseValueError, Point, Project, Result, Step};
 
 /// The tolerance used when none is given: 10 canvas units, 1% of the width of
 /// the 1000 × 700 plane. A point placed a few units off by eye stays within
 /// it; a vector of the wrong length or a mirrored curve does not.
-pub const DEFAULT_TOLERANCE: f64 = 10.0;
+pub const DEFAULT_TOLERANCE: Tolerance = Tolerance(10.0);
+
+/// A validated tolerance of a check: the largest distance, in canvas units, an
+/// answer's curve may have from the key's; a finite number ≥ 0.
+///
+/// In JSON it is a plain number; deserializing validates it like [`Tolerance::new`].
+#[derive(Debug, Clone, Copy, PartialEq, PartialOrd, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "f64", into = "f64")]
+pub struct Tolerance(f64);
+
+impl Tolerance {
+    /// The tolerance of a sketch task, 25 (see [`crate::SKETCH_TOLERANCE`]).
+    pub(crate) const SKETCH: Self = Self(25.0);
+
+    /// The tolerance `d` canvas units.
+    ///
+    /// # Errors
+    /// [`Error::BadTolerance`] unless `d` is a finite number ≥ 0.
+    pub fn new(d: f64) -> Result<Self> {
+        if d.is_finite() && d >= 0.0 {
+            Ok(Self(d))
+        } else {
+            Err(Error::BadTolerance(d))
+        }
+    }
+
+    /// The tolerance as a number of canvas units.
+    pub fn get(self) -> f64 {
+        self.0
+    }
+}
+
+impl Default for Tolerance {
+    fn default() -> Self {
+        DEFAULT_TOLERANCE
+    }
+}
+
+impl TryFrom<f64> for Tolerance {
+    type Error = Error;
+    fn try_from(d: f64) -> Result<Self> {
+        Self::new(d)
+    }
+}
+
+impl From<Tolerance> for f64 {
+    fn from(tolerance: Tolerance) -> Self {
+        tolerance.0
+    }
+}
+
+impl fmt::Display for Tolerance {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.0.fmt(f)
+    }
+}
+
+/// A number as a person types it (surrounding spaces allowed, a decimal point).
+impl FromStr for Tolerance {
+    type Err = ParseValueError;
+    fn from_str(text: &str) -> Result<Self, ParseValueError> {
+        text.trim()
+            .parse::<f64>()
+            .ok()
+            .and_then(|d| Self::new(d).ok())
+            .ok_or_else(|| {
+                ParseValueError(format!(
+                    "\"{text}\" is not a tolerance; expected a number of canvas units, 0 or more (such as 10)"
+                ))
+            })
+    }
+}
 
 /// How many segments a curve's polyline has in all (spread over its arcs, at
 /// least one per arc and at most 512 per arc).
@@ -55,23 +129,20 @@ pub struct Comparison {
 /// See the module documentation for how the distance is measured.
 ///
 /// # Errors
-/// - [`Error::BadTolerance`] unless `tolerance` is a finite number ≥ 0,
 /// - every error of [`Curve::new`] for a project whose points do not make its
 ///   curve (too few points, a point without its vector, a coordinate that is
 ///   not finite),
 /// - [`Error::TooFewSketchPoints`] for a project without a curve type and
 ///   fewer than two points.
-pub fn compare(key: &Project, submission: &Project, tolerance: f64) -> Result<Comparison> {
-    if !(tolerance.is_finite() && tolerance >= 0.0) {
-        return Err(Error::BadTolerance(tolerance));
-    }
+pub fn compare(key: &Project, submission: &Project, tolerance: Tolerance) -> Result<Comparison> {
     let a = polyline(key)?;
     let b = polyline(submission)?;
     Ok(compare_polylines(&a, &b, tolerance))
 }
 
 /// Compares two polylines of at least two points each (see [`compare`]).
-pub(crate) fn compare_polylines(a: &[Point], b: &[Point], tolerance: f64) -> Comparison {
+pub(crate) fn compare_polylines(a: &[Point], b: &[Point], tolerance: Tolerance) -> Comparison {
+    let tolerance = tolerance.get();
     let (max_ab, mean_ab) = directed(&resample(a, QUERY_POINTS), b);
     let (max_ba, mean_ba) = directed(&resample(b, QUERY_POINTS), a);
     let max = max_ab.max(max_ba);
@@ -259,6 +330,10 @@ mod tests {
     use super::*;
     use crate::{CurveKind, Entry};
 
+    fn tol(d: f64) -> Tolerance {
+        Tolerance::new(d).expect("a valid tolerance")
+    }
+
     fn project(kind: Option<CurveKind>, placed: &[(f64, f64)]) -> Project {
         let per = kind.map_or(1, CurveKind::entries_per_point);
         Project {
@@ -296,7 +371,7 @@ mod tests {
         let key = hermite(&HERMITE);
         let c = compare(&key, &key, DEFAULT_TOLERANCE).unwrap();
         assert!(c.max < 1e-9 && c.mean < 1e-9 && c.pass, "{c:?}");
-        assert_eq!(c.tolerance, DEFAULT_TOLERANCE, "{c:?}");
+        assert_eq!(c.tolerance, DEFAULT_TOLERANCE.get(), "{c:?}");
     }
 
     #[test]
@@ -371,7 +446,12 @@ mod tests {
         let key = project(Some(CurveKind::Bezier3), &points);
         let mut reversed = points;
         reversed.reverse();
-        let c = compare(&key, &project(Some(CurveKind::Bezier3), &reversed), 1e-6).unwrap();
+        let c = compare(
+            &key,
+            &project(Some(CurveKind::Bezier3), &reversed),
+            tol(1e-6),
+        )
+        .unwrap();
         assert!(c.pass && c.max < 1e-6, "{c:?}");
     }
 
@@ -387,8 +467,8 @@ mod tests {
                 (900.0, 100.0),
             ],
         );
-        let ab = compare(&key, &other, 1.0).unwrap();
-        let ba = compare(&other, &key, 1.0).unwrap();
+        let ab = compare(&key, &other, tol(1.0)).unwrap();
+        let ba = compare(&other, &key, tol(1.0)).unwrap();
         assert!((ab.max - ba.max).abs() < 1e-9, "{ab:?} {ba:?}");
         assert!((ab.mean - ba.mean).abs() < 1e-9, "{ab:?} {ba:?}");
     }
@@ -402,7 +482,7 @@ mod tests {
             .arc_bezier(0)
             .unwrap();
         let as_bezier = project(Some(CurveKind::Bezier3), &bezier.map(|p| (p.x, p.y)));
-        let c = compare(&key, &as_bezier, 1e-6).unwrap();
+        let c = compare(&key, &as_bezier, tol(1e-6)).unwrap();
         assert!(c.pass, "{c:?}");
     }
 
@@ -458,11 +538,46 @@ mod tests {
 
     #[test]
     fn a_bad_tolerance_is_an_error() {
-        let key = hermite(&HERMITE);
         for t in [-1.0, f64::NAN, f64::INFINITY] {
-            let err = compare(&key, &key, t).unwrap_err();
+            let err = Tolerance::new(t).unwrap_err();
             assert!(matches!(err, Error::BadTolerance(_)), "{t}: {err:?}");
         }
+        assert_eq!(
+            Tolerance::new(0.0).map(Tolerance::get),
+            Ok(0.0),
+            "zero is a tolerance"
+        );
+    }
+
+    #[test]
+    fn a_tolerance_is_parsed_from_a_number_of_zero_or_more() {
+        assert_eq!(
+            "12.5".parse::<Tolerance>().map(Tolerance::get),
+            Ok(12.5),
+            "a number"
+        );
+        for bad in ["-1", "NaN", "inf", "ten"] {
+            let err = bad.parse::<Tolerance>().unwrap_err();
+            assert_eq!(
+                err.to_string(),
+                format!("\"{bad}\" is not a tolerance; expected a number of canvas units, 0 or more (such as 10)"),
+                "{bad}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_tolerance_in_json_is_a_checked_number() {
+        let t: Tolerance = serde_json::from_str("7.5").expect("a number");
+        assert_eq!(
+            serde_json::to_string(&t).expect("json"),
+            "7.5",
+            "written as a number"
+        );
+        assert!(
+            serde_json::from_str::<Tolerance>("-1").is_err(),
+            "a negative tolerance"
+        );
     }
 
     #[test]

@@ -73,7 +73,7 @@ impl crate::Scene {
     /// Every error of [`sample`].
     pub fn from_curve(curve: &Curve, sampling: &[ArcSampling]) -> Result<Self> {
         Ok(Self {
-            kind: curve.kind(),
+            kind: curve.kind().into(),
             placed: curve.placed().to_vec(),
             samples: sample(curve, sampling)?,
             r_points: curve.r_points(),

@@ -3,6 +3,12 @@
 use crate::error_code::{Arg, Args, Code};
 use crate::{CurveKind, Quoted};
 
+/// A value typed by a person (a command-line option) that is not one: the
+/// message says what was typed and what was expected.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct ParseValueError(pub(crate) String);
+
 /// A result whose error is [`Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 

@@ -18,6 +18,7 @@ pub use generate::{generate, SKETCH_TOLERANCE};
 use crate::compare::{compare_polylines, curve_polyline, polyline, sketch_polyline};
 use crate::{
     Comparison, Curve, CurveKind, Entry, EntryKind, Error, Point, Project, Quoted, Result,
+    Tolerance,
 };
 
 /// The result of checking an answer: pass or not, with the maximum and mean
@@ -132,7 +133,7 @@ pub struct Exercise {
     /// Whether the curve is hidden and the answer is a freehand sketch of it.
     pub sketch: bool,
     /// The largest distance (canvas units) an answer's curve may have from the key's.
-    pub tolerance: f64,
+    pub tolerance: Tolerance,
 }
 
 impl Exercise {
@@ -145,16 +146,17 @@ impl Exercise {
     /// # Errors
     /// - [`Error::NoCurveType`] when `key` has no curve type, and every error
     ///   of [`Curve::new`] when its entries do not make its curve;
-    /// - [`Error::BadTolerance`] for a tolerance that is not a finite number ≥ 0;
     /// - [`Error::BadExercise`] when nothing or everything is asked (no hidden
     ///   entry and no sketch; a sketch with hidden entries), or for an index
     ///   past the last entry or named twice.
-    pub fn new(key: Project, hidden: Vec<usize>, sketch: bool, tolerance: f64) -> Result<Self> {
+    pub fn new(
+        key: Project,
+        hidden: Vec<usize>,
+        sketch: bool,
+        tolerance: Tolerance,
+    ) -> Result<Self> {
         let kind = key.curve.ok_or(Error::NoCurveType)?;
         Curve::new(kind, &key.placed())?;
-        if !(tolerance.is_finite() && tolerance >= 0.0) {
-            return Err(Error::BadTolerance(tolerance));
-        }
         if sketch && !hidden.is_empty() {
             return Err(Error::BadExercise(
                 "a sketch exercise shows every point and vector; hide nothing, or do not ask for a sketch".into(),
@@ -280,6 +282,7 @@ fn entry_name(entry: &Entry) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::DEFAULT_TOLERANCE;
 
     fn solved(task: Task, seed: u64) -> (Exercise, Vec<Point>) {
         let ex = generate(task, seed);
@@ -358,13 +361,13 @@ mod tests {
     #[test]
     fn a_made_exercise_is_named_as_the_task_it_matches() {
         let ex = generate(Task::HermiteVectors, 4);
-        let made = Exercise::new(ex.key.clone(), vec![1, 3], false, 10.0).unwrap();
+        let made = Exercise::new(ex.key.clone(), vec![1, 3], false, DEFAULT_TOLERANCE).unwrap();
         assert_eq!(made.task, Some(Task::HermiteVectors), "{made:?}");
         assert_eq!(made.asked(), vec!["V0", "V1"], "{made:?}");
-        let custom = Exercise::new(ex.key.clone(), vec![3], false, 10.0).unwrap();
+        let custom = Exercise::new(ex.key.clone(), vec![3], false, DEFAULT_TOLERANCE).unwrap();
         assert_eq!(custom.task, None, "{custom:?}");
         assert_eq!(custom.shown().len(), 3, "{custom:?}");
-        let sketch = Exercise::new(ex.key, Vec::new(), true, 25.0).unwrap();
+        let sketch = Exercise::new(ex.key, Vec::new(), true, crate::SKETCH_TOLERANCE).unwrap();
         assert_eq!(sketch.task, Some(Task::HermiteSketch), "{sketch:?}");
     }
 
@@ -378,10 +381,11 @@ mod tests {
             (vec![2, 2], false, "P2 is hidden twice"),
         ];
         for (hidden, sketch, message) in cases {
-            let err = Exercise::new(key.clone(), hidden.clone(), sketch, 10.0).unwrap_err();
+            let err =
+                Exercise::new(key.clone(), hidden.clone(), sketch, DEFAULT_TOLERANCE).unwrap_err();
             assert_eq!(err.to_string(), message, "{hidden:?} {sketch}");
         }
-        let err = Exercise::new(Project::default(), vec![0], false, 10.0).unwrap_err();
+        let err = Exercise::new(Project::default(), vec![0], false, DEFAULT_TOLERANCE).unwrap_err();
         assert_eq!(err, Error::NoCurveType, "{err:?}");
     }
 

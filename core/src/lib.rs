@@ -37,6 +37,7 @@ mod error;
 mod error_code;
 mod exercise;
 mod hermite;
+mod key;
 mod kind;
 mod limits;
 mod point;
@@ -47,16 +48,17 @@ mod render;
 mod sample;
 mod summary;
 
-pub use compare::{compare, Comparison, DEFAULT_TOLERANCE};
+pub use compare::{compare, Comparison, Tolerance, DEFAULT_TOLERANCE};
 pub use csv_io::{read_csv, write_csv, write_samples_csv, CsvPreset};
 pub use curve::{basis, ArcEval, Construction, Curve, MAX_CONSTRUCTION_POINTS, MAX_COORDINATE};
 pub use document::export_csv;
-pub use error::{Error, Result};
+pub use error::{Error, ParseValueError, Result};
 pub use error_code::{Arg, Args, Code};
 pub use exercise::{
     generate, is_exercise, read_exercise, score, write_exercise, Exercise, Task, Verdict,
     SKETCH_TOLERANCE,
 };
+pub use key::{read_key, Key, KeyError};
 pub use kind::{CurveFamily, CurveKind};
 pub use limits::{MAX_CSV_BYTES, MAX_CSV_ENTRIES, MAX_CSV_LINES, MAX_POINTS, MAX_SAMPLES};
 pub use point::{Point, Vec2};
@@ -64,8 +66,8 @@ pub use project::{Entry, EntryKind, Project};
 pub use quoted::{shown, Quoted, QUOTE_CHARS};
 #[cfg(feature = "render")]
 pub use render::{
-    render_pixmap, render_png, Palette, RenderOptions, Rgb, Scene, Theme, MAX_RENDER_COORDINATE,
-    MAX_SCALE, MIN_SCALE,
+    render_pixmap, render_png, Palette, RenderOptions, Rgb, Scale, Scene, SceneKind, Theme,
+    MAX_RENDER_COORDINATE, MAX_SCALE, MIN_SCALE,
 };
 pub use sample::{
     sample, sample_arcs_into, sample_into, step_ts, step_ts_from, ArcSampling, Sample, Step,

@@ -33,7 +33,7 @@ fn a_custom_exercise_saved_by_a_spreadsheet() {
         (None, Some(CurveKind::CoonsN)),
         "{ex:?}"
     );
-    assert_eq!(ex.tolerance, 12.5, "{ex:?}");
+    assert_eq!(ex.tolerance.get(), 12.5, "{ex:?}");
     assert_eq!(ex.hidden, [2, 3], "{ex:?}");
     assert_eq!(ex.key.meta("title"), Some("Coons, two arcs"), "{ex:?}");
     assert_eq!(ex.key.entries[1].point, Point::new(300.5, 560.0), "{ex:?}");

@@ -5,7 +5,7 @@
 #![cfg(feature = "render")]
 
 use curvelab_core::{
-    render_pixmap, render_png, CurveKind, Error, Point, RenderOptions, Sample, Scene, Theme,
+    render_pixmap, render_png, CurveKind, Error, Point, RenderOptions, Sample, Scale, Scene, Theme,
 };
 use proptest::prelude::*;
 use tiny_skia::Pixmap;
@@ -48,7 +48,7 @@ fn bezier3_scene() -> Scene {
         p(x, y)
     });
     Scene {
-        kind: CurveKind::Bezier3,
+        kind: CurveKind::Bezier3.into(),
         placed: ps.to_vec(),
         samples,
         r_points: Vec::new(),
@@ -89,7 +89,7 @@ fn hermite2_scene() -> Scene {
         }));
     }
     Scene {
-        kind: CurveKind::Hermite2,
+        kind: CurveKind::Hermite2.into(),
         placed,
         samples,
         r_points: Vec::new(),
@@ -124,7 +124,7 @@ fn coons_scene(ps: Vec<Point>, steps: usize) -> Scene {
         })
         .collect();
     Scene {
-        kind: CurveKind::CoonsN,
+        kind: CurveKind::CoonsN.into(),
         placed: ps,
         samples,
         r_points,
@@ -230,7 +230,7 @@ fn golden_coons_n_with_r_points_and_construction() {
 #[test]
 fn golden_bezier3_at_2x() {
     let options = RenderOptions {
-        scale: 2.0,
+        scale: Scale::new(2.0).expect("a valid scale"),
         ..RenderOptions::default()
     };
     check_golden("bezier3_2x", &bezier3_scene(), &options);
@@ -271,7 +271,7 @@ fn two_x_is_the_one_x_picture_with_finer_pixels() {
     let two = render_pixmap(
         &scene,
         &RenderOptions {
-            scale: 2.0,
+            scale: Scale::new(2.0).expect("a valid scale"),
             ..RenderOptions::default()
         },
     )
@@ -304,25 +304,25 @@ fn degenerate_scenes_draw_without_panicking() {
     };
     let scenes = [
         Scene {
-            kind: CurveKind::HermiteN,
+            kind: CurveKind::HermiteN.into(),
             placed: vec![same; 5],
             samples: vec![sample(0), sample(1), sample(1)],
             r_points: Vec::new(),
         },
         Scene {
-            kind: CurveKind::BezierN,
+            kind: CurveKind::BezierN.into(),
             placed: vec![same],
             samples: vec![sample(0)],
             r_points: vec![same],
         },
         Scene {
-            kind: CurveKind::Coons4,
+            kind: CurveKind::Coons4.into(),
             placed: Vec::new(),
             samples: Vec::new(),
             r_points: Vec::new(),
         },
         Scene {
-            kind: CurveKind::CoonsN,
+            kind: CurveKind::CoonsN.into(),
             placed: vec![p(-1e9, -1e9), p(1e9, 1e9), p(0.0, 0.0), p(1e9, -1e9)],
             samples: vec![sample(0)],
             r_points: vec![p(1e9, 1e9)],
@@ -373,7 +373,7 @@ proptest! {
             _ => false,
         };
         let scene = Scene {
-            kind,
+            kind: kind.into(),
             r_points: placed.iter().take(3).copied().collect(),
             placed,
             samples: samples
@@ -382,7 +382,7 @@ proptest! {
                 .collect(),
         };
         let options = RenderOptions {
-            scale,
+            scale: Scale::new(scale).expect("a valid scale"),
             grid: flags.0,
             indices: flags.1,
             caption: flags.2,

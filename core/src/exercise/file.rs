@@ -21,7 +21,8 @@ use super::{Exercise, Task};
 use crate::csv_io::read_csv_located;
 use crate::error_code::Code;
 use crate::{
-    write_csv, CsvPreset, Curve, EntryKind, Error, Project, Quoted, Result, DEFAULT_TOLERANCE,
+    write_csv, CsvPreset, Curve, EntryKind, Error, Project, Quoted, Result, Tolerance,
+    DEFAULT_TOLERANCE,
 };
 
 /// The task number, or `custom`.
@@ -226,14 +227,13 @@ fn parse_answer(text: &str, project: &Project) -> Result<(Vec<usize>, bool), Str
 
 /// A finite number ≥ 0, with a decimal point or (as a person in a
 /// comma-decimal locale writes it) a decimal comma.
-fn parse_tolerance(text: &str) -> Option<f64> {
+fn parse_tolerance(text: &str) -> Option<Tolerance> {
     let text = &text.replacen(',', ".", 1);
     let simple = !text.is_empty()
         && text.bytes().all(|b| {
             b.is_ascii_digit() || b == b'.' || b == b'e' || b == b'E' || b == b'+' || b == b'-'
         });
-    let value = text.parse::<f64>().ok().filter(|_| simple)?;
-    (value.is_finite() && value >= 0.0).then_some(value)
+    text.parse::<Tolerance>().ok().filter(|_| simple)
 }
 
 /// What each of the paper's tasks is, as a file holds it.
@@ -303,7 +303,7 @@ mod tests {
         let mut key = generate(Task::BezierPoints, 2).key;
         key.metadata
             .push(("title".into(), "Bézier practice".into()));
-        let ex = Exercise::new(key, vec![1, 3], false, 7.5).unwrap();
+        let ex = Exercise::new(key, vec![1, 3], false, Tolerance::new(7.5).unwrap()).unwrap();
         let text = write_exercise(&ex, CsvPreset::Canonical);
         assert!(text.contains("# exercise: custom\n# exercise-tolerance: 7.5\n# exercise-answer: P1 P3\n# title: Bézier practice\n"), "{text}");
         assert_eq!(read_exercise(text.as_bytes()).unwrap(), ex, "{text}");

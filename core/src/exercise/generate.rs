@@ -22,11 +22,11 @@
 
 use super::random::SplitMix64;
 use super::{Exercise, Task};
-use crate::{Entry, Point, Project, DEFAULT_TOLERANCE};
+use crate::{Entry, Point, Project, Tolerance, DEFAULT_TOLERANCE};
 
 /// The tolerance of a sketch task (task 2): 25 canvas units, since a curve drawn
 /// freehand with the mouse wavers more than a point placed with a click.
-pub const SKETCH_TOLERANCE: f64 = 25.0;
+pub const SKETCH_TOLERANCE: Tolerance = Tolerance::SKETCH;
 
 /// The inner margin of the canvas for control points and curves.
 const MIN_X: i64 = 60;

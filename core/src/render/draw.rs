@@ -7,7 +7,7 @@ use super::palette::{Palette, Rgb};
 use super::stamp::Stamp;
 use super::text::{draw_labels, Anchor, Font, Label, CAP_HEIGHT};
 use super::view::View;
-use super::{RenderOptions, Scene};
+use super::{RenderOptions, Scene, SceneKind};
 use crate::{CurveFamily, Point};
 
 /// Sizes at scale 1, in pixels (= logical units of the default view).
@@ -44,14 +44,14 @@ pub(super) fn draw(pixmap: &mut Pixmap, scene: &Scene, options: &RenderOptions) 
     } else {
         1.0
     };
-    let s = options.scale * weight;
+    let s = options.scale.get() * weight;
     let all = scene
         .placed
         .iter()
         .chain(scene.samples.iter().map(|x| &x.point))
         .chain(&scene.r_points);
     let view = View::fit(all, f64::from(pixmap.width()));
-    let hermite = scene.kind.family() == CurveFamily::Hermite;
+    let hermite = scene.kind.family() == Some(CurveFamily::Hermite);
     let (points, tips): (Vec<Point>, Vec<Point>) = if hermite {
         (
             scene.placed.iter().step_by(2).copied().collect(),
@@ -67,7 +67,7 @@ pub(super) fn draw(pixmap: &mut Pixmap, scene: &Scene, options: &RenderOptions) 
     if options.grid {
         grid(pixmap, &view, &colors, s);
     }
-    if options.construction && scene.kind.family() == CurveFamily::Coons {
+    if options.construction && scene.kind.family() == Some(CurveFamily::Coons) {
         construction(
             pixmap,
             &mut ink,
@@ -210,18 +210,18 @@ fn index_labels(
     labels
 }
 
-/// "Bézier, third degree · 4 points · 1 arc · 101 samples".
-fn caption(scene: &Scene, points: usize, vectors: usize) -> String {
+/// "Bézier, third degree · 4 points · 1 arc · 101 samples"; "Sketch · 12 points".
+pub(super) fn caption(scene: &Scene, points: usize, vectors: usize) -> String {
     let count =
         |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
-    let mut parts = vec![
-        scene.kind.label().to_owned(),
-        count(points, "point", "points"),
-    ];
-    if scene.kind.has_vectors() {
+    let SceneKind::Curve(kind) = scene.kind else {
+        return format!("Sketch · {}", count(scene.samples.len(), "point", "points"));
+    };
+    let mut parts = vec![kind.label().to_owned(), count(points, "point", "points")];
+    if kind.has_vectors() {
         parts.push(count(vectors, "vector", "vectors"));
     }
-    parts.push(count(scene.kind.arcs_for(points), "arc", "arcs"));
+    parts.push(count(kind.arcs_for(points), "arc", "arcs"));
     parts.push(count(scene.samples.len(), "sample", "samples"));
     parts.join(" · ")
 }

@@ -16,12 +16,84 @@ mod view;
 
 pub use palette::{Palette, Rgb, Theme};
 
-use crate::{Code, CurveFamily, CurveKind, Error, Point, Result, Sample};
+use std::fmt;
+use std::str::FromStr;
 
-/// The smallest accepted [`RenderOptions::scale`].
+use crate::{Code, CurveFamily, CurveKind, Error, ParseValueError, Point, Result, Sample};
+
+/// The smallest accepted [`Scale`].
 pub const MIN_SCALE: f32 = 0.25;
-/// The largest accepted [`RenderOptions::scale`].
+/// The largest accepted [`Scale`].
 pub const MAX_SCALE: f32 = 8.0;
+
+/// A validated image scale: pixels per logical unit, a finite number in
+/// [`MIN_SCALE`] ..= [`MAX_SCALE`]. 1 gives 1000 × 700 pixels, 4 gives 4000 × 2800.
+///
+/// In JSON it is a plain number; deserializing validates it like [`Scale::new`].
+#[derive(Debug, Clone, Copy, PartialEq, PartialOrd, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "f32", into = "f32")]
+pub struct Scale(f32);
+
+impl Scale {
+    /// One pixel per unit: a picture of 1000 × 700 pixels.
+    pub const ONE: Self = Self(1.0);
+    /// The smallest scale, [`MIN_SCALE`].
+    pub const MIN: Self = Self(MIN_SCALE);
+
+    /// The scale `s` pixels per unit.
+    ///
+    /// # Errors
+    /// [`Error::BadScale`] unless `s` is a finite number in 0.25 ..= 8.
+    pub fn new(s: f32) -> Result<Self> {
+        if s.is_finite() && (MIN_SCALE..=MAX_SCALE).contains(&s) {
+            Ok(Self(s))
+        } else {
+            Err(Error::BadScale(s))
+        }
+    }
+
+    /// The scale as a number.
+    pub fn get(self) -> f32 {
+        self.0
+    }
+}
+
+impl Default for Scale {
+    fn default() -> Self {
+        Self::ONE
+    }
+}
+
+impl TryFrom<f32> for Scale {
+    type Error = Error;
+    fn try_from(s: f32) -> Result<Self> {
+        Self::new(s)
+    }
+}
+
+impl From<Scale> for f32 {
+    fn from(scale: Scale) -> Self {
+        scale.0
+    }
+}
+
+impl fmt::Display for Scale {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.0.fmt(f)
+    }
+}
+
+/// A number as a person types it (surrounding spaces allowed).
+impl FromStr for Scale {
+    type Err = ParseValueError;
+    fn from_str(text: &str) -> Result<Self, ParseValueError> {
+        let s: f32 = text
+            .trim()
+            .parse()
+            .map_err(|_| ParseValueError(format!("\"{text}\" is not a number")))?;
+        Self::new(s).map_err(|e| ParseValueError(e.to_string()))
+    }
+}
 /// Coordinates farther than this from the origin are refused: no picture of
 /// them could show anything, and their arithmetic would lose all precision.
 pub const MAX_RENDER_COORDINATE: f64 = 1e9;
@@ -35,8 +107,8 @@ pub const MAX_RENDER_COORDINATE: f64 = 1e9;
 /// text keep their size.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scene {
-    /// The curve type; its family decides how `placed` is read.
-    pub kind: CurveKind,
+    /// What the picture is of: a curve of a type, or a sketch.
+    pub kind: SceneKind,
     /// The placed points in placement order. Hermite reads them as
     /// P0, tip of V0, P1, tip of V1, …; Bézier and Coons as P0, P1, ….
     pub placed: Vec<Point>,
@@ -47,13 +119,67 @@ pub struct Scene {
     pub r_points: Vec<Point>,
 }
 
+/// What a [`Scene`] is a picture of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SceneKind {
+    /// A curve of this type; its family decides how [`Scene::placed`] is read.
+    Curve(CurveKind),
+    /// A sketch: points without a curve type (a freehand answer, a plain list
+    /// of `x,y`), drawn as the line through them in order. It has no placed
+    /// points, vectors or R points of its own; its points are the samples.
+    Sketch,
+}
+
+impl SceneKind {
+    /// The curve type, `None` for a sketch.
+    pub fn curve(self) -> Option<CurveKind> {
+        match self {
+            Self::Curve(kind) => Some(kind),
+            Self::Sketch => None,
+        }
+    }
+
+    /// The family of the curve type, `None` for a sketch.
+    pub fn family(self) -> Option<CurveFamily> {
+        self.curve().map(CurveKind::family)
+    }
+}
+
+impl From<CurveKind> for SceneKind {
+    fn from(kind: CurveKind) -> Self {
+        Self::Curve(kind)
+    }
+}
+
+impl Scene {
+    /// The picture of a sketch: the line through `points` in order, as one arc
+    /// whose samples are the points at t = 0, 1/(n−1), …, 1.
+    pub fn sketch(points: &[Point]) -> Self {
+        let last = points.len().saturating_sub(1).max(1) as f64;
+        let samples = points
+            .iter()
+            .enumerate()
+            .map(|(i, &point)| Sample {
+                arc: 0,
+                t: i as f64 / last,
+                point,
+            })
+            .collect();
+        Self {
+            kind: SceneKind::Sketch,
+            placed: Vec::new(),
+            samples,
+            r_points: Vec::new(),
+        }
+    }
+}
+
 /// How to draw a [`Scene`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RenderOptions {
     /// Pixels per logical unit: 1 gives 1000 × 700 pixels, 4 gives
-    /// 4000 × 2800. Must be finite and in 0.25 ..= 8. Line widths, dots and
-    /// text grow with it.
-    pub scale: f32,
+    /// 4000 × 2800. Line widths, dots and text grow with it.
+    pub scale: Scale,
     /// A light grid every 50 units and the axes x = 0, y = 0.
     pub grid: bool,
     /// Labels P0, P1, …, V0, V1, … and R0, R1, … beside the points.
@@ -75,7 +201,7 @@ pub struct RenderOptions {
 impl Default for RenderOptions {
     fn default() -> Self {
         Self {
-            scale: 1.0,
+            scale: Scale::ONE,
             grid: true,
             indices: true,
             caption: true,
@@ -89,7 +215,6 @@ impl Default for RenderOptions {
 /// Draws `scene` and encodes it as PNG bytes (8-bit RGB).
 ///
 /// # Errors
-/// [`Error::BadScale`] when the scale is not a finite number in 0.25 ..= 8;
 /// [`Error::Undrawable`] when a point, sample or R point has a coordinate that
 /// is not finite or lies beyond [`MAX_RENDER_COORDINATE`]; [`Error::ImageEncoding`]
 /// if the PNG encoder fails.
@@ -124,25 +249,17 @@ fn encode_rgb(pixmap: &tiny_skia::Pixmap) -> Result<Vec<u8>, png::EncodingError>
 /// # Errors
 /// As [`render_png`], except for encoding.
 pub fn render_pixmap(scene: &Scene, options: &RenderOptions) -> Result<tiny_skia::Pixmap> {
-    check_scale(options.scale)?;
     check_scene(scene)?;
-    let width = (1000.0 * options.scale).round() as u32;
-    let height = (700.0 * options.scale).round() as u32;
-    let mut pixmap = tiny_skia::Pixmap::new(width, height).ok_or(Error::BadScale(options.scale))?;
+    let scale = options.scale.get();
+    let width = (1000.0 * scale).round() as u32;
+    let height = (700.0 * scale).round() as u32;
+    let mut pixmap = tiny_skia::Pixmap::new(width, height).ok_or(Error::BadScale(scale))?;
     draw::draw(&mut pixmap, scene, options);
     Ok(pixmap)
 }
 
-fn check_scale(scale: f32) -> Result<()> {
-    if scale.is_finite() && (MIN_SCALE..=MAX_SCALE).contains(&scale) {
-        Ok(())
-    } else {
-        Err(Error::BadScale(scale))
-    }
-}
-
 fn check_scene(scene: &Scene) -> Result<()> {
-    let hermite = scene.kind.family() == CurveFamily::Hermite;
+    let hermite = scene.kind.family() == Some(CurveFamily::Hermite);
     let placed = scene.placed.iter().enumerate().map(|(i, p)| {
         let what = match (hermite, i % 2) {
             (true, 0) => ("point P", i / 2),
@@ -191,7 +308,7 @@ mod tests {
 
     fn scene(placed: Vec<Point>) -> Scene {
         Scene {
-            kind: CurveKind::HermiteN,
+            kind: CurveKind::HermiteN.into(),
             placed,
             samples: Vec::new(),
             r_points: Vec::new(),
@@ -200,13 +317,8 @@ mod tests {
 
     #[test]
     fn scale_outside_the_range_is_refused() {
-        let s = scene(Vec::new());
         for scale in [0.0, 0.2, 8.5, f32::NAN, f32::INFINITY, -1.0] {
-            let options = RenderOptions {
-                scale,
-                ..RenderOptions::default()
-            };
-            let got = render_pixmap(&s, &options).map(|p| p.width());
+            let got = Scale::new(scale);
             assert!(
                 matches!(got, Err(Error::BadScale(_))),
                 "scale {scale} gave {got:?}"
@@ -215,11 +327,36 @@ mod tests {
     }
 
     #[test]
+    fn scales_are_parsed_as_numbers_in_the_range() {
+        assert_eq!("2".parse::<Scale>().map(Scale::get), Ok(2.0), "a scale");
+        let err = |text: &str| text.parse::<Scale>().unwrap_err().to_string();
+        assert_eq!(err("two"), "\"two\" is not a number", "not a number");
+        assert_eq!(
+            err("100"),
+            "the image scale 100 is outside the allowed range 0.25 … 8",
+            "too large"
+        );
+        for bad in ["0.1", "NaN", "inf"] {
+            assert!(bad.parse::<Scale>().is_err(), "{bad}");
+        }
+        let s: Scale = serde_json::from_str("0.5").expect("a number");
+        assert_eq!(
+            serde_json::to_string(&s).expect("json"),
+            "0.5",
+            "written as a number"
+        );
+        assert!(
+            serde_json::from_str::<Scale>("9").is_err(),
+            "too large in JSON"
+        );
+    }
+
+    #[test]
     fn image_size_follows_the_scale() {
         let s = scene(Vec::new());
         for (scale, w, h) in [(0.25, 250, 175), (1.0, 1000, 700), (8.0, 8000, 5600)] {
             let options = RenderOptions {
-                scale,
+                scale: Scale::new(scale).expect("a valid scale"),
                 ..RenderOptions::default()
             };
             let p = render_pixmap(&s, &options).expect("an empty scene draws");
@@ -231,7 +368,7 @@ mod tests {
     fn weight_thickens_the_lines_at_the_same_size() {
         // A horizontal line of samples across a small picture without the grid.
         let mut s = scene(Vec::new());
-        s.kind = CurveKind::BezierN;
+        s.kind = CurveKind::BezierN.into();
         s.samples = (0..=10)
             .map(|k| Sample {
                 arc: 0,
@@ -241,7 +378,7 @@ mod tests {
             .collect();
         let inked = |weight: f32| {
             let options = RenderOptions {
-                scale: 0.25,
+                scale: Scale::MIN,
                 grid: false,
                 caption: false,
                 weight,
@@ -265,6 +402,35 @@ mod tests {
     }
 
     #[test]
+    fn a_sketch_is_the_line_through_its_points() {
+        let points = [
+            Point::new(10.0, 10.0),
+            Point::new(200.0, 300.0),
+            Point::new(400.0, 100.0),
+        ];
+        let s = Scene::sketch(&points);
+        assert_eq!(
+            (s.kind, s.kind.curve()),
+            (SceneKind::Sketch, None),
+            "no curve type"
+        );
+        let ts: Vec<f64> = s.samples.iter().map(|x| x.t).collect();
+        assert_eq!(ts, [0.0, 0.5, 1.0], "the points in order, one arc");
+        assert!(s.samples.iter().all(|x| x.arc == 0), "one arc");
+        let got: Vec<Point> = s.samples.iter().map(|x| x.point).collect();
+        assert_eq!(got, points, "the points are the samples");
+        assert!(s.placed.is_empty() && s.r_points.is_empty(), "{s:?}");
+        assert_eq!(draw::caption(&s, 0, 0), "Sketch · 3 points", "its caption");
+        let png = render_png(&s, &RenderOptions::default()).expect("a sketch draws");
+        assert_eq!(&png[1..4], b"PNG", "a PNG signature");
+        assert_eq!(
+            Scene::sketch(&points[..1]).samples[0].t,
+            0.0,
+            "one point at t = 0"
+        );
+    }
+
+    #[test]
     fn non_finite_vector_tip_is_named_in_the_error() {
         let s = scene(vec![
             Point::new(1.0, 2.0),
@@ -283,7 +449,7 @@ mod tests {
     #[test]
     fn far_away_sample_and_r_point_are_refused() {
         let mut s = scene(Vec::new());
-        s.kind = CurveKind::CoonsN;
+        s.kind = CurveKind::CoonsN.into();
         s.r_points = vec![Point::new(0.0, 0.0), Point::new(0.0, -2e9)];
         let err = render_png(&s, &RenderOptions::default()).expect_err("far R point");
         assert!(err.to_string().starts_with("point R1 cannot"), "{err}");

@@ -1,7 +1,7 @@
 //! The exercise operations: generate a task, check an answer, make an exercise from a curve,
 //! write and read exercise files (as text and bytes).
 
-use curvelab_core::{Exercise, Project, Task, Verdict, DEFAULT_TOLERANCE};
+use curvelab_core::{Exercise, Project, Task, Tolerance, Verdict, DEFAULT_TOLERANCE};
 use serde::{Deserialize, Serialize};
 
 use super::Preset;
@@ -49,7 +49,7 @@ impl ExerciseDto {
             points: exercise.key.placed().into_iter().map(xy).collect(),
             hidden: exercise.hidden.clone(),
             sketch: exercise.sketch,
-            tolerance: exercise.tolerance,
+            tolerance: exercise.tolerance.get(),
             asked: exercise.asked(),
         }
     }
@@ -63,7 +63,8 @@ impl ExerciseDto {
         }
         .curve()?;
         let key = Project::from_curve(&curve);
-        let mut exercise = Exercise::new(key, self.hidden.clone(), self.sketch, self.tolerance)?;
+        let tolerance = Tolerance::new(self.tolerance)?;
+        let mut exercise = Exercise::new(key, self.hidden.clone(), self.sketch, tolerance)?;
         exercise.task = self.task.map(Task::from_number).transpose()?;
         exercise.seed = self.seed;
         Ok(exercise)
@@ -135,11 +136,11 @@ pub struct MakeRequest {
 /// An exercise from the user's curve, hiding the chosen points and vectors (or the curve, for a sketch).
 pub fn make_exercise(request: MakeRequest) -> CmdResult<ExerciseDto> {
     let curve = request.project.curve()?;
-    let tolerance = request.tolerance.unwrap_or(if request.sketch {
-        curvelab_core::SKETCH_TOLERANCE
-    } else {
-        DEFAULT_TOLERANCE
-    });
+    let tolerance = match request.tolerance {
+        Some(d) => Tolerance::new(d)?,
+        None if request.sketch => curvelab_core::SKETCH_TOLERANCE,
+        None => DEFAULT_TOLERANCE,
+    };
     let exercise = Exercise::new(
         Project::from_curve(&curve),
         request.hidden,

@@ -2,7 +2,7 @@
 //! PNG. Where the bytes come from and go to (dialogs, paths, the browser's pickers) is the
 //! caller's business.
 
-use curvelab_core::{CsvPreset, RenderOptions, Scene, MAX_CSV_BYTES};
+use curvelab_core::{CsvPreset, RenderOptions, Scale, Scene, MAX_CSV_BYTES};
 use serde::Deserialize;
 
 use super::ExerciseDto;
@@ -94,7 +94,7 @@ pub fn png_bytes(request: &ImageRequest) -> CmdResult<Vec<u8>> {
     let curve = request.project.curve()?;
     let scene = Scene::from_curve(&curve, &request.project.arcs)?;
     let options = RenderOptions {
-        scale: request.scale,
+        scale: Scale::new(request.scale)?,
         grid: request.grid,
         indices: request.indices,
         ..RenderOptions::default()

@@ -5,6 +5,7 @@
 mod curve;
 mod exercise;
 mod files;
+pub mod review;
 
 pub use curve::*;
 pub use exercise::*;

@@ -11,8 +11,8 @@ use curvelab_protocol::ops::{
 use tauri::{AppHandle, Runtime};
 use tauri_plugin_dialog::DialogExt;
 
-use super::files::{ask_save_path, file_name, read_regular};
-use crate::save::write_atomically;
+use super::files::{ask_save_path, file_name};
+use crate::save::{read_bounded, write_atomically};
 use crate::work::blocking;
 
 /// The paper's task `task` (1 … 4; the paper: see `curvelab-core`'s crate docs) for `seed`:
@@ -54,7 +54,7 @@ pub(crate) async fn save_exercise<R: Runtime>(
 
 /// Reads the exercise file at `path`.
 fn read_exercise_file(path: &Path) -> CmdResult<OpenedExercise> {
-    let bytes = read_regular(path)?;
+    let bytes = read_bounded(path)?;
     ops::parse_exercise(&bytes, &file_name(path))
 }
 

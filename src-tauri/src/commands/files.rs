@@ -12,22 +12,15 @@ use tauri::{AppHandle, Manager, Runtime, State};
 use tauri_plugin_dialog::DialogExt;
 
 use crate::chosen::{Access, Grants, Kind};
-use crate::save::write_atomically;
+use crate::save::{read_bounded, write_atomically};
 use crate::session::Session;
 use crate::work::blocking;
 
 /// Reads the CSV project at `path`; the core decides whether it is one. The project has no
 /// file yet: the caller gives it one when the user opened it as theirs.
 pub(crate) fn read_project(path: &Path) -> CmdResult<OpenedProject> {
-    let bytes = read_regular(path)?;
+    let bytes = read_bounded(path)?;
     ops::parse_project(&bytes, &file_name(path))
-}
-
-/// Reads the regular file at `path`, of at most the size of a project file; a folder, a FIFO or
-/// a device, which could otherwise hold the read forever, is refused at once
-/// ([`crate::save::read_bounded`]).
-pub(crate) fn read_regular(path: &Path) -> CmdResult<Vec<u8>> {
-    crate::save::read_bounded(path)
 }
 
 /// Reads a CSV project given as text (the built-in examples); nothing is read from disk.
