@@ -1,42 +1,108 @@
 #!/usr/bin/env bash
 # `npm test`: set up what is missing, then run every check CurveLab has.
+# Each step says when it starts, keeps its output in target/test-logs/, and the run ends with a
+# table of the steps and how long each took. A failed step is named, with its log, and ends the
+# run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh --test
 export PATH="$HOME/.cargo/bin:$PATH"
 
-step() { printf '\n==> %s\n' "$*"; }
+logs=target/test-logs
+mkdir -p "$logs"
+rm -f "$logs"/*.log
 
-step "cargo fmt --check"
-cargo fmt --all -- --check
-step "cargo clippy"
-# clippy.toml's msrv (for the MSRV-aware lints) must be Cargo.toml's rust-version: when they
-# differ clippy only warns, and uses clippy.toml's.
-msrv=$(sed -n 's/^rust-version = "\(.*\)"$/\1/p' Cargo.toml)
-clippy_msrv=$(sed -n 's/^msrv = "\(.*\)"$/\1/p' clippy.toml)
-if [ "$msrv" != "$clippy_msrv" ]; then
-  echo "clippy.toml says msrv = \"$clippy_msrv\" but Cargo.toml says rust-version = \"$msrv\"" >&2
-  exit 1
-fi
-# clippy of the app crate needs the UI bundle that tauri embeds.
-[ -f ui/dist/index.html ] || npm run build:ui --silent
-cargo clippy --workspace --all-targets --locked -- -D warnings
-step "cargo test"
-cargo test --workspace --locked
-step "TypeScript typecheck"
-npm run typecheck --silent
-step "Biome"
-npx biome ci ui tests scripts
-step "actionlint (.github/workflows)"; bash scripts/actionlint.sh
-step "files and npm scripts named in comments and docs exist (scripts/check-refs.mjs)"
-node --test --test-reporter=dot scripts/check-refs.test.mjs
-node scripts/check-refs.mjs
-step "Vitest (UI unit tests)"
-npm run test:unit --silent
-step "the web build: headless Chromium, and the WebAssembly core against the native one"
-bash scripts/test-web.sh
-step "fuzz pass (when a nightly toolchain is present)"
-if [ -f scripts/fuzz.sh ]; then bash scripts/fuzz.sh; fi
-step "Windows cross-compile check"; bash scripts/check-windows.sh
-step "end-to-end tests of the real app"
-bash scripts/e2e.sh
+names=()
+times=()
+results=()
+run_started=$SECONDS
+
+# `mm:ss` of a number of seconds.
+clock() { printf '%d:%02d' $(($1 / 60)) $(($1 % 60)); }
+
+table() {
+  printf '\n%-4s %-68s %8s  %s\n' "" "step" "time" "result"
+  local i
+  for i in "${!names[@]}"; do
+    printf '%-4s %-68s %8s  %s\n' "$((i + 1))." "${names[$i]}" "${times[$i]}" "${results[$i]}"
+  done
+  printf '%-4s %-68s %8s\n' "" "in all" "$(clock $((SECONDS - run_started)))"
+}
+
+# step NAME COMMAND...: runs COMMAND with its output on the terminal and in a log of its own.
+step() {
+  local name=$1
+  shift
+  local n=$((${#names[@]} + 1))
+  local slug
+  slug=$(printf '%s' "$name" | tr -cs 'A-Za-z0-9' '-' | sed 's/^-*//; s/-*$//' | cut -c1-40)
+  local log
+  log=$(printf '%s/%02d-%s.log' "$logs" "$n" "$slug")
+  printf '\n==> [%d] %s\n' "$n" "$name"
+  local started=$SECONDS status
+  # Not `cmd | tee || …`: in that position bash ignores `set -e` inside the steps' functions.
+  set +e
+  (
+    set -e
+    "$@"
+  ) 2>&1 | tee "$log"
+  status=${PIPESTATUS[0]}
+  set -e
+  local took=$((SECONDS - started))
+  names+=("$name")
+  times+=("$(clock "$took")")
+  if [ "$status" -eq 0 ]; then
+    results+=("ok")
+    printf '==> [%d] %s: ok in %s\n' "$n" "$name" "$(clock "$took")"
+  else
+    results+=("FAILED (exit $status)")
+    table
+    printf '\nnpm test FAILED at step %d, "%s" (exit %d).\nIts output: %s\n' \
+      "$n" "$name" "$status" "$log" >&2
+    exit "$status"
+  fi
+}
+
+msrv_matches() {
+  # clippy.toml's msrv (for the MSRV-aware lints) must be Cargo.toml's rust-version: when they
+  # differ clippy only warns, and uses clippy.toml's.
+  local msrv clippy_msrv
+  msrv=$(sed -n 's/^rust-version = "\(.*\)"$/\1/p' Cargo.toml)
+  clippy_msrv=$(sed -n 's/^msrv = "\(.*\)"$/\1/p' clippy.toml)
+  if [ "$msrv" != "$clippy_msrv" ]; then
+    echo "clippy.toml says msrv = \"$clippy_msrv\" but Cargo.toml says rust-version = \"$msrv\""
+    return 1
+  fi
+}
+
+clippy() {
+  msrv_matches
+  # clippy of the app crate needs the UI bundle that tauri embeds.
+  [ -f ui/dist/index.html ] || npm run build:ui --silent
+  cargo clippy --workspace --all-targets --locked -- -D warnings
+}
+
+refs() {
+  node --test --test-reporter=dot scripts/check-refs.test.mjs
+  node scripts/check-refs.mjs
+}
+
+fuzz() {
+  if [ -f scripts/fuzz.sh ]; then bash scripts/fuzz.sh; fi
+}
+
+step "set up what is missing (scripts/setup.sh --test)" bash scripts/setup.sh --test
+step "cargo fmt --check" cargo fmt --all -- --check
+step "cargo clippy" clippy
+step "cargo test" cargo test --workspace --locked
+step "TypeScript typecheck" npm run typecheck --silent
+step "Biome" npx biome ci ui tests scripts
+step "actionlint (.github/workflows)" bash scripts/actionlint.sh
+step "files and npm scripts named in comments and docs exist" refs
+step "Vitest (UI unit tests)" npm run test:unit --silent
+step "the web build in Chromium; the WebAssembly core against the native" bash scripts/test-web.sh
+step "fuzz pass (when a nightly toolchain is present)" fuzz
+step "Windows cross-compile check" bash scripts/check-windows.sh
+step "end-to-end tests of the real app" bash scripts/e2e.sh
+
+table
+printf '\nnpm test passed. The output of each step: %s/\n' "$logs"

@@ -45,6 +45,13 @@ jobs:
           name: e2e-screenshots
           path: tests/e2e/screenshots/
           if-no-files-found: ignore
+      - name: The output of each step of npm test
+        if: failure()
+        uses: actions/upload-artifact@v6
+        with:
+          name: test-logs
+          path: target/test-logs/
+          if-no-files-found: ignore
 
   msrv:
     # The oldest Rust the workspace says it builds with (`rust-version` in Cargo.toml, which
