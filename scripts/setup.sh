@@ -2,7 +2,7 @@
 # Installs whatever CurveLab needs that this machine lacks; quick when nothing is missing.
 #   scripts/setup.sh          what the app needs (system libraries, npm packages)
 #   scripts/setup.sh --test   the same, plus what the test suite needs (Xvfb, WebKitWebDriver,
-#                             tauri-driver, Chromium)
+#                             tauri-driver, Chromium; cargo-fuzz where a nightly toolchain is)
 #   scripts/setup.sh --bench  the same as --test, plus PyGObject and WebKitGTK's introspection
 #                             data, for the bare WebKitGTK page of `npm run bench:ui`
 # Both add the wasm32 target and wasm-bindgen-cli, for the core compiled to WebAssembly.
@@ -81,6 +81,13 @@ if $want_test; then
   if ! command -v tauri-driver >/dev/null 2>&1 && [ ! -x "$HOME/.cargo/bin/tauri-driver" ]; then
     say "installing tauri-driver (cargo install tauri-driver --locked)"
     cargo install tauri-driver --locked --quiet
+  fi
+  # The fuzz pass of `npm test` (scripts/fuzz.sh) needs cargo-fuzz, and runs only where a nightly
+  # toolchain is; the setup installs no nightly toolchain of its own.
+  if command -v rustup >/dev/null 2>&1 && rustup run nightly cargo --version >/dev/null 2>&1 &&
+    ! cargo +nightly fuzz --version >/dev/null 2>&1; then
+    say "installing cargo-fuzz, for the fuzz pass (cargo install cargo-fuzz --locked)"
+    cargo install cargo-fuzz --locked --quiet
   fi
 fi
 
