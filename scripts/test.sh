@@ -3,9 +3,32 @@
 # Each step says when it starts, keeps its output in target/test-logs/, and the run ends with a
 # table of the steps and how long each took. A failed step is named, with its log, and ends the
 # run.
+#   scripts/test.sh              every step (`npm test`)
+#   scripts/test.sh GROUP...     the setup, then only the steps of these groups, as CI's jobs run
+#                                them side by side: lint, rust, unit, web, windows, e2e
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
+
+known_groups=(lint rust unit web windows e2e)
+groups=("$@")
+for g in "${groups[@]}"; do
+  case " ${known_groups[*]} " in
+    *" $g "*) ;;
+    *)
+      echo "scripts/test.sh: there is no group \"$g\"; the groups are: ${known_groups[*]}" >&2
+      exit 2
+      ;;
+  esac
+done
+
+# want GROUP: whether this run includes the steps of GROUP.
+want() {
+  [ ${#groups[@]} -eq 0 ] && return 0
+  local g
+  for g in "${groups[@]}"; do [ "$g" = "$1" ] && return 0; done
+  return 1
+}
 
 logs=target/test-logs
 mkdir -p "$logs"
@@ -56,7 +79,7 @@ step() {
   else
     results+=("FAILED (exit $status)")
     table
-    printf '\nnpm test FAILED at step %d, "%s" (exit %d).\nIts output: %s\n' \
+    printf '\nFAILED at step %d, "%s" (exit %d).\nIts output: %s\n' \
       "$n" "$name" "$status" "$log" >&2
     exit "$status"
   fi
@@ -91,18 +114,22 @@ fuzz() {
 }
 
 step "set up what is missing (scripts/setup.sh --test)" bash scripts/setup.sh --test
-step "cargo fmt --check" cargo fmt --all -- --check
-step "cargo clippy" clippy
-step "cargo test" cargo test --workspace --locked
-step "TypeScript typecheck" npm run typecheck --silent
-step "Biome" npx biome ci ui tests scripts
-step "actionlint (.github/workflows)" bash scripts/actionlint.sh
-step "files and npm scripts named in comments and docs exist" refs
-step "Vitest (UI unit tests)" npm run test:unit --silent
-step "the web build in Chromium; the WebAssembly core against the native" bash scripts/test-web.sh
-step "fuzz pass (when a nightly toolchain is present)" fuzz
-step "Windows cross-compile check" bash scripts/check-windows.sh
-step "end-to-end tests of the real app" bash scripts/e2e.sh
+if want lint; then
+  step "cargo fmt --check" cargo fmt --all -- --check
+  step "cargo clippy" clippy
+  step "TypeScript typecheck" npm run typecheck --silent
+  step "Biome" npx biome ci ui tests scripts
+  step "actionlint (.github/workflows)" bash scripts/actionlint.sh
+  step "files and npm scripts named in comments and docs exist" refs
+fi
+if want rust; then
+  step "cargo test" cargo test --workspace --locked
+  step "fuzz pass (when a nightly toolchain is present)" fuzz
+fi
+want unit && step "Vitest (UI unit tests)" npm run test:unit --silent
+want web && step "the web build in Chromium; the WebAssembly core against the native" bash scripts/test-web.sh
+want windows && step "Windows cross-compile check" bash scripts/check-windows.sh
+want e2e && step "end-to-end tests of the real app" bash scripts/e2e.sh
 
 table
-printf '\nnpm test passed. The output of each step: %s/\n' "$logs"
+printf '\nAll passed. The output of each step: %s/\n' "$logs"

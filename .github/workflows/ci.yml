@@ -15,9 +15,15 @@ concurrency:
 
 jobs:
   test:
-    name: npm test (Ubuntu)
+    # The steps of `npm test` in groups that run side by side and fail separately; `npm test`
+    # runs them all, in this order, on a developer's machine.
+    name: npm test — ${{ matrix.group }} (Ubuntu)
+    strategy:
+      fail-fast: false
+      matrix:
+        group: [lint, rust, unit, web, windows, e2e]
     runs-on: ubuntu-24.04
-    timeout-minutes: 75
+    timeout-minutes: 60
     steps:
       - uses: actions/checkout@v5
       - uses: actions/setup-node@v5
@@ -30,26 +36,26 @@ jobs:
           targets: wasm32-unknown-unknown
       - uses: Swatinem/rust-cache@v2
         with:
+          key: ${{ matrix.group }}
           # The Windows cross-compile check keeps its own target dir.
           workspaces: |
             . -> target
             . -> target/windows-check
-      # Everything, exactly as on a developer's machine: setup, lints, unit, fuzz, Windows
-      # cross-compile, workflow lint and end-to-end tests of the real app under Xvfb.
-      - name: npm test
-        run: npm test
+      # The setup, then this group's steps, exactly as on a developer's machine.
+      - name: scripts/test.sh ${{ matrix.group }}
+        run: bash scripts/test.sh ${{ matrix.group }}
       - name: Screenshots of failed end-to-end tests
-        if: failure()
+        if: failure() && matrix.group == 'e2e'
         uses: actions/upload-artifact@v6
         with:
           name: e2e-screenshots
           path: tests/e2e/screenshots/
           if-no-files-found: ignore
-      - name: The output of each step of npm test
+      - name: The output of each step
         if: failure()
         uses: actions/upload-artifact@v6
         with:
-          name: test-logs
+          name: test-logs-${{ matrix.group }}
           path: target/test-logs/
           if-no-files-found: ignore
 
