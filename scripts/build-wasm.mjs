@@ -67,7 +67,16 @@ function tools() {
   const have = output("wasm-bindgen", ["--version"])?.trim().split(/\s+/)[1];
   if (have !== version) {
     say(`installing wasm-bindgen-cli ${version} (a few minutes, once)`);
-    run("cargo", ["install", "wasm-bindgen-cli", "--version", version, "--quiet"]);
+    // Without its default features: they are a TLS stack (C code compiled from source) that
+    // only the test runner's downloads use; the bindings it writes are the same.
+    run("cargo", [
+      "install",
+      "wasm-bindgen-cli",
+      "--version",
+      version,
+      "--no-default-features",
+      "--quiet",
+    ]);
   }
 }
 

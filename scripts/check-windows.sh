@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
-# `npm run check:windows`: proves the app still compiles for Windows, without a Windows machine,
-# by cross-compiling it for x86_64-pc-windows-gnu with mingw-w64.
-# This .exe is a check only, not what we ship: the MinGW build loads WebView2Loader.dll at run time,
-# while the MSVC build made by the release workflow links the loader in (see .github/workflows/release.yml).
-# It builds into target/windows-check/ so it never invalidates the host build, and with a lighter
-# release profile (no LTO, parallel codegen) so a warm check takes seconds.
+# `npm run check:windows`: proves the app, the command line and their tests still compile for
+# Windows, without a Windows machine: clippy (with -D warnings, as on the host) for
+# x86_64-pc-windows-gnu with mingw-w64, so the Windows-only code (`#[cfg(windows)]` in files/ and
+# wherever else) is type-checked and linted, and build scripts (the app's resources) run.
+# It does not link an .exe: what only linking catches (the WebView2 loader, the import table) is
+# checked where the program is really built and run, by the Windows job of .github/workflows/ci.yml
+# and by .github/workflows/release.yml (scripts/check-windows-imports.ps1). Linking a release .exe
+# here took minutes of codegen for no check that the Windows job does not make.
+# It builds into target/windows-check/ so it never invalidates the host build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
@@ -36,14 +39,6 @@ fi
 # The app embeds the built UI.
 [ -f ui/dist/index.html ] || npm run build:ui --silent
 
-CARGO_PROFILE_RELEASE_LTO=false \
-  CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 \
-  CARGO_PROFILE_RELEASE_INCREMENTAL=true \
-  cargo build --release --locked --target "$target" --target-dir target/windows-check \
-  --features tauri/custom-protocol -p curvelab-app
-
-exe="target/windows-check/$target/release/curvelab-app.exe"
-[ -f "$exe" ] || { say "cargo finished but $exe is missing"; exit 1; }
-say "built $exe ($(stat -c %s "$exe") bytes)"
-# For the record: the MinGW build lists WebView2Loader.dll here; the MSVC release build must not.
-x86_64-w64-mingw32-objdump -p "$exe" | sed -n 's/^\s*DLL Name: /  imports /p' | sort -uf
+cargo clippy --locked --target "$target" --target-dir target/windows-check \
+  -p curvelab-app -p curvelab-cli -p curvelab-files --all-targets -- -D warnings
+say "the app, the command line and their tests compile for Windows, with no clippy warning"
