@@ -38,6 +38,7 @@ const QUERY_POINTS: usize = 512;
 
 /// How close a submission's curve is to the key's, in canvas units.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Comparison {
     /// The largest distance between the curves (discrete Hausdorff).
     pub max: f64,

@@ -9,6 +9,7 @@ use crate::Quoted;
 /// One argument of an error message: a count, a number, the core's own text, or text from the
 /// file (an excerpt, see [`Quoted`]).
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(untagged)]
 pub enum Arg {
     /// A whole number: an index, a line, a count.

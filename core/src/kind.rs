@@ -9,6 +9,7 @@ use crate::{Error, Quoted};
 
 /// Interpolation (Hermite) or approximation (Bézier, Coons).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
 pub enum CurveFamily {
     /// Hermite (Ferguson) cubic arcs through points with tangent vectors.
@@ -24,6 +25,7 @@ pub enum CurveFamily {
 /// "Degree" counts arcs for Hermite (each arc is a cubic) and the polynomial
 /// degree for Bézier.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub enum CurveKind {
     /// One Hermite arc: P0 V0 P1 V1.
     #[serde(rename = "hermite-1")]

@@ -15,6 +15,7 @@ pub const QUOTE_CHARS: usize = 40;
 /// The only way to make one is [`Quoted::new`] (or `From<&str>`, which calls it), so an error
 /// that holds a `Quoted` can never carry a field of 31 MB or a terminal's escape sequence.
 #[derive(Debug, Clone, PartialEq, Eq, Hash, serde::Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(transparent)]
 pub struct Quoted(String);
 

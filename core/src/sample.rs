@@ -20,6 +20,8 @@ pub struct Sample {
 ///
 /// In JSON it is a plain number; deserializing validates it like [`Step::new`].
 #[derive(Debug, Clone, Copy, PartialEq, PartialOrd, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[cfg_attr(feature = "ts", ts(type = "number"))]
 #[serde(try_from = "f64", into = "f64")]
 pub struct Step(f64);
 
@@ -135,6 +137,7 @@ pub fn step_ts_from(from: f64, step: Step) -> Result<Vec<f64>> {
 
 /// How one arc is sampled. In JSON: `{"step": 0.01}` or `{"ts": [0, 0.5, 1]}`.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
 pub enum ArcSampling {
     /// At `0, Δt, 2Δt, …, 1`, see [`step_ts`].

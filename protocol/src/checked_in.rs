@@ -34,10 +34,19 @@ fn in_repository(path: &str) -> PathBuf {
 /// # Panics
 /// When the file is not `value` written out, or cannot be written.
 pub fn assert_checked_in(path: &str, value: &Value) {
-    let file = in_repository(path);
     let expected = serde_json::to_string_pretty(value).expect("JSON") + "\n";
+    assert_text_checked_in(path, &expected);
+}
+
+/// Compares `expected` with the file `path` (from the repository root) that the UI reads; with
+/// `CURVELAB_WRITE_JSON=1` in the environment it writes the file instead.
+///
+/// # Panics
+/// When the file is not `expected`, or cannot be written.
+pub fn assert_text_checked_in(path: &str, expected: &str) {
+    let file = in_repository(path);
     if writing() {
-        std::fs::write(&file, &expected).expect("write the JSON file");
+        std::fs::write(&file, expected).expect("write the checked-in file");
         return;
     }
     let found = std::fs::read_to_string(&file).unwrap_or_default();

@@ -1,13 +1,15 @@
-//! The error every command returns: `{ kind, code, args, message }`, mirrored by `ApiError` in `ui/src/api.ts`.
+//! The error every command returns: `{ kind, code, args, message }` (`AppError` in the generated
+//! `ui/src/protocol.gen.ts`).
 //! The desktop shell and the WebAssembly build both return it, with the same codes.
 
 use std::collections::BTreeMap;
 
 use curvelab_core::Arg;
 use serde::Serialize;
+use ts_rs::TS;
 
 /// What sort of failure a command reports; the UI picks its wording and hint by it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, TS)]
 #[serde(rename_all = "kebab-case")]
 pub enum ErrorKind {
     /// The request itself was wrong (too few points, a bad Δt, …).
@@ -92,7 +94,7 @@ pub fn all_codes() -> Vec<&'static str> {
 }
 
 /// A command's error, as the UI receives it.
-#[derive(Debug, Clone, PartialEq, Serialize, thiserror::Error)]
+#[derive(Debug, Clone, PartialEq, Serialize, TS, thiserror::Error)]
 #[error("{message}")]
 pub struct AppError {
     /// The sort of failure.
@@ -105,9 +107,11 @@ pub struct AppError {
     pub message: String,
     /// The line of a file the error is about, when there is one.
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[ts(optional)]
     pub line: Option<usize>,
     /// The column of that line, when there is one.
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[ts(optional)]
     pub column: Option<usize>,
 }
 

@@ -12,6 +12,8 @@
 
 #[cfg(any(test, feature = "test-support"))]
 pub mod checked_in;
+pub mod commands;
 pub mod dto;
 pub mod error;
 pub mod ops;
+pub mod ts;

@@ -5,6 +5,26 @@
 import { Channel, invoke as tauriInvoke } from "@tauri-apps/api/core";
 import { listen as tauriListen, type UnlistenFn } from "@tauri-apps/api/event";
 import { record } from "./marks";
+import type {
+  AppError,
+  ArcSampling,
+  Checked,
+  Chosen,
+  Commands,
+  Comparison,
+  Construction,
+  CsvPreset,
+  CurveDto,
+  CurveFamily,
+  CurveKind,
+  DesktopCommand,
+  ErrorKind,
+  Evaluation,
+  ExerciseDto,
+  KindInfo,
+  OpenedExercise,
+  OpenedProject,
+} from "./protocol.gen";
 
 /** True in the web build: the browser's backend answers the commands. */
 const IN_BROWSER = import.meta.env.MODE === "web";
@@ -22,153 +42,39 @@ async function listen<T>(event: string, cb: (e: { payload: T }) => void): Promis
 /** A point of the logical plane: x to the right, y up, default view 0..1000 × 0..700. */
 export type Xy = [number, number];
 
+// The shapes of the requests and replies are the Rust side's, generated (protocol.gen.ts); these
+// are the names the rest of the UI knows them by.
+export type {
+  ArcSampling,
+  Checked,
+  Chosen,
+  Comparison,
+  Construction,
+  CsvPreset,
+  CurveFamily,
+  ErrorKind,
+  Evaluation,
+  ExerciseDto,
+  KindInfo,
+  OpenedExercise,
+  OpenedProject,
+};
+
 /** The ten curve types. */
-export type CurveId =
-  | "hermite-1"
-  | "hermite-2"
-  | "hermite-3"
-  | "hermite-n"
-  | "bezier-1"
-  | "bezier-2"
-  | "bezier-3"
-  | "bezier-n"
-  | "coons-4"
-  | "coons-n";
-
-/** The three curve families. */
-export type CurveFamily = "hermite" | "bezier" | "coons";
-
-/** How one arc is sampled: a uniform Δt, or explicit t values (a replay). */
-export type ArcSampling = { step: number } | { ts: number[] };
-
-/** What the core says about one curve type. */
-export interface KindInfo {
-  id: CurveId;
-  label: string;
-  family: CurveFamily;
-  hasVectors: boolean;
-  /** Control points P for fixed kinds; null for the n-point kinds. */
-  fixedPoints: number | null;
-  /** The least number of control points P. */
-  minPoints: number;
-  /** The most control points P (the core's limit, for the n-point kinds too). */
-  maxPoints: number;
-}
-
-/** What went wrong, in a sentence a student can read. */
-export type ErrorKind = "invalid-input" | "csv" | "io" | "internal";
-
-/** The error every command rejects with. */
-export interface ApiError {
-  kind: ErrorKind;
-  /** The English sentence; the UI shows the catalog's wording of `code` (i18n/errors.ts). */
-  message: string;
-  /** A stable code such as "csv.bad-number"; absent for errors the UI made itself. */
-  code?: string;
-  /** The arguments of the code's wording, by name. */
-  args?: Record<string, string | number | null>;
-  line?: number;
-  column?: number;
-}
-
-/** The construction behind one evaluated point. */
-export type Construction =
-  | { type: "bezier"; levels: Xy[][] }
-  | { type: "hermite"; p0: Xy; p1: Xy; v0: Xy; v1: Xy }
-  | { type: "coons"; controls: Xy[]; r0: Xy; r1: Xy };
-
-/** One point of a curve with its basis weights and construction. */
-export interface Evaluation {
-  point: Xy;
-  derivative: Xy;
-  /** weights[i] multiplies points[weighted[i]]. */
-  weights: number[];
-  weighted: number[];
-  /** The kind's basis functions at t in formula order (Bernstein, Hermite F1..F4, Coons). */
-  basis: number[];
-  construction: Construction;
-  rPoints: Xy[];
-}
+export type CurveId = CurveKind;
 
 /**
- * A file or folder the user chose (in a dialog, by a drop, or inside a chosen folder), as the
- * backend gave it: the page names it only by its handle, never by a path. `shown` (where it is)
- * is for messages and tooltips, and no command takes it.
+ * The error every command rejects with (the protocol's `AppError`); the errors the UI makes
+ * itself have no `code` and `args`. The UI shows the catalog's wording of `code`
+ * (i18n/errors.ts), else the English `message`.
  */
-export interface Chosen {
-  handle: string;
-  name: string;
-  shown: string;
-}
-
-/** A project read from a CSV file. */
-export interface OpenedProject {
-  /**
-   * The file the project belongs to, where Export writes without asking: set only for a file the
-   * user opened as theirs (a dialog, a drop); null for an example or a student's submission.
-   */
-  file: Chosen | null;
-  /** The name it was read under, for messages ("Opened task1.csv"). */
-  name: string;
-  curve: CurveId | null;
-  points: Xy[];
-  /** Per arc t values, [] when the file had no C rows. */
-  replay: number[][];
-  /** Set when the file is an exercise file (its solution is the project above). */
-  exercise?: ExerciseDto;
-}
-
-/** An exercise: the whole solution and what of it the student supplies. */
-export interface ExerciseDto {
-  /** The paper's task 1..4 (the paper: see README.md), or null for one made from a curve. */
-  task: 1 | 2 | 3 | 4 | null;
-  seed: number | null;
-  /** The solution's curve type. */
-  curve: CurveId;
-  /** The solution's placed points (Hermite: P0, V0 tip, P1, V1 tip). */
-  points: Xy[];
-  /** Indices into points of what the student places, in order ([] for a sketch). */
-  hidden: number[];
-  /** Whether the curve is hidden and the answer is a freehand sketch. */
-  sketch: boolean;
-  /** The largest distance (canvas units) an answer's curve may have from the solution's. */
-  tolerance: number;
-  /** The names of what is asked, e.g. ["V0", "V1"]. */
-  asked: string[];
-}
+export type ApiError = Omit<AppError, "code" | "args"> & Partial<Pick<AppError, "code" | "args">>;
 
 /** How close an answer's curve is to the solution's, in canvas units. */
-export interface Verdict {
-  pass: boolean;
-  max: number;
-  mean: number;
-  tolerance: number;
-}
-
-/** The verdict with the answer's own curve, to draw it over the solution. */
-export interface Checked {
-  verdict: Verdict;
-  /** The answer's curve type; null for a sketch (a polyline). */
-  curve: CurveId | null;
-  /** The answer's placed points (the solution's with the answer in place), or the sketch. */
-  points: Xy[];
-}
-
-/** An exercise file that was read. */
-export interface OpenedExercise {
-  name: string;
-  exercise: ExerciseDto;
-}
+export type Verdict = Comparison;
 
 /** The project as the core needs it for export and images. */
-export interface ProjectDto {
-  curve: CurveId;
-  points: Xy[];
-  arcs: ArcSampling[];
-}
-
-/** Which CSV dialect to write. */
-export type CsvPreset = "canonical" | "spreadsheet";
+export type ProjectDto = Omit<CurveDto, "moved">;
 
 /** The payload of "curvelab://open-failed". */
 export interface OpenFailed {
@@ -193,10 +99,25 @@ export function toApiError(e: unknown): ApiError {
   return { kind: "internal", message: String(e) };
 }
 
-async function call<T>(cmd: string, args?: Record<string, unknown>): Promise<T> {
+/**
+ * Every command with its request and reply: the generated table, with the review's shapes (which
+ * the shell declares) filled in from `ReviewCommands` below.
+ */
+type Api = Omit<Commands, keyof ReviewCommands> & ReviewCommands;
+
+/**
+ * Invokes `cmd` with its `request` (null for none) and any `extra` arguments beside it; rejects
+ * with an ApiError.
+ */
+async function call<C extends keyof Api>(
+  cmd: C,
+  request: Api[C]["request"],
+  extra?: Record<string, unknown>,
+): Promise<Api[C]["reply"]> {
   const t0 = performance.now();
+  const args = request === null ? extra : { request, ...extra };
   try {
-    return await invoke<T>(cmd, args);
+    return await invoke<Api[C]["reply"]>(cmd, args);
   } catch (e) {
     throw toApiError(e);
   } finally {
@@ -206,12 +127,12 @@ async function call<T>(cmd: string, args?: Record<string, unknown>): Promise<T> 
 
 /** The app's version, as the Rust shell reports it. */
 export function appVersion(): Promise<string> {
-  return call<string>("app_version");
+  return call("app_version", null);
 }
 
 /** The ten curve types with their placement rules. */
 export function curveKinds(): Promise<KindInfo[]> {
-  return call<KindInfo[]>("curve_kinds");
+  return call("curve_kinds", null);
 }
 
 /** Samples a curve: flat little-endian f64 quadruples [arc, t, x, y]. */
@@ -221,14 +142,12 @@ export async function sampleCurve(
   arcs: ArcSampling[],
   moved?: number,
 ): Promise<Float64Array> {
-  const raw = await call<ArrayBuffer | number[] | Uint8Array | Float64Array>("sample_curve", {
-    request: curveRequest(curve, points, arcs, moved),
-  });
+  const raw = await call("sample_curve", curveRequest(curve, points, arcs, moved));
   return toFloat64(raw);
 }
 
 /** The `sample_curve` request, of both cores; `moved` only when given. */
-function curveRequest(curve: CurveId, points: Xy[], arcs: ArcSampling[], moved?: number) {
+function curveRequest(curve: CurveId, points: Xy[], arcs: ArcSampling[], moved?: number): CurveDto {
   return moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved };
 }
 
@@ -305,7 +224,7 @@ function toFloat64(raw: ArrayBuffer | number[] | Uint8Array | Float64Array): Flo
 
 /** from, from+step, … ending at exactly 1 (k·step computed, not accumulated). */
 export function stepTs(from: number, step: number): Promise<number[]> {
-  return call<number[]>("step_ts", { request: { from, step } });
+  return call("step_ts", { from, step });
 }
 
 /** Evaluates one arc at t with its basis weights and construction. */
@@ -315,7 +234,7 @@ export function evalCurve(
   arc: number,
   t: number,
 ): Promise<Evaluation> {
-  return call<Evaluation>("eval_curve", { request: { curve, points, arc, t } });
+  return call("eval_curve", { curve, points, arc, t });
 }
 
 /**
@@ -328,24 +247,22 @@ export function evalPoint(
   arc: number,
   t: number,
 ): Promise<Evaluation> {
-  return call<Evaluation>("eval_curve", {
-    request: { curve, points, arc, t, construction: false },
-  });
+  return call("eval_curve", { curve, points, arc, t, construction: false });
 }
 
 /** Shows the native open dialog; null when cancelled. */
 export function openProject(): Promise<OpenedProject | null> {
-  return call<OpenedProject | null>("open_project");
+  return call("open_project", null);
 }
 
 /** Opens the CSV project of a chosen file (a submission of the review). */
 export function openFile(file: string): Promise<OpenedProject> {
-  return call<OpenedProject>("open_file", { request: { file } });
+  return call("open_file", { file });
 }
 
 /** Reads a CSV project from its text (a built-in example); `name` is shown in messages. */
 export function importText(name: string, text: string): Promise<OpenedProject> {
-  return call<OpenedProject>("import_text", { request: { name, text } });
+  return call("import_text", { name, text });
 }
 
 /**
@@ -359,7 +276,7 @@ export function exportProject(
   file: string | null,
   name: string,
 ): Promise<Chosen | null> {
-  return call<Chosen | null>("export_project", { request: { project, preset, file, name } });
+  return call("export_project", { project, preset, file, name });
 }
 
 /** Saves a PNG of the project, suggesting the file name `name`; the path written, or null when cancelled. */
@@ -370,22 +287,22 @@ export function saveImage(
   indices: boolean,
   name: string,
 ): Promise<string | null> {
-  return call<string | null>("save_image", { request: { project, scale, grid, indices }, name });
+  return call("save_image", { project, scale, grid, indices }, { name });
 }
 
 /** Tells the shell whether there are unsaved changes (closing then asks first). */
 export async function setDirty(dirty: boolean): Promise<void> {
-  await call<null>("set_dirty", { request: { dirty } });
+  await call("set_dirty", { dirty });
 }
 
 /** The paper's task (1..4) for a seed: the same on every machine. */
 export function generateExercise(task: number, seed: number): Promise<ExerciseDto> {
-  return call<ExerciseDto>("generate_exercise", { request: { task, seed } });
+  return call("generate_exercise", { task, seed });
 }
 
 /** Scores an answer: the hidden points in order, or the sketch's polyline. */
 export function checkAnswer(exercise: ExerciseDto, answer: Xy[]): Promise<Checked> {
-  return call<Checked>("check_answer", { request: { exercise, answer } });
+  return call("check_answer", { exercise, answer });
 }
 
 /** An exercise from a curve, hiding the chosen entries (or the curve, for a sketch). */
@@ -395,17 +312,17 @@ export function makeExercise(
   sketch: boolean,
   tolerance: number | null,
 ): Promise<ExerciseDto> {
-  return call<ExerciseDto>("make_exercise", { request: { project, hidden, sketch, tolerance } });
+  return call("make_exercise", { project, hidden, sketch, tolerance });
 }
 
 /** Saves an exercise file where the user chooses; the path, or null when cancelled. */
 export function saveExercise(exercise: ExerciseDto, preset: CsvPreset): Promise<string | null> {
-  return call<string | null>("save_exercise", { request: { exercise, preset } });
+  return call("save_exercise", { exercise, preset });
 }
 
 /** Shows the open dialog for an exercise file; null when cancelled. */
 export function openExercise(): Promise<OpenedExercise | null> {
-  return call<OpenedExercise | null>("open_exercise");
+  return call("open_exercise", null);
 }
 
 /** Calls back when a CSV dropped on the window was read. */
@@ -419,14 +336,6 @@ export function onOpenFailed(cb: (p: OpenFailed) => void): Promise<UnlistenFn> {
 }
 
 // ---- teacher review ----------------------------------------------------------------------------
-
-/** How close a submission's curve is to the key's, in canvas units. */
-export interface Comparison {
-  max: number;
-  mean: number;
-  tolerance: number;
-  pass: boolean;
-}
 
 /** What the review knows of one submitted file. */
 export interface Submission {
@@ -470,6 +379,28 @@ export interface SummaryRow {
   line: number | null;
 }
 
+/**
+ * The review's requests and replies, which the desktop shell declares; by the generated table's
+ * names (`Pick` fails to compile when a review command there is renamed or gone).
+ */
+type ReviewCommands = Pick<
+  {
+    review_pick_files: { request: null; reply: Chosen[] | null };
+    review_pick_folder: { request: null; reply: Chosen[] | null };
+    review_list: { request: { items: string[] }; reply: Chosen[] | null };
+    review_stop_listing: { request: null; reply: null };
+    review_inspect: { request: { files: string[]; tolerance: number }; reply: Submission[] };
+    review_thumbnail: {
+      request: { file: string; scale: number; dark: boolean };
+      reply: Commands["review_thumbnail"]["reply"];
+    };
+    review_pick_key: { request: null; reply: ReviewKey | null };
+    review_set_key: { request: { file: string | null }; reply: ReviewKey | null };
+    review_export_summary: { request: { rows: SummaryRow[] }; reply: string | null };
+  },
+  Extract<DesktopCommand, `review_${string}`>
+>;
+
 /** The payload of "curvelab://review": the dropped files and folders, for the review to list. */
 export interface ReviewDrop {
   items: Chosen[];
@@ -493,12 +424,12 @@ export function reviewAvailable(): boolean {
 
 /** The native open dialog for several files; the chosen files, null when cancelled. */
 export function reviewPickFiles(): Promise<Chosen[] | null> {
-  return call<Chosen[] | null>("review_pick_files");
+  return call("review_pick_files", null);
 }
 
 /** The native folder dialog; the chosen folder, null when cancelled. */
 export function reviewPickFolder(): Promise<Chosen[] | null> {
-  return call<Chosen[] | null>("review_pick_folder");
+  return call("review_pick_folder", null);
 }
 
 /**
@@ -511,41 +442,39 @@ export function reviewList(
 ): Promise<Chosen[] | null> {
   // The browser has no review (its backend refuses at once), and no channel to hear from.
   const progress = IN_BROWSER ? null : new Channel<ListProgress>(onProgress);
-  return call<Chosen[] | null>("review_list", { request: { items }, progress });
+  return call("review_list", { items }, { progress });
 }
 
 /** Cancels the listing under way. */
 export async function reviewStopListing(): Promise<void> {
-  await call<null>("review_stop_listing");
+  await call("review_stop_listing", null);
 }
 
 /** Reads a batch of submissions (at most 200), scored against the key when there is one. */
 export function reviewInspect(files: string[], tolerance: number): Promise<Submission[]> {
-  return call<Submission[]>("review_inspect", { request: { files, tolerance } });
+  return call("review_inspect", { files, tolerance });
 }
 
 /** A small PNG picture of a submission, drawn by the core. */
 export async function reviewThumbnail(file: string, scale: number, dark: boolean): Promise<Blob> {
-  const raw = await call<ArrayBuffer | number[] | Uint8Array>("review_thumbnail", {
-    request: { file, scale, dark },
-  });
+  const raw = await call("review_thumbnail", { file, scale, dark });
   const bytes = raw instanceof ArrayBuffer ? new Uint8Array(raw) : Uint8Array.from(raw);
   return new Blob([bytes], { type: "image/png" });
 }
 
 /** The native open dialog for the key; null when cancelled (the key stays as it was). */
 export function reviewPickKey(): Promise<ReviewKey | null> {
-  return call<ReviewKey | null>("review_pick_key");
+  return call("review_pick_key", null);
 }
 
 /** Uses the chosen file `file` (a handle) as the key, or no key when null. */
 export function reviewSetKey(file: string | null): Promise<ReviewKey | null> {
-  return call<ReviewKey | null>("review_set_key", { request: { file } });
+  return call("review_set_key", { file });
 }
 
 /** Writes the summary CSV through the save dialog; the path written, null when cancelled. */
 export function reviewExportSummary(rows: SummaryRow[]): Promise<string | null> {
-  return call<string | null>("review_export_summary", { request: { rows } });
+  return call("review_export_summary", { rows });
 }
 
 /** Calls back when several files or a folder were dropped on the window. */

@@ -2,14 +2,16 @@
 
 use curvelab_core::{basis, step_ts_from, Construction, CurveFamily, CurveKind, Step};
 use serde::{Deserialize, Serialize};
+use ts_rs::TS;
 
 use crate::dto::{xy, CurveDto, Xy};
 use crate::error::CmdResult;
 
 /// What the UI needs to know about a curve type to let the user place its points.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, TS)]
 #[serde(rename_all = "camelCase")]
 pub struct KindInfo {
+    #[ts(as = "CurveKind")]
     id: &'static str,
     label: &'static str,
     family: CurveFamily,
@@ -61,7 +63,7 @@ pub fn sample_flat(request: &CurveDto) -> CmdResult<Vec<f64>> {
 }
 
 /// A change of Δt in the middle of an arc.
-#[derive(Debug, Clone, Copy, Deserialize)]
+#[derive(Debug, Clone, Copy, Deserialize, TS)]
 pub struct StepFrom {
     from: f64,
     step: f64,
@@ -73,8 +75,9 @@ pub fn step_ts(request: StepFrom) -> CmdResult<Vec<f64>> {
 }
 
 /// One arc at one t, as the UI asks for it.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, TS)]
 pub struct EvalRequest {
+    #[ts(as = "CurveKind")]
     curve: String,
     points: Vec<Xy>,
     arc: usize,
@@ -82,16 +85,13 @@ pub struct EvalRequest {
     /// Whether to build the whole construction; without it a Bézier's has only its control
     /// points (level 0), which is all the formula panel needs: the full de Casteljau scheme of
     /// a 200-point curve is 20 000 points on every drag step.
-    #[serde(default = "yes")]
-    construction: bool,
-}
-
-const fn yes() -> bool {
-    true
+    #[serde(default)]
+    #[ts(optional)]
+    construction: Option<bool>,
 }
 
 /// Everything about one point of the curve: where, which way, who pulls how much, how it is built.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, TS)]
 #[serde(rename_all = "camelCase")]
 pub struct Evaluation {
     point: Xy,
@@ -119,7 +119,9 @@ pub fn eval_curve(request: EvalRequest) -> CmdResult<Evaluation> {
         weights: eval.weights,
         weighted: eval.weighted,
         basis: eval.basis,
-        construction: if request.construction || curve.kind().family() != CurveFamily::Bezier {
+        construction: if request.construction.unwrap_or(true)
+            || curve.kind().family() != CurveFamily::Bezier
+        {
             curve.construction(request.arc, request.t)?.into()
         } else {
             ConstructionDto::Bezier {
@@ -131,8 +133,9 @@ pub fn eval_curve(request: EvalRequest) -> CmdResult<Evaluation> {
 }
 
 /// [`Construction`] with every point and vector as `[x, y]`, as the UI draws it.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, TS)]
 #[serde(tag = "type", rename_all = "lowercase")]
+#[ts(rename = "Construction")]
 pub enum ConstructionDto {
     /// The de Casteljau levels at t: `levels[0]` are the control points, the last level is the
     /// single point at t.
@@ -187,7 +190,7 @@ impl From<Construction> for ConstructionDto {
 }
 
 /// Which basis functions to tabulate: the curve type and, for Bézier, its degree.
-#[derive(Debug, Clone, Copy, Deserialize)]
+#[derive(Debug, Clone, Copy, Deserialize, TS)]
 pub struct BasisRequest {
     curve: CurveKind,
     degree: usize,
@@ -195,7 +198,7 @@ pub struct BasisRequest {
 }
 
 /// The basis functions over t in [0, 1], for the formula panel's plot.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, TS)]
 pub struct BasisTable {
     ts: Vec<f64>,
     /// `values[i][k]`: function i at `ts[k]`.

@@ -1,8 +1,9 @@
 //! The exercise operations: generate a task, check an answer, make an exercise from a curve,
 //! write and read exercise files (as text and bytes).
 
-use curvelab_core::{Exercise, Project, Task, Verdict, DEFAULT_TOLERANCE};
+use curvelab_core::{CurveKind, Exercise, Project, Task, Verdict, DEFAULT_TOLERANCE};
 use serde::{Deserialize, Serialize};
+use ts_rs::TS;
 
 use super::Preset;
 use crate::dto::{to_points, xy, CurveDto, Xy};
@@ -10,17 +11,20 @@ use crate::error::{AppError, CmdResult};
 
 /// An exercise as the UI holds it. `points` is the whole solution (the UI hides
 /// the `hidden` entries, or the curve for a sketch, until asked to show it).
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize, TS)]
 #[serde(rename_all = "camelCase")]
 pub struct ExerciseDto {
     /// The paper's task 1 … 4 (the paper: see `curvelab-core`'s crate docs), or `None` for one
     /// made from a curve.
+    #[ts(type = "1 | 2 | 3 | 4 | null")]
     task: Option<u8>,
     /// The seed of a generated task. Read leniently: a seed beyond 2^53 comes back from
     /// JavaScript rounded, and is then dropped rather than refused.
     #[serde(default, deserialize_with = "lenient_seed")]
+    #[ts(type = "number | null")]
     seed: Option<u64>,
     /// The solution's curve id.
+    #[ts(as = "CurveKind")]
     curve: String,
     /// The solution's placed points (Hermite: P0, V0 tip, P1, V1 tip).
     points: Vec<Xy>,
@@ -76,7 +80,7 @@ fn lenient_seed<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<u64>, D
 }
 
 /// The request of `generate_exercise`.
-#[derive(Debug, Clone, Copy, Deserialize)]
+#[derive(Debug, Clone, Copy, Deserialize, TS)]
 pub struct GenerateRequest {
     task: u8,
     seed: u64,
@@ -92,7 +96,7 @@ pub fn generate_exercise(request: GenerateRequest) -> CmdResult<ExerciseDto> {
 }
 
 /// The request of `check_answer`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, TS)]
 pub struct CheckRequest {
     exercise: ExerciseDto,
     /// The points of the hidden entries in order, or the sketch's polyline.
@@ -100,11 +104,12 @@ pub struct CheckRequest {
 }
 
 /// The verdict on an answer, with the answer's own curve for drawing it over the key's.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, TS)]
 #[serde(rename_all = "camelCase")]
 pub struct Checked {
     verdict: Verdict,
     /// The curve id of the answer's curve; `None` for a sketch.
+    #[ts(as = "Option<CurveKind>")]
     curve: Option<&'static str>,
     /// The answer's placed points (the solution's with the answer in place), or the sketch.
     points: Vec<Xy>,
@@ -124,7 +129,7 @@ pub fn check_answer(request: CheckRequest) -> CmdResult<Checked> {
 }
 
 /// The request of `make_exercise`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, TS)]
 pub struct MakeRequest {
     project: CurveDto,
     hidden: Vec<usize>,
@@ -150,14 +155,14 @@ pub fn make_exercise(request: MakeRequest) -> CmdResult<ExerciseDto> {
 }
 
 /// The request of `save_exercise`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, TS)]
 pub struct SaveExerciseRequest {
     exercise: ExerciseDto,
     preset: Preset,
 }
 
 /// An exercise file to be written: the name to suggest and its text.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, TS)]
 pub struct ExerciseFile {
     /// `task1-seed17.csv` for a generated task, else `exercise.csv`.
     pub name: String,
@@ -177,7 +182,7 @@ pub fn exercise_file(request: &SaveExerciseRequest) -> CmdResult<ExerciseFile> {
 }
 
 /// An exercise read from a file.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, TS)]
 #[serde(rename_all = "camelCase")]
 pub struct OpenedExercise {
     name: String,

@@ -4,6 +4,7 @@
 
 use curvelab_core::{CsvPreset, RenderOptions, Scene, MAX_CSV_BYTES};
 use serde::Deserialize;
+use ts_rs::TS;
 
 use super::ExerciseDto;
 use crate::dto::{xy, CurveDto, OpenedProject};
@@ -32,7 +33,7 @@ pub fn parse_project(bytes: &[u8], name: &str) -> CmdResult<OpenedProject> {
 }
 
 /// The request of `import_text`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, TS)]
 pub struct ImportText {
     name: String,
     text: String,
@@ -52,8 +53,9 @@ pub fn import_text(request: ImportText) -> CmdResult<OpenedProject> {
 }
 
 /// The CSV dialects the UI offers.
-#[derive(Debug, Clone, Copy, Deserialize)]
+#[derive(Debug, Clone, Copy, Deserialize, TS)]
 #[serde(rename_all = "lowercase")]
+#[ts(rename = "CsvPreset")]
 pub enum Preset {
     /// [`CsvPreset::Canonical`]: `,`, decimal point, LF.
     Canonical,
@@ -81,7 +83,7 @@ pub fn csv_text(project: &CurveDto, preset: Preset) -> CmdResult<String> {
 }
 
 /// The request of `save_image`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, TS)]
 pub struct ImageRequest {
     project: CurveDto,
     scale: f32,

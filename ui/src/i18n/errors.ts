@@ -1,17 +1,16 @@
 // An error of the core or the shell in the current language: its code's catalog text with the
 // arguments filled in, numbers in the language's style, and the file, line and column placed as
 // the language puts them. An unknown code falls back to the English message the error carries.
+import type { AppError } from "../protocol.gen";
 import { en, type MessageKey } from "./en";
 import { type Lang, language, t } from "./index";
 
-/** What the UI needs of an error a command rejected with. */
-export interface CodedError {
-  message: string;
-  code?: string;
-  args?: Record<string, string | number | null>;
-  line?: number;
-  column?: number;
-}
+/**
+ * What the UI needs of an error a command rejected with: the protocol's `AppError` (generated
+ * from the Rust type), of which an error the UI made itself has no `code` and `args`.
+ */
+export type CodedError = Pick<AppError, "message" | "line" | "column"> &
+  Partial<Pick<AppError, "code" | "args">>;
 
 /** Arguments that name a thing the catalog words: curve types, picture points, file actions. */
 const WORDED: Record<string, string> = {

@@ -1,0 +1,97 @@
+//! The TypeScript side of the boundary, generated from the Rust types by `ts-rs`, which reads
+//! their serde attributes (renames, tags, skipped fields), so the declarations say what the JSON
+//! on the wire is. Written to the one checked-in file [`GENERATED`]; the test below compares it
+//! with a fresh generation and, with `CURVELAB_WRITE_JSON=1`, rewrites it.
+
+use curvelab_core::{ArcSampling, Arg, Comparison, CurveFamily, CurveKind, Quoted, Step};
+use ts_rs::{Config, TS};
+
+use crate::dto::{Chosen, CurveDto, DirtyRequest, ExportRequest, OpenFileRequest, OpenedProject};
+use crate::error::{AppError, ErrorKind};
+use crate::ops::{
+    BasisRequest, BasisTable, CheckRequest, Checked, ConstructionDto, EvalRequest, Evaluation,
+    ExerciseDto, ExerciseFile, GenerateRequest, ImageRequest, ImportText, KindInfo, MakeRequest,
+    OpenedExercise, Preset, SaveExerciseRequest, StepFrom,
+};
+
+/// The checked-in file, from the repository root.
+pub const GENERATED: &str = "ui/src/protocol.gen.ts";
+
+/// The declaration of each type, in the order of the file.
+macro_rules! declarations {
+    ($cfg:expr; $($ty:ty),* $(,)?) => {
+        vec![$(export::<$ty>($cfg)),*]
+    };
+}
+
+/// `export type T = …;`, with the type's doc comment above it.
+fn export<T: TS + 'static>(cfg: &Config) -> String {
+    let docs = T::docs().unwrap_or_default();
+    format!("{docs}export {}", T::decl(cfg))
+}
+
+/// The whole text of [`GENERATED`].
+#[must_use]
+pub fn typescript() -> String {
+    // JSON has one kind of number: a u64 (an exercise's seed) crosses as a number too.
+    let cfg = Config::new().with_large_int("number");
+    let types: Vec<String> = declarations![&cfg;
+        CurveKind, CurveFamily, Step, ArcSampling, Comparison, Quoted, Arg,
+        ErrorKind, AppError,
+        CurveDto, Chosen, OpenedProject, OpenFileRequest, ExportRequest, DirtyRequest,
+        KindInfo, StepFrom, EvalRequest, Evaluation, ConstructionDto, BasisRequest, BasisTable,
+        ImportText, Preset, ImageRequest,
+        ExerciseDto, GenerateRequest, CheckRequest, Checked, MakeRequest, SaveExerciseRequest,
+        ExerciseFile, OpenedExercise,
+    ];
+    let mut out = String::from(
+        "// Generated from the Rust types of curvelab-protocol and curvelab-core by ts-rs (see\n\
+         // protocol/src/ts.rs): do not edit. After changing those types or the command table\n\
+         // (protocol/src/commands.rs), regenerate: CURVELAB_WRITE_JSON=1 cargo test -p curvelab-protocol\n\n",
+    );
+    for t in types {
+        out += &t;
+        out += "\n\n";
+    }
+    out += "/** Every command the page invokes, with its request (sent as `request`) and its reply. */\n";
+    out += "export type Commands = {\n";
+    out += &crate::commands::typescript_map(&cfg);
+    out += "};\n\n";
+    out += &names(
+        "The commands whose work both front ends share, the WebAssembly build exporting each by its name.",
+        "CoreCommand",
+        crate::commands::Serves::Core,
+    );
+    out += &names(
+        "The commands the browser's page answers with its own pickers and downloads.",
+        "PageCommand",
+        crate::commands::Serves::Page,
+    );
+    out += &names(
+        "The commands only the desktop app serves; the browser's backend refuses them.",
+        "DesktopCommand",
+        crate::commands::Serves::Desktop,
+    );
+    out
+}
+
+/// `export type Name = "a" | "b";` for the commands that `serves` serves.
+fn names(doc: &str, name: &str, serves: crate::commands::Serves) -> String {
+    let list: Vec<String> = crate::commands::ALL
+        .iter()
+        .filter(|c| c.serves == serves)
+        .map(|c| format!("\"{}\"", c.name))
+        .collect();
+    format!("/** {doc} */\nexport type {name} = {};\n", list.join(" | "))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::checked_in::assert_text_checked_in;
+
+    #[test]
+    fn the_typescript_of_the_boundary_is_current() {
+        assert_text_checked_in(GENERATED, &typescript());
+    }
+}

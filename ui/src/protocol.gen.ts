@@ -1,0 +1,436 @@
+// Generated from the Rust types of curvelab-protocol and curvelab-core by ts-rs (see
+// protocol/src/ts.rs): do not edit. After changing those types or the command table
+// (protocol/src/commands.rs), regenerate: CURVELAB_WRITE_JSON=1 cargo test -p curvelab-protocol
+
+/**
+ * One of the ten curve types, named as the paper names them.
+ *
+ * "Degree" counts arcs for Hermite (each arc is a cubic) and the polynomial
+ * degree for Bézier.
+ */
+export type CurveKind = "hermite-1" | "hermite-2" | "hermite-3" | "hermite-n" | "bezier-1" | "bezier-2" | "bezier-3" | "bezier-n" | "coons-4" | "coons-n";
+
+/**
+ * Interpolation (Hermite) or approximation (Bézier, Coons).
+ */
+export type CurveFamily = "hermite" | "bezier" | "coons";
+
+/**
+ * A validated sampling step Δt, in [`Step::MIN`, `Step::MAX`].
+ *
+ * In JSON it is a plain number; deserializing validates it like [`Step::new`].
+ */
+export type Step = number;
+
+/**
+ * How one arc is sampled. In JSON: `{"step": 0.01}` or `{"ts": [0, 0.5, 1]}`.
+ */
+export type ArcSampling = { "step": Step } | { "ts": Array<number> };
+
+/**
+ * How close a submission's curve is to the key's, in canvas units.
+ */
+export type Comparison = { 
+/**
+ * The largest distance between the curves (discrete Hausdorff).
+ */
+max: number, 
+/**
+ * The mean distance between the curves (over arc length, both ways).
+ */
+mean: number, 
+/**
+ * The tolerance the answer was checked against.
+ */
+tolerance: number, 
+/**
+ * Whether `max ≤ tolerance`.
+ */
+pass: boolean, };
+
+/**
+ * Text from a file, as a message quotes it: at most [`QUOTE_CHARS`] characters, cut with an
+ * ellipsis (`…`) when the text is longer, and every character that could change how the rest
+ * of the message is shown escaped as Rust writes it (`\u{1b}`, `\n`, `\t`, see [`shown`]).
+ *
+ * The only way to make one is [`Quoted::new`] (or `From<&str>`, which calls it), so an error
+ * that holds a `Quoted` can never carry a field of 31 MB or a terminal's escape sequence.
+ */
+export type Quoted = string;
+
+/**
+ * One argument of an error message: a count, a number, the core's own text, or text from the
+ * file (an excerpt, see [`Quoted`]).
+ */
+export type Arg = number | number | string | Quoted;
+
+/**
+ * What sort of failure a command reports; the UI picks its wording and hint by it.
+ */
+export type ErrorKind = "invalid-input" | "csv" | "io" | "internal";
+
+/**
+ * A command's error, as the UI receives it.
+ */
+export type AppError = { 
+/**
+ * The sort of failure.
+ */
+kind: ErrorKind, 
+/**
+ * What went wrong, as a stable code (`csv.bad-number`): the UI words it in its language.
+ */
+code: string, 
+/**
+ * The arguments of that wording, by name (`value`, `line`, `file`, …).
+ */
+args: { [key in string]: Arg }, 
+/**
+ * The same in English, a sentence a student can read as it is.
+ */
+message: string, 
+/**
+ * The line of a file the error is about, when there is one.
+ */
+line?: number, 
+/**
+ * The column of that line, when there is one.
+ */
+column?: number, };
+
+/**
+ * A curve as the UI holds it: type, placed points, per-arc sampling.
+ */
+export type CurveDto = { 
+/**
+ * The curve id, e.g. `hermite-n`.
+ */
+curve: CurveKind, 
+/**
+ * The ordered placed points (Hermite: P0, V0 tip, P1, V1 tip, …).
+ */
+points: Array<[number, number]>, 
+/**
+ * One sampling per arc (`{"step": Δt}` or `{"ts": [...]}`); the last repeats; empty means Δt 0.01.
+ */
+arcs: Array<ArcSampling>, 
+/**
+ * The one entry that moved since the last sampling, if only one did: then only the arcs it
+ * shapes are sampled (a dragged point of a 200-point Coons curve reshapes four of 197).
+ */
+moved?: number, };
+
+/**
+ * A file or folder the user chose, as the page knows it: a handle to name it by in later
+ * requests, and words to show. No request takes a path: `shown` is for the eyes only.
+ */
+export type Chosen = { 
+/**
+ * The opaque handle the shell gave for it (see `chosen.rs` in the shell).
+ */
+handle: string, 
+/**
+ * Its file name, e.g. `task1.csv`.
+ */
+name: string, 
+/**
+ * Where it is, for messages and tooltips.
+ */
+shown: string, };
+
+/**
+ * A project read from a file, as the UI receives it.
+ */
+export type OpenedProject = { 
+/**
+ * The file the project belongs to, where Export writes without asking: only a file the user
+ * opened as their project has one (not an example, not a student's submission in the review).
+ */
+file: Chosen | null, 
+/**
+ * The file name, for messages ("12 points read from task3.csv").
+ */
+name: string, 
+/**
+ * The curve type the file names, if it names one.
+ */
+curve: CurveKind | null, 
+/**
+ * The placed points in order.
+ */
+points: Array<[number, number]>, 
+/**
+ * Per arc, the t values of the file's C rows (empty when it had none).
+ */
+replay: Array<Array<number>>, 
+/**
+ * The exercise, when the file is an exercise file (its solution is the project above).
+ */
+exercise?: ExerciseDto, };
+
+/**
+ * The request of `open_file` (the desktop's): a file by its handle.
+ */
+export type OpenFileRequest = { 
+/**
+ * The handle of a file the user chose.
+ */
+file: string, };
+
+/**
+ * The request of `export_project`: the project as CSV, to its file or where the user chooses.
+ */
+export type ExportRequest = { 
+/**
+ * The project.
+ */
+project: CurveDto, 
+/**
+ * The CSV dialect to write.
+ */
+preset: CsvPreset, 
+/**
+ * The project's file (a handle), to write without asking; `None` asks where (Save As).
+ */
+file: string | null, 
+/**
+ * The name the Save As dialog suggests.
+ */
+name?: string, };
+
+/**
+ * The request of `set_dirty`: whether the project has unsaved changes.
+ */
+export type DirtyRequest = { 
+/**
+ * True when it has.
+ */
+dirty: boolean, };
+
+/**
+ * What the UI needs to know about a curve type to let the user place its points.
+ */
+export type KindInfo = { id: CurveKind, label: string, family: CurveFamily, hasVectors: boolean, fixedPoints: number | null, minPoints: number, 
+/**
+ * The most control points P the core takes for this kind: the interface's limit too.
+ */
+maxPoints: number, };
+
+/**
+ * A change of Δt in the middle of an arc.
+ */
+export type StepFrom = { from: number, step: number, };
+
+/**
+ * One arc at one t, as the UI asks for it.
+ */
+export type EvalRequest = { curve: CurveKind, points: Array<[number, number]>, arc: number, t: number, 
+/**
+ * Whether to build the whole construction; without it a Bézier's has only its control
+ * points (level 0), which is all the formula panel needs: the full de Casteljau scheme of
+ * a 200-point curve is 20 000 points on every drag step.
+ */
+construction?: boolean, };
+
+/**
+ * Everything about one point of the curve: where, which way, who pulls how much, how it is built.
+ */
+export type Evaluation = { point: [number, number], derivative: [number, number], weights: Array<number>, weighted: Array<number>, basis: Array<number>, construction: Construction, rPoints: Array<[number, number]>, };
+
+/**
+ * [`Construction`] with every point and vector as `[x, y]`, as the UI draws it.
+ */
+export type Construction = { "type": "bezier", 
+/**
+ * Levels of the de Casteljau scheme.
+ */
+levels: Array<Array<[number, number]>>, } | { "type": "hermite", 
+/**
+ * Start point `P_j`.
+ */
+p0: [number, number], 
+/**
+ * End point `P_(j+1)`.
+ */
+p1: [number, number], 
+/**
+ * Tangent at the start, `V_j = tip_j − P_j`.
+ */
+v0: [number, number], 
+/**
+ * Tangent at the end, `V_(j+1)`.
+ */
+v1: [number, number], } | { "type": "coons", 
+/**
+ * `P_j..P_(j+3)`.
+ */
+controls: Array<[number, number]>, 
+/**
+ * `R(j)`.
+ */
+r0: [number, number], 
+/**
+ * `R(j+1)`.
+ */
+r1: [number, number], };
+
+/**
+ * Which basis functions to tabulate: the curve type and, for Bézier, its degree.
+ */
+export type BasisRequest = { curve: CurveKind, degree: number, samples: number, };
+
+/**
+ * The basis functions over t in [0, 1], for the formula panel's plot.
+ */
+export type BasisTable = { ts: Array<number>, 
+/**
+ * `values[i][k]`: function i at `ts[k]`.
+ */
+values: Array<Array<number>>, };
+
+/**
+ * The request of `import_text`.
+ */
+export type ImportText = { name: string, text: string, };
+
+/**
+ * The CSV dialects the UI offers.
+ */
+export type CsvPreset = "canonical" | "spreadsheet";
+
+/**
+ * The request of `save_image`.
+ */
+export type ImageRequest = { project: CurveDto, scale: number, grid: boolean, indices: boolean, };
+
+/**
+ * An exercise as the UI holds it. `points` is the whole solution (the UI hides
+ * the `hidden` entries, or the curve for a sketch, until asked to show it).
+ */
+export type ExerciseDto = { 
+/**
+ * The paper's task 1 … 4 (the paper: see `curvelab-core`'s crate docs), or `None` for one
+ * made from a curve.
+ */
+task: 1 | 2 | 3 | 4 | null, 
+/**
+ * The seed of a generated task. Read leniently: a seed beyond 2^53 comes back from
+ * JavaScript rounded, and is then dropped rather than refused.
+ */
+seed: number | null, 
+/**
+ * The solution's curve id.
+ */
+curve: CurveKind, 
+/**
+ * The solution's placed points (Hermite: P0, V0 tip, P1, V1 tip).
+ */
+points: Array<[number, number]>, 
+/**
+ * Indices into `points` of what the student places, in order.
+ */
+hidden: Array<number>, 
+/**
+ * Whether the answer is a freehand sketch of the (hidden) curve.
+ */
+sketch: boolean, 
+/**
+ * The largest distance (canvas units) an answer may have.
+ */
+tolerance: number, 
+/**
+ * The names of what is asked, e.g. `["V0", "V1"]` (filled in from the core's exercise).
+ */
+asked: Array<string>, };
+
+/**
+ * The request of `generate_exercise`.
+ */
+export type GenerateRequest = { task: number, seed: number, };
+
+/**
+ * The request of `check_answer`.
+ */
+export type CheckRequest = { exercise: ExerciseDto, 
+/**
+ * The points of the hidden entries in order, or the sketch's polyline.
+ */
+answer: Array<[number, number]>, };
+
+/**
+ * The verdict on an answer, with the answer's own curve for drawing it over the key's.
+ */
+export type Checked = { verdict: Comparison, 
+/**
+ * The curve id of the answer's curve; `None` for a sketch.
+ */
+curve: CurveKind | null, 
+/**
+ * The answer's placed points (the solution's with the answer in place), or the sketch.
+ */
+points: Array<[number, number]>, };
+
+/**
+ * The request of `make_exercise`.
+ */
+export type MakeRequest = { project: CurveDto, hidden: Array<number>, sketch: boolean, tolerance: number | null, };
+
+/**
+ * The request of `save_exercise`.
+ */
+export type SaveExerciseRequest = { exercise: ExerciseDto, preset: CsvPreset, };
+
+/**
+ * An exercise file to be written: the name to suggest and its text.
+ */
+export type ExerciseFile = { 
+/**
+ * `task1-seed17.csv` for a generated task, else `exercise.csv`.
+ */
+name: string, 
+/**
+ * The file's text, in the dialect asked for.
+ */
+text: string, };
+
+/**
+ * An exercise read from a file.
+ */
+export type OpenedExercise = { name: string, exercise: ExerciseDto, };
+
+/** Every command the page invokes, with its request (sent as `request`) and its reply. */
+export type Commands = {
+  app_version: { request: null; reply: string };
+  curve_kinds: { request: null; reply: Array<KindInfo> };
+  sample_curve: { request: CurveDto; reply: ArrayBuffer | number[] | Uint8Array | Float64Array };
+  step_ts: { request: StepFrom; reply: Array<number> };
+  eval_curve: { request: EvalRequest; reply: Evaluation };
+  basis_table: { request: BasisRequest; reply: BasisTable };
+  open_project: { request: null; reply: OpenedProject | null };
+  open_file: { request: OpenFileRequest; reply: OpenedProject };
+  import_text: { request: ImportText; reply: OpenedProject };
+  export_project: { request: ExportRequest; reply: Chosen | null };
+  save_image: { request: ImageRequest; reply: string | null };
+  set_dirty: { request: DirtyRequest; reply: null };
+  review_pick_files: { request: null; reply: unknown };
+  review_pick_folder: { request: null; reply: unknown };
+  review_list: { request: unknown; reply: unknown };
+  review_stop_listing: { request: null; reply: null };
+  review_inspect: { request: unknown; reply: unknown };
+  review_thumbnail: { request: unknown; reply: ArrayBuffer | number[] | Uint8Array };
+  review_pick_key: { request: null; reply: unknown };
+  review_set_key: { request: unknown; reply: unknown };
+  review_export_summary: { request: unknown; reply: unknown };
+  generate_exercise: { request: GenerateRequest; reply: ExerciseDto };
+  check_answer: { request: CheckRequest; reply: Checked };
+  make_exercise: { request: MakeRequest; reply: ExerciseDto };
+  save_exercise: { request: SaveExerciseRequest; reply: string | null };
+  open_exercise: { request: null; reply: OpenedExercise | null };
+};
+
+/** The commands whose work both front ends share, the WebAssembly build exporting each by its name. */
+export type CoreCommand = "app_version" | "curve_kinds" | "sample_curve" | "step_ts" | "eval_curve" | "basis_table" | "import_text" | "generate_exercise" | "check_answer" | "make_exercise";
+/** The commands the browser's page answers with its own pickers and downloads. */
+export type PageCommand = "open_project" | "export_project" | "save_image" | "set_dirty" | "save_exercise" | "open_exercise";
+/** The commands only the desktop app serves; the browser's backend refuses them. */
+export type DesktopCommand = "open_file" | "review_pick_files" | "review_pick_folder" | "review_list" | "review_stop_listing" | "review_inspect" | "review_thumbnail" | "review_pick_key" | "review_set_key" | "review_export_summary";
