@@ -15,6 +15,24 @@ use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::wasm_bindgen;
 
+/// Every `core` command of the protocol's table (`curvelab_protocol::commands`) is exported here
+/// under its own name, taking the request's JSON text: one missing or renamed fails to compile.
+/// The `page` commands the browser's page answers itself, over the functions after them here
+/// (`open_bytes`, `export_csv`, `render_png`, `exercise_file`, `open_exercise_bytes`).
+macro_rules! exported {
+    ($($serves:ident $name:ident: $request:ty => $reply:ty;)*) => {
+        $(exported!(@one $serves $name);)*
+    };
+    (@one core $name:ident) => {
+        const _: () = {
+            let _ = $name;
+        };
+    };
+    (@one $serves:ident $name:ident) => {};
+}
+
+curvelab_protocol::with_commands!(exported);
+
 /// A reply, or the JSON text of the error the UI receives.
 type Reply<T> = Result<T, String>;
 

@@ -5,6 +5,14 @@
 import init, * as core from "curvelab-wasm";
 import type { ApiError, Chosen, OpenedExercise, OpenedProject } from "../api";
 import { t } from "../i18n";
+import type {
+  Commands,
+  CoreCommand,
+  DesktopCommand,
+  ExportRequest,
+  ImageRequest,
+  PageCommand,
+} from "../protocol.gen";
 import { type FileType, pickFile, saveFile } from "./files";
 
 /** The event shape of Tauri's `listen`, which api.ts unwraps. */
@@ -61,49 +69,65 @@ function emit(event: string, payload: unknown): void {
   for (const h of listeners.get(event) ?? []) h({ payload });
 }
 
+/** What the browser answers a command with: its reply, or a promise of it. */
+type Answer<C extends keyof Commands> = (
+  request: Commands[C]["request"],
+  args: Record<string, unknown>,
+) => Commands[C]["reply"] | Promise<Commands[C]["reply"]>;
+
+/** The JSON text of a request, for the core's functions. */
+const text = (request: unknown) => JSON.stringify(request ?? null);
+
+/**
+ * Every command the browser serves, by the generated table (protocol.gen.ts): a command added,
+ * renamed or retyped there fails to compile here until it is answered. The desktop's alone
+ * (`DesktopCommand`: the teacher's review, reading a file by its handle) are refused in `run`.
+ */
+const ANSWERS: { [C in CoreCommand | PageCommand]: Answer<C> } = {
+  app_version: () => core.app_version(),
+  curve_kinds: () => JSON.parse(call(() => core.curve_kinds())),
+  sample_curve: (request) => call(() => core.sample_curve(text(request))),
+  step_ts: (request) => JSON.parse(call(() => core.step_ts(text(request)))),
+  eval_curve: (request) => JSON.parse(call(() => core.eval_curve(text(request)))),
+  basis_table: (request) => JSON.parse(call(() => core.basis_table(text(request)))),
+  import_text: (request) => JSON.parse(call(() => core.import_text(text(request)))),
+  open_project: () => openProject(),
+  export_project: (request) => exportProject(request),
+  save_image: (request, args) => saveImage(request, String(args.name ?? "curve.png")),
+  set_dirty: (request) => {
+    dirty = request.dirty;
+    return null;
+  },
+  generate_exercise: (request) => JSON.parse(call(() => core.generate_exercise(text(request)))),
+  check_answer: (request) => JSON.parse(call(() => core.check_answer(text(request)))),
+  make_exercise: (request) => JSON.parse(call(() => core.make_exercise(text(request)))),
+  save_exercise: (request) => saveExercise(text(request)),
+  open_exercise: () => openExercise(),
+};
+
+/** The desktop's commands, which the browser refuses. */
+const DESKTOP: { [C in DesktopCommand]: true } = {
+  open_file: true,
+  review_pick_files: true,
+  review_pick_folder: true,
+  review_list: true,
+  review_stop_listing: true,
+  review_inspect: true,
+  review_thumbnail: true,
+  review_pick_key: true,
+  review_set_key: true,
+  review_export_summary: true,
+};
+
 async function run(cmd: string, request: unknown, args: Record<string, unknown>): Promise<unknown> {
-  const json = JSON.stringify(request ?? null);
-  switch (cmd) {
-    case "app_version":
-      return core.app_version();
-    case "curve_kinds":
-      return JSON.parse(call(() => core.curve_kinds()));
-    case "sample_curve":
-      return call(() => core.sample_curve(json));
-    case "step_ts":
-      return JSON.parse(call(() => core.step_ts(json)));
-    case "eval_curve":
-      return JSON.parse(call(() => core.eval_curve(json)));
-    case "basis_table":
-      return JSON.parse(call(() => core.basis_table(json)));
-    case "import_text":
-      return JSON.parse(call(() => core.import_text(json)));
-    case "open_project":
-      return openProject();
-    case "open_file":
-      throw fail("io", t("web.openPath"));
-    case "export_project":
-      return exportProject(request as ExportRequest);
-    case "save_image":
-      return saveImage(request as Record<string, unknown>, String(args.name ?? "curve.png"));
-    case "set_dirty":
-      dirty = (request as { dirty: boolean }).dirty;
-      return null;
-    case "generate_exercise":
-      return JSON.parse(call(() => core.generate_exercise(json)));
-    case "check_answer":
-      return JSON.parse(call(() => core.check_answer(json)));
-    case "make_exercise":
-      return JSON.parse(call(() => core.make_exercise(json)));
-    case "save_exercise":
-      return saveExercise(json);
-    case "open_exercise":
-      return openExercise();
-    default:
-      // The teacher's review reads many files and whole folders again and again: the desktop's.
-      if (cmd.startsWith("review_")) throw fail("invalid-input", t("web.reviewDesktop"));
-      throw fail("internal", t("web.unknownCommand", { name: cmd }));
+  if (Object.hasOwn(ANSWERS, cmd)) {
+    const answer = ANSWERS[cmd as keyof typeof ANSWERS] as Answer<keyof typeof ANSWERS>;
+    return answer(request as never, args);
   }
+  if (cmd === "open_file") throw fail("io", t("web.openPath"));
+  // The teacher's review reads many files and whole folders again and again: the desktop's.
+  if (Object.hasOwn(DESKTOP, cmd)) throw fail("invalid-input", t("web.reviewDesktop"));
+  throw fail("internal", t("web.unknownCommand", { name: cmd }));
 }
 
 /** Runs a core function; its thrown JSON becomes the ApiError, a crash an internal error. */
@@ -166,15 +190,6 @@ async function saveExercise(json: string): Promise<string | null> {
   return saved ? saved.name : null;
 }
 
-interface ExportRequest {
-  project: unknown;
-  preset: string;
-  /** The project's file (a handle of `chosen`); null asks where. */
-  file: string | null;
-  /** The name to suggest (or download as) when asking. */
-  name: string;
-}
-
 async function exportProject(request: ExportRequest): Promise<Chosen | null> {
   const text = call(() =>
     core.export_csv(JSON.stringify({ project: request.project, preset: request.preset })),
@@ -184,14 +199,21 @@ async function exportProject(request: ExportRequest): Promise<Chosen | null> {
   // Written back only through the handle of a file the user opened as theirs; else asked.
   const handle = target?.handle ?? null;
   const saved = await guarded("csv", () =>
-    saveFile(win, "csv", text, target?.name ?? request.name, handle, handle === null),
+    saveFile(
+      win,
+      "csv",
+      text,
+      target?.name ?? request.name ?? "curve.csv",
+      handle,
+      handle === null,
+    ),
   );
   if (!saved) return null;
   dirty = false;
   return choose(saved.name, saved.handle);
 }
 
-async function saveImage(request: Record<string, unknown>, name: string): Promise<string | null> {
+async function saveImage(request: ImageRequest, name: string): Promise<string | null> {
   const png = call(() => core.render_png(JSON.stringify(request)));
   const saved = await guarded("png", () => saveFile(win, "png", png, name, null, true));
   return saved ? saved.name : null;
