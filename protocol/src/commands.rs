@@ -1,7 +1,5 @@
 //! The one list of the app's commands: each with its request, its reply and the front ends that
-//! serve it. The desktop shell registers its handlers and grants its permissions from it
-//! (`src-tauri/src/lib.rs`, `src-tauri/build.rs`), the WebAssembly build checks its exports
-//! against it (`wasm/src/lib.rs`), and the UI's `Commands` type (`ui/src/protocol.gen.ts`) is
+//! serve it. The WebAssembly build checks its exports against it (`wasm/src/lib.rs`), and the UI's `Commands` type (`ui/src/protocol.gen.ts`) is
 //! written from it, which types `api.ts`'s calls and the browser's dispatch (`web/backend.ts`).
 //! So a command renamed here, or a request or reply changed, fails to compile on each side.
 //!
@@ -130,7 +128,7 @@ macro_rules! list {
         pub const ALL: &[Command] = &[$(Command { name: stringify!($name), serves: serves!($serves) },)*];
 
         /// The names of every command, in the table's order: what the desktop shell registers
-        /// and grants (its `build.rs` reads this list).
+        /// and grants.
         pub const NAMES: &[&str] = &[$(stringify!($name),)*];
 
         /// The TypeScript map of every command to its request and reply.
