@@ -9,6 +9,7 @@ use crate::{Error, Quoted};
 
 /// Interpolation (Hermite) or approximation (Bézier, Coons).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
 pub enum CurveFamily {
     /// Hermite (Ferguson) cubic arcs through points with tangent vectors.
@@ -21,6 +22,7 @@ pub enum CurveFamily {
 
 /// How many arcs a kind's control points make, once there are enough of them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "camelCase")]
 pub enum ArcRule {
     /// One arc through all the points (a Bézier of degree points − 1).
@@ -32,6 +34,7 @@ pub enum ArcRule {
 
 /// The letters a kind's parts are named by, in the list, on the canvas and in the formulas.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "camelCase")]
 pub struct PartNames {
     /// The control points: `P0`, `P1`, …
@@ -48,6 +51,7 @@ pub struct PartNames {
 /// "Degree" counts arcs for Hermite (each arc is a cubic) and the polynomial
 /// degree for Bézier.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub enum CurveKind {
     /// One Hermite arc: P0 V0 P1 V1.
     #[serde(rename = "hermite-1")]
