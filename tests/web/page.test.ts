@@ -197,6 +197,8 @@ describe("the web build with a mouse", () => {
     const [chooser] = await Promise.all([page.waitForEvent("filechooser"), page.click("#import")]);
     await chooser.setFiles({ name: "task1.csv", mimeType: "text/csv", buffer: first.bytes });
     expect(await message(page, "task1.csv")).toContain("Opened task1.csv");
+    // The message is shown as the file is taken; its samples are plotted a moment later.
+    await page.waitForFunction(() => document.getElementById("list")?.dataset.rows === "105");
     expect((await listCounts(page)).rows).toBe(4 + 101);
 
     const second = await download(page, "#export");
