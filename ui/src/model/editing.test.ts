@@ -1,26 +1,14 @@
 import { describe, expect, it } from "vitest";
 import type { Xy } from "../api";
 import { type Message, msg } from "../i18n/message";
-import { FakeBackend, flush, KINDS } from "./fake.test-support";
+import {
+  FakeBackend,
+  flush,
+  KINDS,
+  fakeModel as model,
+  SIX_POINTS as P,
+} from "./fake.test-support";
 import { Model } from "./project";
-
-function model(curve: Parameters<typeof makeModel>[0]) {
-  return makeModel(curve);
-}
-function makeModel(curve: (typeof KINDS)[number]["id"]) {
-  const b = new FakeBackend();
-  const m = new Model(b, KINDS, curve);
-  return { m, b };
-}
-
-const P: Xy[] = [
-  [100, 100],
-  [200, 300],
-  [400, 200],
-  [600, 500],
-  [800, 100],
-  [900, 600],
-];
 
 describe("placement", () => {
   it("bezier-3 takes four left clicks and then starts the simulation", async () => {

@@ -3,6 +3,7 @@ import type { ArcSampling, CurveId, Evaluation, KindInfo, Xy } from "../api";
 import type { Backend } from "./backend";
 import kindsJson from "./curve-kinds.json?raw";
 import { arcCount, entriesPerPoint, kindById } from "./kinds";
+import { Model } from "./project";
 
 /**
  * The ten kinds as the core describes them: its `curve_kinds` reply, checked in by a test of the
@@ -105,3 +106,19 @@ export async function flush(): Promise<void> {
 function curveCall(curve: CurveId, points: Xy[], arcs: ArcSampling[], moved?: number) {
   return moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved };
 }
+
+/** A model of `curve` on a fresh fake core, and that core. */
+export function fakeModel(curve: CurveId): { m: Model; b: FakeBackend } {
+  const b = new FakeBackend();
+  return { m: new Model(b, KINDS, curve), b };
+}
+
+/** Six points spread over the plane, for the placement and playback tests. */
+export const SIX_POINTS: Xy[] = [
+  [100, 100],
+  [200, 300],
+  [400, 200],
+  [600, 500],
+  [800, 100],
+  [900, 600],
+];

@@ -1,26 +1,6 @@
 import { describe, expect, it } from "vitest";
-import type { Xy } from "../api";
-import { FakeBackend, flush, KINDS } from "./fake.test-support";
-import { Model } from "./project";
+import { flush, fakeModel as model, SIX_POINTS as P } from "./fake.test-support";
 import { sampleAt } from "./sampling";
-
-function model(curve: Parameters<typeof makeModel>[0]) {
-  return makeModel(curve);
-}
-function makeModel(curve: (typeof KINDS)[number]["id"]) {
-  const b = new FakeBackend();
-  const m = new Model(b, KINDS, curve);
-  return { m, b };
-}
-
-const P: Xy[] = [
-  [100, 100],
-  [200, 300],
-  [400, 200],
-  [600, 500],
-  [800, 100],
-  [900, 600],
-];
 
 describe("simulation", () => {
   it("advances to done and play replays from the start", async () => {

@@ -1,17 +1,8 @@
 import { describe, expect, it } from "vitest";
 import type { Xy } from "../api";
 import { wordMessage } from "../i18n/message";
-import { FakeBackend, flush, KINDS } from "./fake.test-support";
+import { FakeBackend, flush, KINDS, fakeModel as model } from "./fake.test-support";
 import { Model } from "./project";
-
-function model(curve: Parameters<typeof makeModel>[0]) {
-  return makeModel(curve);
-}
-function makeModel(curve: (typeof KINDS)[number]["id"]) {
-  const b = new FakeBackend();
-  const m = new Model(b, KINDS, curve);
-  return { m, b };
-}
 
 /** A Bézier line from (0, 0) to (100, 0), plotted to its end. */
 async function plottedLine() {
