@@ -11,7 +11,16 @@ if [ -z "${CURVELAB_APP:-}" ]; then
 fi
 
 xvfb_pid=""
-cleanup() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true; }
+# Each run is a first start by a new user: the app's storage (the tour, the language, the hints)
+# and GTK's recent files live in a folder of this run, so that a run neither depends on what an
+# earlier one left nor resets the storage of the CurveLab its developer uses.
+user_dirs=$(mktemp -d "${TMPDIR:-/tmp}/curvelab-e2e.XXXXXX")
+mkdir -p "$user_dirs/data" "$user_dirs/config" "$user_dirs/cache"
+export XDG_DATA_HOME="$user_dirs/data" XDG_CONFIG_HOME="$user_dirs/config" XDG_CACHE_HOME="$user_dirs/cache"
+cleanup() {
+  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null
+  rm -rf "$user_dirs"
+}
 trap cleanup EXIT
 
 if [ -z "${DISPLAY:-}" ]; then

@@ -51,6 +51,22 @@ table() {
   printf '%-4s %-68s %8s\n' "" "in all" "$(clock $((SECONDS - run_started)))"
 }
 
+# failure_lines LOG: the lines of a failed step's log that say what failed (a failed test and its
+# assertion, a compiler error, a panic), so that the end of the run, which is all a CI page may
+# show, names the cause and not only the step.
+failure_lines() {
+  local found
+  found=$(sed 's/\x1b\[[0-9;]*[A-Za-z]//g' "$1" |
+    grep -E -A3 '(^| )(FAIL|FAILED|Error|error(\[E[0-9]+\])?:|AssertionError|TypeError|panicked at|Timed out|timed out|test result: FAILED)' |
+    grep -v -E '^--$' | tail -n 40 || true)
+  if [ -n "$found" ]; then
+    printf '\nWhat failed (from the log):\n%s\n' "$found"
+  else
+    printf '\nThe end of its log:\n'
+    tail -n 25 "$1"
+  fi
+}
+
 # step NAME COMMAND...: runs COMMAND with its output on the terminal and in a log of its own.
 step() {
   local name=$1
@@ -79,6 +95,7 @@ step() {
   else
     results+=("FAILED (exit $status)")
     table
+    failure_lines "$log"
     printf '\nFAILED at step %d, "%s" (exit %d).\nIts output: %s\n' \
       "$n" "$name" "$status" "$log" >&2
     exit "$status"
