@@ -16,7 +16,7 @@ use crate::output::{say, Stdout};
 pub(crate) struct SampleArgs {
     /// The CSV file to read.
     file: PathBuf,
-    /// The curve type: hermite-1..3, hermite-n, bezier-1..3, bezier-n, coons-4, coons-n
+    /// The curve type: hermite-1..3, hermite-n, bezier-1..3, bezier-n, coons-4, coons-n, catmull-rom-n
     /// (hermite, bezier, coons mean the n-variants).
     #[arg(long, value_name = "ID", value_parser = input::parse_curve)]
     curve: Option<CurveKind>,

@@ -1,6 +1,7 @@
-//! A validated curve of one of the ten kinds, read from the user's ordered list of placed points.
+//! A validated curve of one of the kinds, read from the user's ordered list of placed points.
 
 use crate::bezier::Bezier;
+use crate::catmull_rom::{self, CatmullRom, CatmullRomArc};
 use crate::coons::{self, CoonsArc};
 use crate::cubic::PowerCubic;
 use crate::hermite::{self, HermiteArc};
@@ -41,7 +42,13 @@ pub const MAX_CONSTRUCTION_POINTS: usize = 1_000;
 ///   the crate docs: eq. (5) misprints c1; eq. (12) is right). `R(j)` lies on the median from
 ///   `P_(j+1)`, halfway between `P_(j+1)` and the triangle's centroid.
 ///
-/// Hermite and Coons arcs are evaluated by Horner's rule in power form about
+/// - Catmull-Rom (cardinal) arc j, from `P_j..P_(j+3)`: the Hermite arc from
+///   `P_(j+1)` to `P_(j+2)` whose tangents come from the neighbours, with the
+///   parametrisation α and tension τ of its [`CatmullRom`] settings (see
+///   [`CatmullRom`] and the module `catmull_rom`): the curve passes through
+///   `P_1 … P_(n−2)`, and `P_0`, `P_(n−1)` only steer its ends.
+///
+/// Hermite, Coons and Catmull-Rom arcs are evaluated by Horner's rule in power form about
 /// the nearer end: each end is hit exactly, neighbouring arcs meet bit for
 /// bit, and the error stays within 1e-15 of the largest coordinate.
 #[derive(Debug, Clone, PartialEq)]
@@ -56,6 +63,7 @@ enum Shape {
     Hermite(Vec<(HermiteArc, PowerCubic)>),
     Bezier(Box<Bezier>),
     Coons(Vec<(CoonsArc, PowerCubic)>),
+    CatmullRom(CatmullRom, Vec<(CatmullRomArc, PowerCubic)>),
 }
 
 /// The value of one arc at one `t`: the point, its derivative and the weights
@@ -68,6 +76,10 @@ enum Shape {
 ///   polynomials (non-negative).
 /// - Coons arc j: `weighted = [j, j+1, j+2, j+3]`, `weights` the four Coons
 ///   functions (non-negative), as in [`basis`].
+/// - Catmull-Rom arc j: `weighted = [j, j+1, j+2, j+3]`, `weights` this arc's
+///   functions (some negative): for α = 0 the cardinal functions of
+///   [`cardinal_basis`](crate::cardinal_basis), for α > 0 functions that depend on the
+///   distances between the four points.
 /// - Hermite arc j: `weighted = [2j, 2j+1, 2j+2, 2j+3]`, the entries
 ///   `P_j, tip_j, P_(j+1), tip_(j+1)`. The tangents `V = tip − P` carry the
 ///   functions F3 and F4, so the tips weigh `F3` and `F4` and the points weigh
@@ -85,7 +97,8 @@ pub struct ArcEval {
     pub weighted: Vec<usize>,
     /// The kind's basis functions at `t`, in the order of its formula: the
     /// Bernstein `b_(n,0..=n)`, the Hermite `[F1, F2, F3, F4]`, or the four
-    /// Coons functions. Equal to `weights` except for Hermite.
+    /// Coons functions, or the arc's Catmull-Rom functions. Equal to `weights`
+    /// except for Hermite.
     pub basis: Vec<f64>,
 }
 
@@ -100,7 +113,9 @@ pub enum Construction {
         /// Levels of the de Casteljau scheme.
         levels: Vec<Vec<Point>>,
     },
-    /// The arc's two points and their tangent vectors (not the tips).
+    /// The arc's two points and their tangent vectors (not the tips). A
+    /// Catmull-Rom arc j is shown in this Hermite form too: from `P_(j+1)` to
+    /// `P_(j+2)` with the tangents its neighbours make (scaled by `1 − τ`).
     Hermite {
         /// Start point `P_j`.
         p0: Point,
@@ -136,6 +151,16 @@ impl Curve {
     /// - [`Error::NonFinite`] for a NaN or infinite coordinate,
     /// - [`Error::CoordinateTooLarge`] beyond ±[`MAX_COORDINATE`].
     pub fn new(kind: CurveKind, placed: &[Point]) -> Result<Self> {
+        Self::with_settings(kind, placed, CatmullRom::default())
+    }
+
+    /// As [`Curve::new`], with the parametrisation and tension of a Catmull-Rom
+    /// curve (other kinds have no settings and ignore them). `catmull-rom-n`
+    /// takes at least 4 points.
+    ///
+    /// # Errors
+    /// As [`Curve::new`].
+    pub fn with_settings(kind: CurveKind, placed: &[Point], settings: CatmullRom) -> Result<Self> {
         let per = kind.entries_per_point();
         let points = placed.len().div_ceil(per);
         let (min, max) = (kind.min_points(), kind.max_points());
@@ -184,6 +209,17 @@ impl Curve {
                     })
                     .collect(),
             ),
+            CurveFamily::CatmullRom => Shape::CatmullRom(
+                settings,
+                placed
+                    .windows(4)
+                    .map(|w| {
+                        let arc = CatmullRomArc::new([w[0], w[1], w[2], w[3]], settings);
+                        let power = arc.power();
+                        (arc, power)
+                    })
+                    .collect(),
+            ),
         };
         Ok(Self {
             kind,
@@ -195,6 +231,14 @@ impl Curve {
     /// The curve type.
     pub fn kind(&self) -> CurveKind {
         self.kind
+    }
+
+    /// The parametrisation and tension of a Catmull-Rom curve; `None` for the other kinds.
+    pub fn catmull_rom(&self) -> Option<CatmullRom> {
+        match &self.shape {
+            Shape::CatmullRom(settings, _) => Some(*settings),
+            Shape::Hermite(_) | Shape::Bezier(_) | Shape::Coons(_) => None,
+        }
     }
 
     /// The placed list the curve was made from.
@@ -225,14 +269,15 @@ impl Curve {
             Shape::Hermite(arcs) => arcs.len(),
             Shape::Bezier(_) => 1,
             Shape::Coons(arcs) => arcs.len(),
+            Shape::CatmullRom(_, arcs) => arcs.len(),
         }
     }
 
-    /// The polynomial degree of each arc: n for Bézier, 3 for Hermite and Coons.
+    /// The polynomial degree of each arc: n for Bézier, 3 for the others.
     pub fn degree(&self) -> usize {
         match &self.shape {
             Shape::Bezier(b) => b.degree(),
-            Shape::Hermite(_) | Shape::Coons(_) => 3,
+            Shape::Hermite(_) | Shape::Coons(_) | Shape::CatmullRom(..) => 3,
         }
     }
 
@@ -267,6 +312,17 @@ impl Curve {
             Shape::Coons(arcs) => {
                 let (_, c) = &arcs[arc];
                 let w = coons::coons_basis(t).to_vec();
+                ArcEval {
+                    point: c.eval(t),
+                    derivative: c.derivative(t),
+                    weighted: (arc..arc + 4).collect(),
+                    basis: w.clone(),
+                    weights: w,
+                }
+            }
+            Shape::CatmullRom(_, arcs) => {
+                let (a, c) = &arcs[arc];
+                let w = a.weights(t).to_vec();
                 ArcEval {
                     point: c.eval(t),
                     derivative: c.derivative(t),
@@ -325,6 +381,15 @@ impl Curve {
                     r1: a.end(),
                 }
             }
+            Shape::CatmullRom(_, arcs) => {
+                let h = arcs[arc].0.hermite;
+                Construction::Hermite {
+                    p0: h.p0,
+                    p1: h.p1,
+                    v0: h.v0,
+                    v1: h.v1,
+                }
+            }
         })
     }
 
@@ -341,6 +406,7 @@ impl Curve {
         match &self.shape {
             Shape::Hermite(arcs) => Ok(arcs[arc].0.to_bezier()),
             Shape::Coons(arcs) => Ok(arcs[arc].0.to_bezier()),
+            Shape::CatmullRom(_, arcs) => Ok(arcs[arc].0.hermite.to_bezier()),
             Shape::Bezier(b) => {
                 let p = |i| b.point(i);
                 let third = 1.0 / 3.0;
@@ -375,7 +441,7 @@ impl Curve {
                 }
                 r
             }
-            Shape::Hermite(_) | Shape::Bezier(_) => Vec::new(),
+            Shape::Hermite(_) | Shape::Bezier(_) | Shape::CatmullRom(..) => Vec::new(),
         }
     }
 
@@ -393,6 +459,7 @@ impl Curve {
             Shape::Hermite(arcs) => arcs[arc].1.eval(t),
             Shape::Bezier(b) => b.eval(t),
             Shape::Coons(arcs) => arcs[arc].1.eval(t),
+            Shape::CatmullRom(_, arcs) => arcs[arc].1.eval(t),
         }
     }
 
@@ -402,6 +469,7 @@ impl Curve {
             Shape::Hermite(arcs) => eval_cubic(&arcs[arc].1, ts, out),
             Shape::Bezier(b) => b.eval_many(ts, out),
             Shape::Coons(arcs) => eval_cubic(&arcs[arc].1, ts, out),
+            Shape::CatmullRom(_, arcs) => eval_cubic(&arcs[arc].1, ts, out),
         }
     }
 }
@@ -427,6 +495,10 @@ pub(crate) fn check_t(t: f64) -> Result<()> {
 ///   `b_(n,i)(t) = C(n,i)(1 − t)^(n−i) t^i`.
 /// - Hermite: `[F1, F2, F3, F4]` (see [`ArcEval`]); `degree` is ignored.
 /// - Coons: `[(1−t)³, 3t³ − 6t² + 4, −3t³ + 3t² + 3t + 1, t³]/6`; `degree` is ignored.
+/// - Catmull-Rom: the uniform (α = 0) Catmull-Rom functions (τ = 0),
+///   `½·[−t + 2t² − t³, 2 − 5t² + 3t³, t + 4t² − 3t³, −t² + t³]`; `degree` is
+///   ignored. Other tensions: [`cardinal_basis`](crate::cardinal_basis); for α > 0 the
+///   functions differ per arc (they depend on the points), see [`ArcEval`].
 ///
 /// # Errors
 /// [`Error::BadParameter`] for `t` outside [0, 1]; for Bézier,
@@ -437,6 +509,9 @@ pub fn basis(family: CurveFamily, degree: usize, t: f64) -> Result<Vec<f64>> {
     Ok(match family {
         CurveFamily::Hermite => hermite::hermite_basis(t).to_vec(),
         CurveFamily::Coons => coons::coons_basis(t).to_vec(),
+        CurveFamily::CatmullRom => {
+            catmull_rom::cardinal_basis(catmull_rom::Tension::DEFAULT, t).to_vec()
+        }
         CurveFamily::Bezier => {
             let kind = CurveKind::BezierN;
             if degree < 1 {

@@ -5,12 +5,14 @@
 //! `curvelab` command.
 
 use crate::{
-    sample, write_csv, ArcSampling, CsvPreset, Curve, CurveKind, Entry, Error, Project, Result,
+    sample, write_csv, ArcSampling, CatmullRom, CsvPreset, Curve, CurveFamily, CurveKind, Entry,
+    Error, Project, Result,
 };
 
 impl Project {
     /// The project of `curve`: its type and its placed points as P (and, for
-    /// Hermite, V) entries in placement order. Nothing is recorded yet.
+    /// Hermite, V) entries in placement order, and for Catmull-Rom its
+    /// settings as the metadata `alpha` and `tension`. Nothing is recorded yet.
     pub fn from_curve(curve: &Curve) -> Self {
         let per_point = curve.kind().entries_per_point();
         let entries = curve
@@ -26,9 +28,14 @@ impl Project {
                 }
             })
             .collect();
+        let metadata = curve
+            .catmull_rom()
+            .map(|settings| settings.metadata().to_vec())
+            .unwrap_or_default();
         Self {
             curve: Some(curve.kind()),
             entries,
+            metadata,
             ..Self::default()
         }
     }
@@ -38,10 +45,18 @@ impl Project {
     ///
     /// # Errors
     /// [`Error::NoCurveType`] when neither names a type, and every error of
-    /// [`Curve::new`] (too few points, a point without its vector, …).
+    /// [`Curve::new`] (too few points, a point without its vector, …); for
+    /// Catmull-Rom, [`Error::BadAlpha`] and [`Error::BadTension`] for a bad
+    /// `alpha` or `tension` metadata line (other kinds do not read them).
     pub fn to_curve(&self, kind: Option<CurveKind>) -> Result<Curve> {
         let kind = kind.or(self.curve).ok_or(Error::NoCurveType)?;
-        Curve::new(kind, &self.placed())
+        let settings = match kind.family() {
+            CurveFamily::CatmullRom => CatmullRom::from_metadata(&self.metadata)?,
+            CurveFamily::Hermite | CurveFamily::Bezier | CurveFamily::Coons => {
+                CatmullRom::default()
+            }
+        };
+        Curve::with_settings(kind, &self.placed(), settings)
     }
 
     /// The sampling recorded in the file, one explicit list of t per arc

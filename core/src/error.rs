@@ -12,7 +12,7 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 #[non_exhaustive]
 pub enum Error {
     /// The curve id is not one of the ten known ones.
-    #[error("\"{0}\" is not a curve type; expected one of hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n")]
+    #[error("\"{0}\" is not a curve type; expected one of hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n, catmull-rom-n")]
     UnknownCurve(Quoted),
     /// Fewer points than the curve type needs.
     #[error("a \"{kind}\" curve needs at least {needed} points, but {got} {} given", if *got == 1 { "was" } else { "were" })]
@@ -70,6 +70,14 @@ pub enum Error {
         /// The largest allowed absolute coordinate.
         limit: f64,
     },
+    /// A Catmull-Rom parametrisation α that is not a number from 0 to 1.
+    #[error("\"{0}\" is not a parametrisation α; expected a number from 0 to 1 (0 uniform, 0.5 centripetal, 1 chordal)")]
+    BadAlpha(Quoted),
+    /// A cardinal spline tension τ that is not a number from −1 to 1.
+    #[error(
+        "\"{0}\" is not a tension τ; expected a number from -1 to 1 (0 Catmull-Rom, 1 no tangents)"
+    )]
+    BadTension(Quoted),
     /// A curve parameter t that is not a number from 0 to 1.
     #[error("the parameter t = {0} must be a number from 0 to 1")]
     BadParameter(f64),
@@ -194,6 +202,8 @@ impl Error {
             Self::MissingVector { .. } => Code::MissingVector,
             Self::CoordinateTooLarge { .. } => Code::CoordinateTooLarge,
             Self::BadParameter(_) => Code::BadParameter,
+            Self::BadAlpha(_) => Code::BadAlpha,
+            Self::BadTension(_) => Code::BadTension,
             Self::NoSuchArc { .. } => Code::NoSuchArc,
             Self::NotCubic(_) => Code::NotCubic,
             Self::ConstructionTooLarge { .. } => Code::ConstructionTooLarge,
@@ -244,6 +254,7 @@ impl Error {
                 ]
             }
             Self::BadParameter(t) => vec![("t", (*t).into())],
+            Self::BadAlpha(value) | Self::BadTension(value) => vec![("value", value.into())],
             Self::NoSuchArc { arc, arcs } => vec![("arc", (*arc).into()), ("arcs", (*arcs).into())],
             Self::NotCubic(degree) => vec![("degree", (*degree).into())],
             Self::ConstructionTooLarge { points, limit } => {

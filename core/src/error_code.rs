@@ -103,6 +103,10 @@ codes! {
     BadParameter = "curve.bad-t",
     /// An arc past the last.
     NoSuchArc = "curve.no-such-arc",
+    /// A Catmull-Rom α outside 0 … 1.
+    BadAlpha = "curve.bad-alpha",
+    /// A cardinal tension τ outside −1 … 1.
+    BadTension = "curve.bad-tension",
     /// A Bézier of degree above 3 asked for as a cubic.
     NotCubic = "curve.not-cubic",
     /// A de Casteljau construction too large to show.
@@ -233,6 +237,12 @@ codes! {
     TNotIncreasing = "csv.t-not-increasing",
     /// A Hermite file with a point without its V row.
     MissingVectorRow = "csv.missing-vector-row",
+    /// A `# alpha:` line that is not a number from 0 to 1.
+    CsvBadAlpha = "csv.bad-alpha",
+    /// A `# tension:` line that is not a number from −1 to 1.
+    CsvBadTension = "csv.bad-tension",
+    /// A second `# alpha:` or `# tension:` line.
+    SecondSettingLine = "csv.second-setting-line",
 }
 
 #[cfg(test)]

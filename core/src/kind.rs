@@ -1,5 +1,5 @@
-//! The ten curve types of the paper (see the crate docs) and the rules for
-//! reading placed points.
+//! The curve types: the ten of the paper (see the crate docs), the families
+//! that follow them, and the rules for reading placed points.
 
 use std::fmt;
 use std::ops::Range;
@@ -7,7 +7,7 @@ use std::str::FromStr;
 
 use crate::{Error, Quoted};
 
-/// Interpolation (Hermite) or approximation (Bézier, Coons).
+/// Interpolation (Hermite, Catmull-Rom) or approximation (Bézier, Coons).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum CurveFamily {
@@ -17,6 +17,10 @@ pub enum CurveFamily {
     Bezier,
     /// Coons cubics (uniform cubic B-spline), one arc per four consecutive points.
     Coons,
+    /// Catmull-Rom (cardinal) cubics through the points, one arc per four
+    /// consecutive points.
+    #[serde(rename = "catmull-rom")]
+    CatmullRom,
 }
 
 /// One of the ten curve types, named as the paper names them.
@@ -55,11 +59,15 @@ pub enum CurveKind {
     /// n − 3 Coons arcs: n ≥ 4 points.
     #[serde(rename = "coons-n")]
     CoonsN,
+    /// n − 3 Catmull-Rom arcs through P1 … P(n−2): n ≥ 4 points, the ends only steer.
+    #[serde(rename = "catmull-rom-n")]
+    CatmullRomN,
 }
 
 impl CurveKind {
-    /// All ten kinds, in the order of the paper's chooser.
-    pub const ALL: [Self; 10] = [
+    /// Every kind: the ten of the paper, in the order of its chooser, then the
+    /// families that follow them (Catmull-Rom).
+    pub const ALL: [Self; 11] = [
         Self::Hermite1,
         Self::Hermite2,
         Self::Hermite3,
@@ -70,6 +78,7 @@ impl CurveKind {
         Self::BezierN,
         Self::Coons4,
         Self::CoonsN,
+        Self::CatmullRomN,
     ];
 
     /// The id used in files and on the command line, e.g. `hermite-n`.
@@ -85,6 +94,7 @@ impl CurveKind {
             Self::BezierN => "bezier-n",
             Self::Coons4 => "coons-4",
             Self::CoonsN => "coons-n",
+            Self::CatmullRomN => "catmull-rom-n",
         }
     }
 
@@ -101,10 +111,11 @@ impl CurveKind {
             Self::BezierN => "Bézier, n-th degree",
             Self::Coons4 => "Coons cubic, 4 points",
             Self::CoonsN => "Coons cubic, n points",
+            Self::CatmullRomN => "Catmull-Rom, n points",
         }
     }
 
-    /// Hermite, Bézier or Coons.
+    /// Hermite, Bézier, Coons or Catmull-Rom.
     pub const fn family(self) -> CurveFamily {
         match self {
             Self::Hermite1 | Self::Hermite2 | Self::Hermite3 | Self::HermiteN => {
@@ -112,6 +123,7 @@ impl CurveKind {
             }
             Self::Bezier1 | Self::Bezier2 | Self::Bezier3 | Self::BezierN => CurveFamily::Bezier,
             Self::Coons4 | Self::CoonsN => CurveFamily::Coons,
+            Self::CatmullRomN => CurveFamily::CatmullRom,
         }
     }
 
@@ -128,16 +140,17 @@ impl CurveKind {
             Self::Hermite2 | Self::Bezier2 => Some(3),
             Self::Hermite3 | Self::Bezier3 => Some(4),
             Self::Coons4 => Some(4),
-            Self::HermiteN | Self::BezierN | Self::CoonsN => None,
+            Self::HermiteN | Self::BezierN | Self::CoonsN | Self::CatmullRomN => None,
         }
     }
 
-    /// The smallest number of control points (P): 2 for Hermite and Bézier, 4 for Coons.
+    /// The smallest number of control points (P): 2 for Hermite and Bézier, 4 for
+    /// Coons and Catmull-Rom.
     pub const fn min_points(self) -> usize {
         match self.fixed_points() {
             Some(n) => n,
             None => match self.family() {
-                CurveFamily::Coons => 4,
+                CurveFamily::Coons | CurveFamily::CatmullRom => 4,
                 CurveFamily::Hermite | CurveFamily::Bezier => 2,
             },
         }
@@ -169,26 +182,27 @@ impl CurveKind {
         match self.family() {
             CurveFamily::Hermite => points - 1,
             CurveFamily::Bezier => 1,
-            CurveFamily::Coons => points - 3,
+            CurveFamily::Coons | CurveFamily::CatmullRom => points - 3,
         }
     }
 
     /// The arcs whose shape depends on control point `point` of a curve of
     /// `points` control points (empty if it has no arcs): a Hermite arc j joins
-    /// P(j) and P(j+1), a Coons arc j is shaped by P(j) … P(j+3), and the one
-    /// Bézier arc by all of them. Moving that point changes only these arcs.
+    /// P(j) and P(j+1), a Coons arc j is shaped by P(j) … P(j+3), so is a
+    /// Catmull-Rom arc j (from P(j+1) to P(j+2)), and the one Bézier arc by all
+    /// of them. Moving that point changes only these arcs: at most four.
     pub fn arcs_shaped_by(self, point: usize, points: usize) -> Range<usize> {
         let arcs = self.arcs_for(points);
         let (first, last) = match self.family() {
             CurveFamily::Hermite => (point.saturating_sub(1), point),
             CurveFamily::Bezier => (0, 0),
-            CurveFamily::Coons => (point.saturating_sub(3), point),
+            CurveFamily::Coons | CurveFamily::CatmullRom => (point.saturating_sub(3), point),
         };
         first.min(arcs)..(last + 1).min(arcs)
     }
 
-    /// Parses an id; `hermite`, `bezier` and `coons` (any case) are taken as
-    /// the n-variants.
+    /// Parses an id; `hermite`, `bezier`, `coons` and `catmull-rom` (any case)
+    /// are taken as the n-variants.
     ///
     /// # Errors
     /// [`Error::UnknownCurve`] for anything else.
@@ -201,6 +215,8 @@ impl CurveKind {
             Self::BezierN
         } else if is("coons") {
             Self::CoonsN
+        } else if is("catmull-rom") {
+            Self::CatmullRomN
         } else {
             Self::ALL
                 .into_iter()
@@ -244,6 +260,11 @@ mod tests {
             "hermite"
         );
         assert_eq!(CurveKind::parse("coons"), Ok(CurveKind::CoonsN), "coons");
+        assert_eq!(
+            CurveKind::parse("Catmull-Rom"),
+            Ok(CurveKind::CatmullRomN),
+            "catmull-rom"
+        );
         assert!(CurveKind::parse("spline").is_err(), "spline is no curve id");
     }
 
@@ -257,6 +278,16 @@ mod tests {
         assert_eq!(CurveKind::BezierN.arcs_for(10), 1, "a Bézier is one arc");
         assert_eq!(CurveKind::CoonsN.arcs_for(20), 17, "Coons: n - 3 arcs");
         assert_eq!(CurveKind::CoonsN.arcs_for(3), 0, "too few for Coons");
+        assert_eq!(
+            CurveKind::CatmullRomN.arcs_for(6),
+            3,
+            "Catmull-Rom: through P1 … P4, three arcs"
+        );
+        assert_eq!(
+            CurveKind::CatmullRomN.arcs_for(3),
+            0,
+            "too few for Catmull-Rom"
+        );
     }
 
     #[test]
@@ -274,6 +305,11 @@ mod tests {
             (BezierN, 7, 9, 0..1),
             (CoonsN, 2, 3, 0..0),
             (HermiteN, 9, 5, 4..4),
+            (CatmullRomN, 0, 8, 0..1),
+            (CatmullRomN, 4, 8, 1..5),
+            (CatmullRomN, 7, 8, 4..5),
+            (CatmullRomN, 3, 4, 0..1),
+            (CatmullRomN, 5, 200, 2..6),
         ];
         for (kind, point, points, want) in cases {
             let got = kind.arcs_shaped_by(point, points);

@@ -1,4 +1,4 @@
-//! CurveLab's core: Hermite, Bézier and Coons curves, their sampling, the
+//! CurveLab's core: Hermite, Bézier, Coons and Catmull-Rom curves, their sampling, the
 //! project model and its CSV file format, and PNG rendering.
 //!
 //! Everything here works on values, strings and bytes: no file paths, no UI,
@@ -26,6 +26,7 @@
 
 mod bernstein;
 mod bezier;
+mod catmull_rom;
 mod compare;
 mod coons;
 mod csv_io;
@@ -47,6 +48,7 @@ mod render;
 mod sample;
 mod summary;
 
+pub use catmull_rom::{cardinal_basis, Alpha, CatmullRom, Tension};
 pub use compare::{compare, Comparison, DEFAULT_TOLERANCE};
 pub use csv_io::{read_csv, write_csv, write_samples_csv, CsvPreset};
 pub use curve::{basis, ArcEval, Construction, Curve, MAX_CONSTRUCTION_POINTS, MAX_COORDINATE};

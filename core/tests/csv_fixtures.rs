@@ -242,6 +242,9 @@ fn canonical_pair_end_to_end() {
 const BAD: &[(&str, usize, Option<usize>, &str)] = &[
     ("arc-ends-before-1.csv", 7, Some(6), "line 7, column 6: arc 0 ends at t = 0.5; each arc's samples end at t = 1"),
     ("arc-gap.csv", 9, Some(5), "line 9, column 5: expected arc 0 or 1 here, found arc 2: C rows go arc by arc, from arc 0"),
+    ("catmull-rom-bad-alpha.csv", 3, Some(1), "line 3, column 1: \"1.5\" is not a parametrisation α; expected a number from 0 to 1 (0 uniform, 0.5 centripetal, 1 chordal)"),
+    ("catmull-rom-bad-tension.csv", 4, Some(1), "line 4, column 1: \"tight\" is not a tension τ; expected a number from -1 to 1 (0 Catmull-Rom, 1 no tangents)"),
+    ("catmull-rom-second-tension.csv", 5, Some(1), "line 5, column 1: a second \"# tension:\" line; it is already set on line 3"),
     ("both-decimal-marks.csv", 7, Some(3), "line 7, column 3: \"12,5.3\" is not a number: it has both a decimal point and a decimal comma (thousands separators are not allowed)"),
     ("decimal-comma-in-comma-file.csv", 3, Some(1), "line 3, column 1: \"400,5\" is not a number: in a comma-separated file the decimal mark is a point (write 400.5)"),
     ("duplicate-p.csv", 4, Some(2), "line 4, column 2: P 1 is already on line 3; expected P 2 here (P rows are numbered 0, 1, 2, … in order)"),
@@ -260,7 +263,7 @@ const BAD: &[(&str, usize, Option<usize>, &str)] = &[
     ("too-large-1e400.csv", 3, Some(2), "line 3, column 2: \"1e400\" is too large: numbers must be finite (at most about 1.8e308)"),
     ("too-many-fields.csv", 2, Some(7), "line 2, column 7: unexpected value \"note\": a row has at most 6 fields (kind,index,x,y,arc,t)"),
     ("unclosed-quote.csv", 3, Some(3), "line 3, column 3: the quote that opens this field is not closed on this line; expected a closing \""),
-    ("unknown-curve.csv", 2, Some(1), "line 2, column 1: \"spline\" is not a curve type; expected one of hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n"),
+    ("unknown-curve.csv", 2, Some(1), "line 2, column 1: \"spline\" is not a curve type; expected one of hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n, catmull-rom-n"),
     ("unknown-header.csv", 2, None, "line 2: expected the header kind,index,x,y,arc,t (or x,y for a plain list of points) or a first row such as P,0,120,80; found \"Point;X coordinate;Y coordinate\""),
     ("unknown-kind.csv", 3, Some(1), "line 3, column 1: \"Q\" is not a row kind; expected P (point), V (vector) or C (curve sample)"),
     ("v-before-its-p.csv", 6, Some(1), "line 6, column 1: V 1 comes before its point P 1; put each V row after the P row with the same index"),

@@ -97,6 +97,8 @@ pub fn error_samples() -> Vec<Value> {
             limit: 1e12,
         },
         Error::BadParameter(1.25),
+        Error::BadAlpha("2".into()),
+        Error::BadTension("tight".into()),
         Error::NoSuchArc { arc: 3, arcs: 2 },
         Error::NotCubic(5),
         Error::ConstructionTooLarge {

@@ -3,7 +3,9 @@
 use super::number::{grouped, Mark};
 use super::read::{csv_error, strip_padding, why, Row};
 use super::MAX_CSV_ENTRIES;
-use crate::{Code, CurveKind, Entry, Point, Project, Quoted, Result};
+use crate::{
+    CatmullRom, Code, CurveFamily, CurveKind, Entry, Error, Point, Project, Quoted, Result,
+};
 
 /// Collects rows and metadata, checking each row against the ones before it.
 #[derive(Debug, Default)]
@@ -357,6 +359,7 @@ impl Builder {
     /// each metadata entry.
     pub(super) fn finish_located(self) -> Result<(Project, Vec<usize>)> {
         self.check_arc_end()?;
+        self.check_settings()?;
         let (p, v) = (self.points.len(), self.vectors.len());
         if v > 0 && v + 1 < p {
             return Err(csv_error(
@@ -392,6 +395,48 @@ impl Builder {
             metadata: self.metadata,
         };
         Ok((project, self.metadata_lines))
+    }
+}
+
+impl Builder {
+    /// Checks the `# alpha:` and `# tension:` lines of a Catmull-Rom file: each
+    /// at most once, each a number in its range. Files of other types keep such
+    /// lines as plain metadata, unread.
+    fn check_settings(&self) -> Result<()> {
+        if !matches!(self.curve, Some((kind, _)) if kind.family() == CurveFamily::CatmullRom) {
+            return Ok(());
+        }
+        for key in [CatmullRom::ALPHA_KEY, CatmullRom::TENSION_KEY] {
+            let mut first: Option<usize> = None;
+            for ((k, value), &n) in self.metadata.iter().zip(&self.metadata_lines) {
+                if !k.eq_ignore_ascii_case(key) {
+                    continue;
+                }
+                if let Some(first) = first {
+                    return Err(csv_error(
+                        n,
+                        Some(1),
+                        why(
+                            Code::SecondSettingLine,
+                            vec![("name", key.into()), ("first", first.into())],
+                            format!(
+                                "a second \"# {key}:\" line; it is already set on line {first}"
+                            ),
+                        ),
+                    ));
+                }
+                first = Some(n);
+                let one = [(k.clone(), value.clone())];
+                if let Err(e) = CatmullRom::from_metadata(&one) {
+                    let code = match e {
+                        Error::BadTension(_) => Code::CsvBadTension,
+                        _ => Code::CsvBadAlpha,
+                    };
+                    return Err(csv_error(n, Some(1), why(code, e.args(), e.to_string())));
+                }
+            }
+        }
+        Ok(())
     }
 }
 

@@ -25,7 +25,7 @@ export const errorsEn = {
   "error.action.read": "read",
   "error.action.save": "save",
   "error.curve.unknown":
-    '"{value}" is not a curve type; expected one of hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n',
+    '"{value}" is not a curve type; expected one of hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n, catmull-rom-n',
   "error.curve.too-few-points":
     'a "{kind}" curve needs at least {needed} points, but {got, plural, one {# was} other {# were}} given',
   "error.curve.too-many-points":
@@ -36,6 +36,10 @@ export const errorsEn = {
   "error.curve.coordinate-too-large":
     "point {index} lies too far out: coordinates must be within ±{limit}",
   "error.curve.bad-t": "the parameter t = {t} must be a number from 0 to 1",
+  "error.curve.bad-alpha":
+    '"{value}" is not a parametrisation α; expected a number from 0 to 1 (0 uniform, 0.5 centripetal, 1 chordal)',
+  "error.curve.bad-tension":
+    '"{value}" is not a tension τ; expected a number from -1 to 1 (0 Catmull-Rom, 1 no tangents)',
   "error.curve.no-such-arc":
     "arc {arc} does not exist: this curve has {arcs} arc(s), numbered from 0",
   "error.curve.not-cubic":
@@ -140,6 +144,11 @@ export const errorsEn = {
     "t = {t} does not come after the previous t = {previous}; the samples of an arc go up in t",
   "error.csv.missing-vector-row":
     "P {index} has no V row: the file has {points} P rows but only {vectors} V rows; in a Hermite file every point has the V row of its vector (only the last point may be without one)",
+  "error.csv.bad-alpha":
+    '"{value}" is not a parametrisation α; expected a number from 0 to 1 (0 uniform, 0.5 centripetal, 1 chordal)',
+  "error.csv.bad-tension":
+    '"{value}" is not a tension τ; expected a number from -1 to 1 (0 Catmull-Rom, 1 no tangents)',
+  "error.csv.second-setting-line": 'a second "# {name}:" line; it is already set on line {first}',
   "error.io.not-found": "Could not {action} {file}: there is no such file or folder.",
   "error.io.permission-denied":
     "Could not {action} {file}: permission denied. Choose another folder.",

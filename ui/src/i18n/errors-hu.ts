@@ -25,7 +25,7 @@ export const errorsHu: Record<ErrorKey, string> = {
   "error.action.read": "beolvasni",
   "error.action.save": "menteni",
   "error.curve.unknown":
-    "a(z) „{value}” nem görbetípus; a következők egyike kell: hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n",
+    "a(z) „{value}” nem görbetípus; a következők egyike kell: hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n, catmull-rom-n",
   "error.curve.too-few-points":
     "a „{kind}” típushoz legalább {needed} pont kell, de csak {got} van megadva",
   "error.curve.too-many-points":
@@ -36,6 +36,10 @@ export const errorsHu: Record<ErrorKey, string> = {
   "error.curve.coordinate-too-large":
     "a(z) {index}. pont túl messze van: a koordináták csak ±{limit} között lehetnek",
   "error.curve.bad-t": "a t = {t} paraméternek 0 és 1 közötti számnak kell lennie",
+  "error.curve.bad-alpha":
+    "az α paraméterezés értéke („{value}”) érvénytelen; 0 és 1 közötti számnak kell lennie (0: egyenletes, 0,5: centripetális, 1: húrhossz szerinti)",
+  "error.curve.bad-tension":
+    "a τ feszítettség értéke („{value}”) érvénytelen; −1 és 1 közötti számnak kell lennie (0: Catmull-Rom, 1: nincs érintő)",
   "error.curve.no-such-arc": "nincs {arc}. ív: ennek a görbének {arcs} íve van, 0-tól számozva",
   "error.curve.not-cubic":
     "ennek a Bézier-görbének a foka {degree}, tehát nem harmadfokú, ezért nincs egyetlen harmadfokú Bézier-alakja",
@@ -140,6 +144,12 @@ export const errorsHu: Record<ErrorKey, string> = {
     "a t = {t} nem nagyobb az előző t = {previous} értéknél; egy ív mintapontjainak t értéke növekvő",
   "error.csv.missing-vector-row":
     "a P {index} pontnak nincs V sora: a fájlban {points} P sor van, de csak {vectors} V sor; Hermite-fájlban minden pontnak megvan a vektorát megadó V sora (csak az utolsó pontnál maradhat el)",
+  "error.csv.bad-alpha":
+    "az α paraméterezés értéke („{value}”) érvénytelen; 0 és 1 közötti számnak kell lennie (0: egyenletes, 0,5: centripetális, 1: húrhossz szerinti)",
+  "error.csv.bad-tension":
+    "a τ feszítettség értéke („{value}”) érvénytelen; −1 és 1 közötti számnak kell lennie (0: Catmull-Rom, 1: nincs érintő)",
+  "error.csv.second-setting-line":
+    "második „# {name}:” sor; ez az érték egy korábbi sorban már meg van adva ({first}. sor)",
   "error.io.not-found": "Nem sikerült {action} ezt a fájlt: {file}. Nincs ilyen fájl vagy mappa.",
   "error.io.permission-denied":
     "Nem sikerült {action} ezt a fájlt: {file}. Nincs hozzá jogosultság; válasszon másik mappát.",

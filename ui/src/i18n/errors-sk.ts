@@ -25,7 +25,7 @@ export const errorsSk: Record<ErrorKey, string> = {
   "error.action.read": "prečítať",
   "error.action.save": "uložiť",
   "error.curve.unknown":
-    "„{value}“ nie je typ krivky; očakáva sa jeden z typov hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n",
+    "„{value}“ nie je typ krivky; očakáva sa jeden z typov hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n, catmull-rom-n",
   "error.curve.too-few-points":
     "pre typ „{kind}“ musí byť počet bodov aspoň {needed}, ale je {got}",
   "error.curve.too-many-points":
@@ -36,6 +36,10 @@ export const errorsSk: Record<ErrorKey, string> = {
   "error.curve.coordinate-too-large":
     "bod {index} leží príliš ďaleko: súradnice musia byť v rozsahu ±{limit}",
   "error.curve.bad-t": "parameter t = {t} musí byť číslo od 0 do 1",
+  "error.curve.bad-alpha":
+    "„{value}“ nie je parametrizácia α; očakáva sa číslo od 0 do 1 (0 rovnomerná, 0,5 centripetálna, 1 tetivová)",
+  "error.curve.bad-tension":
+    "„{value}“ nie je napätie τ; očakáva sa číslo od −1 do 1 (0 Catmull-Rom, 1 bez dotyčníc)",
   "error.curve.no-such-arc":
     "oblúk {arc} neexistuje: počet oblúkov tejto krivky je {arcs}, číslujú sa od 0",
   "error.curve.not-cubic":
@@ -141,6 +145,12 @@ export const errorsSk: Record<ErrorKey, string> = {
     "t = {t} nie je väčšie ako predchádzajúce t = {previous}; vzorky oblúka idú podľa t vzostupne",
   "error.csv.missing-vector-row":
     "P {index} nemá riadok V: počet riadkov P v súbore je {points}, ale riadkov V len {vectors}; v súbore Hermitovej krivky má každý bod riadok V so svojím vektorom (bez neho môže byť iba posledný bod)",
+  "error.csv.bad-alpha":
+    "„{value}“ nie je parametrizácia α; očakáva sa číslo od 0 do 1 (0 rovnomerná, 0,5 centripetálna, 1 tetivová)",
+  "error.csv.bad-tension":
+    "„{value}“ nie je napätie τ; očakáva sa číslo od −1 do 1 (0 Catmull-Rom, 1 bez dotyčníc)",
+  "error.csv.second-setting-line":
+    "druhý riadok „# {name}:“; táto hodnota je už určená na riadku {first}",
   "error.io.not-found":
     "Súbor {file} sa nepodarilo {action}: taký súbor alebo priečinok neexistuje.",
   "error.io.permission-denied":

@@ -1,0 +1,479 @@
+//! Catmull-Rom and cardinal splines: cubic arcs through the placed points, each
+//! shaped by its two neighbours.
+//!
+//! A curve of `n ≥ 4` control points `P_0 … P_(n−1)` has `n − 3` arcs; arc j
+//! runs from `P_(j+1)` to `P_(j+2)` and depends on `P_j … P_(j+3)` only. The
+//! curve passes through `P_1 … P_(n−2)`; the end points `P_0` and `P_(n−1)`
+//! only steer the tangents at the ends (they are not on the curve). So a
+//! moved point reshapes at most four arcs: the locality a natural spline lacks.
+//!
+//! Each arc is a Hermite cubic in its own parameter `u ∈ [0, 1]`:
+//! `C_j(u) = F1(u)·P_(j+1) + F2(u)·P_(j+2) + F3(u)·M_(j+1) + F4(u)·M'_(j+2)`
+//! (`F1 … F4` as in [`crate::hermite`]), with the tangents below.
+//!
+//! **Parametrisation α** (Barry and Goldman 1988; Yuksel, Schaefer and Keyser
+//! 2011). The knots are `t_(i+1) = t_i + d_i`, `d_i = |P_(i+1) − P_i|^α`:
+//! α = 0 uniform (every `d_i = 1`), α = ½ centripetal, α = 1 chordal. The
+//! Catmull-Rom arc over `[t_1, t_2]` is the Barry–Goldman pyramid of linear
+//! interpolations; in Hermite form, scaled to `u = (t − t_1)/d_1`, its tangents are
+//!
+//! `M_1 = d_1·[(P_1 − P_0)/d_0 − (P_2 − P_0)/(d_0 + d_1) + (P_2 − P_1)/d_1]`,
+//! `M'_2 = d_1·[(P_2 − P_1)/d_1 − (P_3 − P_1)/(d_1 + d_2) + (P_3 − P_2)/d_2]`,
+//!
+//! computed as `(P_2 − P_1) + d_1·(…)` so that a repeated point (`d_1 = 0`)
+//! gives a point arc and not 0/0. A repeated neighbour (`d_0 = 0` or
+//! `d_2 = 0`, α > 0) drops its difference quotient, the limit for α < 1. For
+//! α = 0 this is `M_1 = (P_2 − P_0)/2`, the classic Catmull-Rom tangent.
+//!
+//! **Tension τ** (the cardinal spline) scales both tangents by `1 − τ`: τ = 0
+//! is Catmull-Rom, τ = 1 gives zero tangents (the arcs are straight segments
+//! traced with ease-in and ease-out), τ < 0 gives longer tangents and a looser
+//! curve. The tangent at a point is the same for the arc that ends there and
+//! the one that starts there (for α > 0 up to the ratio of the knot intervals,
+//! which is the derivative with respect to each arc's own `u`): the curve is
+//! C¹ in the knot parameter for any α and τ, and G¹ as drawn.
+//!
+//! Centripetal (α = ½) arcs have no cusp and no self-intersection (Yuksel et
+//! al. 2011); uniform arcs can form both where points are unevenly spaced.
+
+use crate::cubic::PowerCubic;
+use crate::hermite::HermiteArc;
+use crate::{Error, Point, Quoted, Result, Vec2};
+
+/// The parametrisation α of a Catmull-Rom curve: a number from 0 to 1.
+///
+/// In JSON it is a plain number; deserializing checks it like [`Alpha::new`].
+#[derive(Debug, Clone, Copy, PartialEq, PartialOrd, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "f64", into = "f64")]
+pub struct Alpha(f64);
+
+impl Alpha {
+    /// Uniform, α = 0: every knot interval is 1.
+    pub const UNIFORM: Self = Self(0.0);
+    /// Centripetal, α = ½: no cusps and no loops within an arc.
+    pub const CENTRIPETAL: Self = Self(0.5);
+    /// Chordal, α = 1: knot intervals are the distances between the points.
+    pub const CHORDAL: Self = Self(1.0);
+    /// The default, centripetal.
+    pub const DEFAULT: Self = Self::CENTRIPETAL;
+
+    /// The parametrisation `alpha`.
+    ///
+    /// # Errors
+    /// [`Error::BadAlpha`] unless `alpha` is a number from 0 to 1.
+    pub fn new(alpha: f64) -> Result<Self> {
+        if (0.0..=1.0).contains(&alpha) {
+            // -0 is 0.
+            Ok(Self(alpha + 0.0))
+        } else {
+            Err(Error::BadAlpha(Quoted::new(&alpha.to_string())))
+        }
+    }
+
+    /// α as a number.
+    pub const fn get(self) -> f64 {
+        self.0
+    }
+
+    /// The knot interval `|b − a|^α` between two neighbouring points.
+    fn interval(self, a: Point, b: Point) -> f64 {
+        let d = b - a;
+        let length = d.x.hypot(d.y);
+        if self.0 == 0.0 {
+            1.0
+        } else if self.0 == 0.5 {
+            length.sqrt()
+        } else if self.0 == 1.0 {
+            length
+        } else {
+            length.powf(self.0)
+        }
+    }
+}
+
+impl Default for Alpha {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+
+impl TryFrom<f64> for Alpha {
+    type Error = Error;
+    fn try_from(alpha: f64) -> Result<Self> {
+        Self::new(alpha)
+    }
+}
+
+impl From<Alpha> for f64 {
+    fn from(alpha: Alpha) -> Self {
+        alpha.0
+    }
+}
+
+/// The tension τ of a cardinal spline: a number from −1 to 1; the tangents are
+/// scaled by `1 − τ`.
+///
+/// In JSON it is a plain number; deserializing checks it like [`Tension::new`].
+#[derive(Debug, Clone, Copy, PartialEq, PartialOrd, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "f64", into = "f64")]
+pub struct Tension(f64);
+
+impl Tension {
+    /// The least tension, −1 (tangents twice as long as Catmull-Rom's).
+    pub const MIN: f64 = -1.0;
+    /// The most tension, 1 (zero tangents).
+    pub const MAX: f64 = 1.0;
+    /// The default, 0: the Catmull-Rom tangents.
+    pub const DEFAULT: Self = Self(0.0);
+
+    /// The tension `tension`.
+    ///
+    /// # Errors
+    /// [`Error::BadTension`] unless `tension` is a number from −1 to 1.
+    pub fn new(tension: f64) -> Result<Self> {
+        if (Self::MIN..=Self::MAX).contains(&tension) {
+            Ok(Self(tension + 0.0))
+        } else {
+            Err(Error::BadTension(Quoted::new(&tension.to_string())))
+        }
+    }
+
+    /// τ as a number.
+    pub const fn get(self) -> f64 {
+        self.0
+    }
+}
+
+impl Default for Tension {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+
+impl TryFrom<f64> for Tension {
+    type Error = Error;
+    fn try_from(tension: f64) -> Result<Self> {
+        Self::new(tension)
+    }
+}
+
+impl From<Tension> for f64 {
+    fn from(tension: Tension) -> Self {
+        tension.0
+    }
+}
+
+/// The settings of a Catmull-Rom curve: its parametrisation and its tension.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+pub struct CatmullRom {
+    /// α: 0 uniform, ½ centripetal (the default), 1 chordal.
+    pub alpha: Alpha,
+    /// τ: 0 Catmull-Rom (the default), 1 zero tangents.
+    pub tension: Tension,
+}
+
+impl CatmullRom {
+    /// The metadata key of α in a project file (`# alpha: 0.5`).
+    pub const ALPHA_KEY: &'static str = "alpha";
+    /// The metadata key of τ in a project file (`# tension: 0`).
+    pub const TENSION_KEY: &'static str = "tension";
+
+    /// The settings named by a project's metadata (`alpha`, `tension`, keys in any
+    /// case); what is not named takes its default. The first line of each key counts.
+    ///
+    /// # Errors
+    /// [`Error::BadAlpha`], [`Error::BadTension`] for a value that is not a
+    /// number in its range.
+    pub fn from_metadata(metadata: &[(String, String)]) -> Result<Self> {
+        let mut settings = Self::default();
+        let find = |key: &str| {
+            metadata
+                .iter()
+                .find(|(k, _)| k.eq_ignore_ascii_case(key))
+                .map(|(_, v)| v.as_str())
+        };
+        if let Some(value) = find(Self::ALPHA_KEY) {
+            settings.alpha = parse_setting(value)
+                .and_then(|a| Alpha::new(a).ok())
+                .ok_or_else(|| Error::BadAlpha(Quoted::new(value)))?;
+        }
+        if let Some(value) = find(Self::TENSION_KEY) {
+            settings.tension = parse_setting(value)
+                .and_then(|t| Tension::new(t).ok())
+                .ok_or_else(|| Error::BadTension(Quoted::new(value)))?;
+        }
+        Ok(settings)
+    }
+
+    /// The metadata lines of these settings, as a project file writes them:
+    /// `alpha` then `tension`, numbers in the shortest form that reads back.
+    pub fn metadata(self) -> [(String, String); 2] {
+        [
+            (Self::ALPHA_KEY.to_owned(), self.alpha.get().to_string()),
+            (Self::TENSION_KEY.to_owned(), self.tension.get().to_string()),
+        ]
+    }
+
+    /// The knot intervals `d_0, d_1, d_2` of the arc of `p`.
+    fn intervals(self, p: &[Point; 4]) -> [f64; 3] {
+        [
+            self.alpha.interval(p[0], p[1]),
+            self.alpha.interval(p[1], p[2]),
+            self.alpha.interval(p[2], p[3]),
+        ]
+    }
+}
+
+/// A number as a setting line gives it: a decimal point or a decimal comma.
+fn parse_setting(text: &str) -> Option<f64> {
+    let text = text.trim();
+    let valid = !text.is_empty()
+        && text
+            .chars()
+            .all(|c| c.is_ascii_digit() || matches!(c, '.' | ',' | '-' | '+' | 'e' | 'E'))
+        && text.matches([',', '.']).count() <= 1;
+    if !valid {
+        return None;
+    }
+    text.replace(',', ".")
+        .parse::<f64>()
+        .ok()
+        .filter(|x| x.is_finite())
+}
+
+/// `v / d`, or zero for a repeated point (`d = 0`).
+fn quotient(v: Vec2, d: f64) -> Vec2 {
+    if d > 0.0 {
+        v * (1.0 / d)
+    } else {
+        Vec2::new(0.0, 0.0)
+    }
+}
+
+/// `a / b`, or zero when `b = 0`.
+fn ratio(a: f64, b: f64) -> f64 {
+    if b > 0.0 {
+        a / b
+    } else {
+        0.0
+    }
+}
+
+/// One Catmull-Rom arc, from its four control points `P_j … P_(j+3)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct CatmullRomArc {
+    /// `P_j … P_(j+3)`.
+    pub(crate) controls: [Point; 4],
+    /// The Hermite form: from `P_(j+1)` to `P_(j+2)` with the scaled tangents.
+    pub(crate) hermite: HermiteArc,
+    /// The weights of `P_j … P_(j+3)` in the two tangents: `M = Σ m[0][i]·P_(j+i)`,
+    /// `M' = Σ m[1][i]·P_(j+i)` (each row sums to 0).
+    tangent_weights: [[f64; 4]; 2],
+}
+
+impl CatmullRomArc {
+    /// The arc of `controls` with `settings`.
+    pub(crate) fn new(controls: [Point; 4], settings: CatmullRom) -> Self {
+        let [p0, p1, p2, p3] = controls;
+        let [d0, d1, d2] = settings.intervals(&controls);
+        let scale = 1.0 - settings.tension.get();
+        let chord = p2 - p1;
+        let m0 = chord + (quotient(p1 - p0, d0) - quotient(p2 - p0, d0 + d1)) * d1;
+        let m1 = chord + (quotient(p3 - p2, d2) - quotient(p3 - p1, d1 + d2)) * d1;
+        // The same tangents as weights of the four points (for the basis plot and
+        // the live formula): M = a·P0 + b·P1 + c·P2 with a + b + c = 0, likewise M'.
+        let (q01, q02) = (ratio(d1, d0), ratio(d1, d0 + d1));
+        let (q23, q13) = (ratio(d1, d2), ratio(d1, d1 + d2));
+        let w0 = [q02 - q01, q01 - 1.0, 1.0 - q02, 0.0];
+        let w1 = [0.0, q13 - 1.0, 1.0 - q23, q23 - q13];
+        Self {
+            controls,
+            hermite: HermiteArc {
+                p0: p1,
+                p1: p2,
+                v0: m0 * scale,
+                v1: m1 * scale,
+            },
+            tangent_weights: [w0.map(|w| w * scale), w1.map(|w| w * scale)],
+        }
+    }
+
+    /// The power form of the Hermite arc.
+    pub(crate) fn power(&self) -> PowerCubic {
+        self.hermite.power()
+    }
+
+    /// The weights of `P_j … P_(j+3)` at `u`: `C(u) = Σ w_i·P_(j+i)`, summing to 1.
+    pub(crate) fn weights(&self, u: f64) -> [f64; 4] {
+        let [f1, f2, f3, f4] = crate::hermite::hermite_basis(u);
+        let [m0, m1] = self.tangent_weights;
+        let mut w = [0.0; 4];
+        for i in 0..4 {
+            w[i] = f3 * m0[i] + f4 * m1[i];
+        }
+        w[1] += f1;
+        w[2] += f2;
+        w
+    }
+}
+
+/// The four basis functions of the uniform (α = 0) cardinal spline of tension
+/// `tension` at `u`, the weights of `P_j … P_(j+3)`; with `s = (1 − τ)/2`:
+///
+/// `[−s·u + 2s·u² − s·u³, 1 + (s − 3)·u² + (2 − s)·u³, s·u + (3 − 2s)·u² + (s − 2)·u³, −s·u² + s·u³]`.
+///
+/// For τ = 0 (s = ½) these are the Catmull-Rom functions
+/// `½·[−u + 2u² − u³, 2 − 5u² + 3u³, u + 4u² − 3u³, −u² + u³]`. For α > 0 the
+/// weights depend on the distances between the points, so they differ from arc
+/// to arc: [`Curve::eval`](crate::Curve::eval) gives each arc's own.
+pub fn cardinal_basis(tension: Tension, u: f64) -> [f64; 4] {
+    let s = (1.0 - tension.get()) * 0.5;
+    let u2 = u * u;
+    let u3 = u2 * u;
+    [
+        s * (-u + 2.0 * u2 - u3),
+        1.0 + (s - 3.0) * u2 + (2.0 - s) * u3,
+        s * u + (3.0 - 2.0 * s) * u2 + (s - 2.0) * u3,
+        s * (u3 - u2),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: f64, y: f64) -> Point {
+        Point::new(x, y)
+    }
+
+    #[test]
+    fn settings_are_checked() {
+        assert!(Alpha::new(0.5).is_ok(), "½");
+        assert!(Alpha::new(1.5).is_err(), "1.5");
+        assert!(Alpha::new(-0.1).is_err(), "−0.1");
+        assert!(Alpha::new(f64::NAN).is_err(), "NaN");
+        assert_eq!(
+            Alpha::new(-0.0).map(|a| a.get().to_bits()),
+            Ok(0),
+            "−0 is 0"
+        );
+        assert!(Tension::new(-1.0).is_ok(), "−1");
+        assert!(Tension::new(1.01).is_err(), "1.01");
+        assert!(Tension::new(f64::INFINITY).is_err(), "inf");
+        let json = serde_json::to_string(&CatmullRom::default()).unwrap();
+        assert_eq!(json, r#"{"alpha":0.5,"tension":0.0}"#, "defaults");
+        assert!(
+            serde_json::from_str::<Alpha>("2").is_err(),
+            "JSON is checked"
+        );
+    }
+
+    #[test]
+    fn metadata_reads_what_it_writes() {
+        let settings = CatmullRom {
+            alpha: Alpha::new(0.25).unwrap(),
+            tension: Tension::new(-0.5).unwrap(),
+        };
+        let metadata = settings.metadata().to_vec();
+        assert_eq!(
+            CatmullRom::from_metadata(&metadata),
+            Ok(settings),
+            "{metadata:?}"
+        );
+        let comma = vec![("Alpha".to_owned(), "0,75".to_owned())];
+        assert_eq!(
+            CatmullRom::from_metadata(&comma).map(|s| s.alpha.get()),
+            Ok(0.75),
+            "decimal comma, key in any case"
+        );
+        let bad = vec![("tension".to_owned(), "high".to_owned())];
+        assert_eq!(
+            CatmullRom::from_metadata(&bad),
+            Err(Error::BadTension(Quoted::new("high"))),
+            "text"
+        );
+        let far = vec![("alpha".to_owned(), "2".to_owned())];
+        assert!(CatmullRom::from_metadata(&far).is_err(), "out of range");
+        assert_eq!(
+            CatmullRom::from_metadata(&[]),
+            Ok(CatmullRom::default()),
+            "none"
+        );
+    }
+
+    #[test]
+    fn uniform_tangents_are_half_the_chord_of_the_neighbours() {
+        let controls = [p(0.0, 0.0), p(1.0, 2.0), p(4.0, 2.0), p(5.0, -1.0)];
+        let settings = CatmullRom {
+            alpha: Alpha::UNIFORM,
+            tension: Tension::DEFAULT,
+        };
+        let arc = CatmullRomArc::new(controls, settings);
+        assert_eq!(arc.hermite.v0, (controls[2] - controls[0]) * 0.5, "M1");
+        assert_eq!(arc.hermite.v1, (controls[3] - controls[1]) * 0.5, "M2");
+        for u in [0.0, 0.3, 0.5, 0.9, 1.0] {
+            let w = arc.weights(u);
+            let b = cardinal_basis(Tension::DEFAULT, u);
+            for i in 0..4 {
+                assert!((w[i] - b[i]).abs() < 1e-15, "u = {u}, w{i}: {w:?} vs {b:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn weights_sum_to_one_and_make_the_point() {
+        let controls = [p(0.0, 0.0), p(0.5, 3.0), p(4.0, 2.0), p(4.1, 2.1)];
+        for alpha in [0.0, 0.5, 1.0, 0.3] {
+            for tension in [-1.0, 0.0, 0.4, 1.0] {
+                let settings = CatmullRom {
+                    alpha: Alpha::new(alpha).unwrap(),
+                    tension: Tension::new(tension).unwrap(),
+                };
+                let arc = CatmullRomArc::new(controls, settings);
+                let power = arc.power();
+                for u in [0.0, 0.2, 0.5, 0.7, 1.0] {
+                    let w = arc.weights(u);
+                    let sum: f64 = w.iter().sum();
+                    assert!(
+                        (sum - 1.0).abs() < 1e-14,
+                        "α {alpha} τ {tension} u {u}: {w:?}"
+                    );
+                    let mut x = 0.0;
+                    let mut y = 0.0;
+                    for (wi, c) in w.iter().zip(controls) {
+                        x += wi * c.x;
+                        y += wi * c.y;
+                    }
+                    let q = power.eval(u);
+                    assert!(
+                        (q.x - x).abs() < 1e-13 && (q.y - y).abs() < 1e-13,
+                        "α {alpha} τ {tension} u {u}: {q:?} vs ({x}, {y})"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn repeated_points_give_finite_arcs() {
+        let twice = [p(1.0, 1.0), p(1.0, 1.0), p(3.0, 0.0), p(3.0, 0.0)];
+        let same = [p(2.0, 2.0); 4];
+        for alpha in [Alpha::UNIFORM, Alpha::CENTRIPETAL, Alpha::CHORDAL] {
+            let settings = CatmullRom {
+                alpha,
+                tension: Tension::DEFAULT,
+            };
+            for controls in [twice, same] {
+                let arc = CatmullRomArc::new(controls, settings);
+                let power = arc.power();
+                for u in [0.0, 0.5, 1.0] {
+                    let q = power.eval(u);
+                    assert!(q.is_finite(), "{alpha:?} {controls:?} u {u}: {q:?}");
+                    assert!(arc.weights(u).iter().all(|w| w.is_finite()), "weights");
+                }
+                assert_eq!(power.eval(0.0), controls[1], "starts at P1");
+                assert_eq!(power.eval(1.0), controls[2], "ends at P2");
+            }
+        }
+    }
+}
