@@ -90,7 +90,7 @@ pub(crate) fn compare_polylines(a: &[Point], b: &[Point], tolerance: f64) -> Com
 /// As [`compare`].
 pub(crate) fn polyline(project: &Project) -> Result<Vec<Point>> {
     match project.curve {
-        Some(kind) => curve_polyline(&Curve::new(kind, &project.placed())?),
+        Some(kind) => curve_polyline(&project.to_curve(Some(kind))?),
         None => sketch_polyline(&project.placed()),
     }
 }

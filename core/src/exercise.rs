@@ -16,9 +16,7 @@ pub use file::{is_exercise, read_exercise, write_exercise};
 pub use generate::{generate, SKETCH_TOLERANCE};
 
 use crate::compare::{compare_polylines, curve_polyline, polyline, sketch_polyline};
-use crate::{
-    Comparison, Curve, CurveKind, Entry, EntryKind, Error, Point, Project, Quoted, Result,
-};
+use crate::{Comparison, CurveKind, Entry, EntryKind, Error, Point, Project, Quoted, Result};
 
 /// The result of checking an answer: pass or not, with the maximum and mean
 /// distance against the tolerance (see [`compare`](crate::compare)).
@@ -151,7 +149,7 @@ impl Exercise {
     ///   past the last entry or named twice.
     pub fn new(key: Project, hidden: Vec<usize>, sketch: bool, tolerance: f64) -> Result<Self> {
         let kind = key.curve.ok_or(Error::NoCurveType)?;
-        Curve::new(kind, &key.placed())?;
+        key.to_curve(Some(kind))?;
         if !(tolerance.is_finite() && tolerance >= 0.0) {
             return Err(Error::BadTolerance(tolerance));
         }
@@ -263,7 +261,7 @@ pub fn score(exercise: &Exercise, answer: &[Point]) -> Result<Verdict> {
     let submission = exercise.answer_project(answer)?;
     let key = polyline(&exercise.key)?;
     let got = match submission.curve {
-        Some(kind) => curve_polyline(&Curve::new(kind, &submission.placed())?)?,
+        Some(kind) => curve_polyline(&submission.to_curve(Some(kind))?)?,
         None => sketch_polyline(answer)?,
     };
     Ok(compare_polylines(&key, &got, exercise.tolerance))

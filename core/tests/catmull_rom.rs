@@ -368,3 +368,20 @@ fn a_file_without_settings_is_centripetal_catmull_rom() {
         "read as Catmull-Rom, the bad α counts"
     );
 }
+
+#[test]
+fn a_check_compares_the_curves_of_their_own_settings() {
+    let uniform = read_csv(repository("examples/catmull-rom-uniform.csv").as_bytes()).unwrap();
+    let centripetal =
+        read_csv(repository("examples/catmull-rom-centripetal.csv").as_bytes()).unwrap();
+    let same = curvelab_core::compare(&uniform, &uniform, 1.0).expect("comparable");
+    assert!(
+        same.pass && same.max < 1e-9,
+        "a curve matches itself: {same:?}"
+    );
+    let other = curvelab_core::compare(&uniform, &centripetal, 1.0).expect("comparable");
+    assert!(
+        !other.pass && other.max > 10.0,
+        "the loops of the uniform curve are not on the centripetal one: {other:?}"
+    );
+}

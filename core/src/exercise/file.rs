@@ -20,9 +20,7 @@
 use super::{Exercise, Task};
 use crate::csv_io::read_csv_located;
 use crate::error_code::Code;
-use crate::{
-    write_csv, CsvPreset, Curve, EntryKind, Error, Project, Quoted, Result, DEFAULT_TOLERANCE,
-};
+use crate::{write_csv, CsvPreset, EntryKind, Error, Project, Quoted, Result, DEFAULT_TOLERANCE};
 
 /// The task number, or `custom`.
 const EXERCISE: &str = "exercise";
@@ -94,7 +92,8 @@ pub fn read_exercise(bytes: &[u8]) -> Result<Exercise> {
             "an exercise needs the curve type of its solution: add a \"# curve:\" line",
         ));
     };
-    Curve::new(kind, &project.placed())
+    project
+        .to_curve(Some(kind))
         .map_err(|e| located(head_line, format!("the solution is not a curve: {e}")))?;
     let seed = match seed {
         None => None,
