@@ -143,3 +143,32 @@ fn a_step_outside_the_range_is_refused() {
         text(&out.stderr)
     );
 }
+
+#[test]
+fn a_catmull_rom_file_is_sampled_with_its_own_alpha() {
+    let mut outputs = Vec::new();
+    for name in ["catmull-rom-uniform.csv", "catmull-rom-centripetal.csv"] {
+        let path = format!("../../examples/{name}");
+        let out = curvelab(&["sample", &path, "--step", "0.5"]);
+        assert!(out.status.success(), "{name}: stderr {}", text(&out.stderr));
+        let bytes = std::fs::read(fixtures().join(&path)).expect("the example");
+        let curve = curvelab_core::read_csv(&bytes)
+            .and_then(|p| p.to_curve(None))
+            .expect("a curve");
+        let rows: Vec<Vec<f64>> = text(&out.stdout)
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|v| v.parse().expect("number")).collect())
+            .collect();
+        assert_eq!(rows.len(), 4 * 3, "{name}: four arcs at t = 0, 0.5, 1");
+        for row in &rows {
+            let p = curve.point(row[0] as usize, row[1]).expect("on the curve");
+            assert_eq!((row[2], row[3]), (p.x, p.y), "{name}: {row:?}");
+        }
+        outputs.push(rows);
+    }
+    assert_ne!(
+        outputs[0], outputs[1],
+        "α = 0 and α = ½ make different curves"
+    );
+}
