@@ -41,7 +41,10 @@ export async function start(doc: Document): Promise<void> {
   mountHintsToggle(doc, storage);
   mountCollapse(doc, storage);
   try {
-    kinds = await api.curveKinds();
+    // Only the families this interface draws: the core lists Catmull-Rom too, whose
+    // controls and formulas come with its own interface.
+    const drawn: readonly string[] = ["hermite", "bezier", "coons"];
+    kinds = (await api.curveKinds()).filter((k) => drawn.includes(k.family));
     mark("kinds");
   } catch (e) {
     req(doc, "message").textContent = t("msg.kindsFailed", { error: errorText(e) });
