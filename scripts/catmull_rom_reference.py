@@ -2,18 +2,20 @@
 """Reference values of Catmull-Rom and cardinal arcs, from implementations independent of the core.
 
 Writes core/tests/data/catmull_rom_reference.json, which core/tests/catmull_rom.rs reads (so the
-Rust test needs no Python). Two references:
+Rust test needs no Python). The curve runs through every point P0 ... Pn; at the ends the missing
+neighbour is the phantom point mirrored through the end, P(-1) = 2 P0 - P1 and
+P(n+1) = 2 Pn - P(n-1). Two references, both on the list extended by the two phantom points:
 
-- SciPy's CubicHermiteSpline through P1 ... P(n-2) at the knots t_i (t_(i+1) = t_i + |P_(i+1) -
+- SciPy's CubicHermiteSpline through P0 ... Pn at the knots t_i (t_(i+1) = t_i + |P_(i+1) -
   P_i|^alpha; uniform: 0, 1, 2, ...) with the cardinal tangents (1 - tau) times the derivative of
   the Catmull-Rom curve at each knot, (P_i - P_(i-1))/d_(i-1) - (P_(i+1) - P_(i-1))/(d_(i-1) + d_i)
   + (P_(i+1) - P_i)/d_i (for alpha = 0: (P_(i+1) - P_(i-1))/2).
-- For tau = 0, the Barry-Goldman pyramid of linear interpolations over the knots, evaluated in
-  mpmath at 50 significant digits, its derivative by mpmath's numerical differentiation at that
-  precision.
+- For tau = 0, the Barry-Goldman pyramid of linear interpolations over the knots of
+  P(j-1) ... P(j+2), evaluated in mpmath at 50 significant digits (the phantom points computed
+  in mpmath too), its derivative by mpmath's numerical differentiation at that precision.
 
-Each sample gives the arc j, its own parameter u in [0, 1], the point and the derivative with
-respect to u (d/du = (t_(j+2) - t_(j+1)) d/dt).
+Each sample gives the arc j (from Pj to P(j+1)), its own parameter u in [0, 1], the point and the
+derivative with respect to u (d/du = (t_(j+1) - t_j) d/dt).
 
 Run: pip install scipy mpmath; python3 scripts/catmull_rom_reference.py
 """
@@ -30,8 +32,8 @@ mpmath.mp.dps = 50
 # The u at which every arc is sampled: ends, dyadic and non-dyadic values.
 US = [0.0, 0.0625, 0.1, 0.25, 1 / 3, 0.5, 0.5000001, 0.7, 0.9, 0.96875, 1.0]
 
-# Control points: the example of examples/catmull-rom-*.csv, an uneven zigzag, and a curve far
-# from the origin with large and small gaps.
+# Control points: the example of examples/catmull-rom-*.csv, an uneven zigzag, a curve far from
+# the origin with large and small gaps, and the shortest curve, two points (one arc).
 POINTS = {
     "example": [(80, 200), (180, 150), (400, 520), (425, 505), (700, 160), (730, 175), (920, 560)],
     "zigzag": [(0, 0), (1.5, 2.25), (2, -1), (7.125, 0.5), (7.5, 3), (3, 4), (-2, 1.75)],
@@ -42,6 +44,7 @@ POINTS = {
         (1e6 - 40, -2e6 + 260),
         (1e6 - 45.5, -2e6 + 255),
     ],
+    "two": [(10, 20), (250, -70.5)],
 }
 
 CASES = [
@@ -60,11 +63,21 @@ CASES = [
     ("example", 0.5, 0.4, "scipy"),
     ("zigzag", 1.0, -0.5, "scipy"),
     ("far", 0.5, 0.9, "scipy"),
+    ("two", 0.0, 0.0, "scipy"),
+    ("two", 0.5, 0.0, "pyramid"),
+    ("two", 1.0, 0.3, "scipy"),
 ]
 
 
+def with_phantoms(points):
+    """P(-1), P0 ... Pn, P(n+1): the list with the phantom points mirrored through its ends."""
+    (x0, y0), (x1, y1) = points[0], points[1]
+    (xn, yn), (xm, ym) = points[-1], points[-2]
+    return [(2 * x0 - x1, 2 * y0 - y1)] + list(points) + [(2 * xn - xm, 2 * yn - ym)]
+
+
 def knots(points, alpha, dist):
-    """The knots t_0 ... t_(n-1) and intervals d_i, in the number type of `dist`."""
+    """The knots t_0 ... t_n and intervals d_i of `points`, in the number type of `dist`."""
     ts = [dist(points[0], points[0]) * 0]
     ds = []
     for a, b in zip(points, points[1:]):
@@ -83,20 +96,20 @@ def mp_dist(a, b):
 
 
 def scipy_case(points, alpha, tension):
-    p = np.array(points, dtype=float)
-    ts, ds = knots(points, alpha, float_dist)
-    inner = range(1, len(points) - 1)
+    # Extended: e[i + 1] is P_i, e[0] and e[-1] the phantom points.
+    e = np.array(with_phantoms(points), dtype=float)
+    ts, ds = knots([tuple(q) for q in e], alpha, float_dist)
     slopes = []
-    for i in inner:
+    for i in range(1, len(e) - 1):
         d0, d1 = ds[i - 1], ds[i]
-        m = (p[i] - p[i - 1]) / d0 - (p[i + 1] - p[i - 1]) / (d0 + d1) + (p[i + 1] - p[i]) / d1
+        m = (e[i] - e[i - 1]) / d0 - (e[i + 1] - e[i - 1]) / (d0 + d1) + (e[i + 1] - e[i]) / d1
         slopes.append((1.0 - tension) * m)
-    x = np.array([ts[i] for i in inner])
-    spline = CubicHermiteSpline(x, p[1:-1], np.array(slopes), axis=0)
+    x = np.array(ts[1:-1])
+    spline = CubicHermiteSpline(x, e[1:-1], np.array(slopes), axis=0)
     derivative = spline.derivative()
     samples = []
-    for j in range(len(points) - 3):
-        start, width = ts[j + 1], ds[j + 1]
+    for j in range(len(points) - 1):
+        start, width = x[j], ds[j + 1]
         for u in US:
             t = x[j + 1] if u == 1.0 else start + u * width
             q = spline(t)
@@ -122,9 +135,9 @@ def pyramid(ctrl, tk, t):
 
 
 def pyramid_case(points, alpha):
-    mp_points = [(mpmath.mpf(x), mpmath.mpf(y)) for x, y in points]
+    mp_points = with_phantoms([(mpmath.mpf(x), mpmath.mpf(y)) for x, y in points])
     samples = []
-    for j in range(len(points) - 3):
+    for j in range(len(points) - 1):
         ctrl = mp_points[j : j + 4]
         tk, ds = knots(ctrl, alpha, mp_dist)
         width = ds[1]

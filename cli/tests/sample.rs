@@ -160,7 +160,11 @@ fn a_catmull_rom_file_is_sampled_with_its_own_alpha() {
             .skip(1)
             .map(|l| l.split(',').map(|v| v.parse().expect("number")).collect())
             .collect();
-        assert_eq!(rows.len(), 4 * 3, "{name}: four arcs at t = 0, 0.5, 1");
+        assert_eq!(
+            rows.len(),
+            6 * 3,
+            "{name}: seven points, six arcs at t = 0, 0.5, 1"
+        );
         for row in &rows {
             let p = curve.point(row[0] as usize, row[1]).expect("on the curve");
             assert_eq!((row[2], row[3]), (p.x, p.y), "{name}: {row:?}");

@@ -1,37 +1,43 @@
 //! Catmull-Rom and cardinal splines: cubic arcs through the placed points, each
 //! shaped by its two neighbours.
 //!
-//! A curve of `n ≥ 4` control points `P_0 … P_(n−1)` has `n − 3` arcs; arc j
-//! runs from `P_(j+1)` to `P_(j+2)` and depends on `P_j … P_(j+3)` only. The
-//! curve passes through `P_1 … P_(n−2)`; the end points `P_0` and `P_(n−1)`
-//! only steer the tangents at the ends (they are not on the curve). So a
-//! moved point reshapes at most four arcs: the locality a natural spline lacks.
+//! A curve of `n + 1 ≥ 2` points `P_0 … P_n` has `n` arcs and runs through every
+//! point: arc i goes from `P_i` to `P_(i+1)` and depends on `P_(i−1) … P_(i+2)`.
+//! At the ends the missing neighbour is a phantom point mirrored through the end,
+//! `P_(−1) = 2P_0 − P_1` and `P_(n+1) = 2P_n − P_(n−1)`, made of points the arc
+//! already uses. So a moved point reshapes at most four arcs: the locality a
+//! natural spline lacks.
 //!
-//! Each arc is a Hermite cubic in its own parameter `u ∈ [0, 1]`:
-//! `C_j(u) = F1(u)·P_(j+1) + F2(u)·P_(j+2) + F3(u)·M_(j+1) + F4(u)·M'_(j+2)`
+//! Each arc is a Hermite cubic in its own parameter `t ∈ [0, 1]`:
+//! `C_i(t) = F1(t)·P_i + F2(t)·P_(i+1) + F3(t)·(1 − τ)·h_i·m_i + F4(t)·(1 − τ)·h_i·m_(i+1)`
 //! (`F1 … F4` as in [`crate::hermite`]), with the tangents below.
 //!
 //! **Parametrisation α** (Barry and Goldman 1988; Yuksel, Schaefer and Keyser
-//! 2011). The knots are `t_(i+1) = t_i + d_i`, `d_i = |P_(i+1) − P_i|^α`:
-//! α = 0 uniform (every `d_i = 1`), α = ½ centripetal, α = 1 chordal. The
-//! Catmull-Rom arc over `[t_1, t_2]` is the Barry–Goldman pyramid of linear
-//! interpolations; in Hermite form, scaled to `u = (t − t_1)/d_1`, its tangents are
+//! 2011). The knots are `u_(i+1) = u_i + h_i`, `h_i = |P_(i+1) − P_i|^α`:
+//! α = 0 uniform (every `h_i = 1`), α = ½ centripetal, α = 1 chordal. The tangent
+//! in the knot parameter is
 //!
-//! `M_1 = d_1·[(P_1 − P_0)/d_0 − (P_2 − P_0)/(d_0 + d_1) + (P_2 − P_1)/d_1]`,
-//! `M'_2 = d_1·[(P_2 − P_1)/d_1 − (P_3 − P_1)/(d_1 + d_2) + (P_3 − P_2)/d_2]`,
+//! `m_i = (P_i − P_(i−1))/h_(i−1) − (P_(i+1) − P_(i−1))/(h_(i−1) + h_i) + (P_(i+1) − P_i)/h_i`,
 //!
-//! computed as `(P_2 − P_1) + d_1·(…)` so that a repeated point (`d_1 = 0`)
-//! gives a point arc and not 0/0. A repeated neighbour (`d_0 = 0` or
-//! `d_2 = 0`, α > 0) drops its difference quotient, the limit for α < 1. For
-//! α = 0 this is `M_1 = (P_2 − P_0)/2`, the classic Catmull-Rom tangent.
+//! the derivative of the Barry–Goldman pyramid at `u_i`; arc i uses the vectors
+//! `h_i·m_i` and `h_i·m_(i+1)` (the derivative with respect to its own t). For
+//! α = 0 this is `m_i = (P_(i+1) − P_(i−1))/2`, the classic Catmull-Rom tangent.
+//! At an end the phantom point makes `h_(−1) = h_0`, and `h_0·m_0 = P_1 − P_0`:
+//! the end tangent is the first chord, for every α.
 //!
-//! **Tension τ** (the cardinal spline) scales both tangents by `1 − τ`: τ = 0
-//! is Catmull-Rom, τ = 1 gives zero tangents (the arcs are straight segments
-//! traced with ease-in and ease-out), τ < 0 gives longer tangents and a looser
-//! curve. The tangent at a point is the same for the arc that ends there and
-//! the one that starts there (for α > 0 up to the ratio of the knot intervals,
-//! which is the derivative with respect to each arc's own `u`): the curve is
-//! C¹ in the knot parameter for any α and τ, and G¹ as drawn.
+//! **A zero-length segment** (two consecutive points at the same place) is refused
+//! with [`Error::ZeroSegment`], for every α: its knot interval would be divided
+//! by (and for α = 0 the arc would be a point). Distinct consecutive points make
+//! every `h_i > 0`, the phantom ones included.
+//!
+//! **Tension τ** (the cardinal spline) scales both tangent vectors by `1 − τ`:
+//! τ = 0 is Catmull-Rom, τ = 1 gives zero tangents (the arcs are straight
+//! segments traced with ease-in and ease-out), τ < 0 gives longer tangents and
+//! a looser curve. The tangent at a point is the same for the arc that ends
+//! there and the one that starts there (for α > 0 up to the ratio of the knot
+//! intervals `h_(i−1)` and `h_i`, which is the derivative with respect to each
+//! arc's own t): the curve is C¹ in the knot parameter for any α and τ, and G¹
+//! as drawn.
 //!
 //! Centripetal (α = ½) arcs have no cusp and no self-intersection (Yuksel et
 //! al. 2011); uniform arcs can form both where points are unevenly spaced.
@@ -241,53 +247,81 @@ fn parse_setting(text: &str) -> Option<f64> {
         .filter(|x| x.is_finite())
 }
 
-/// `v / d`, or zero for a repeated point (`d = 0`).
+/// `v / d` (`d > 0`), coordinate by coordinate: no reciprocal that could overflow.
 fn quotient(v: Vec2, d: f64) -> Vec2 {
-    if d > 0.0 {
-        v * (1.0 / d)
-    } else {
-        Vec2::new(0.0, 0.0)
-    }
+    Vec2::new(v.x / d, v.y / d)
 }
 
-/// `a / b`, or zero when `b = 0`.
-fn ratio(a: f64, b: f64) -> f64 {
-    if b > 0.0 {
-        a / b
-    } else {
-        0.0
+/// The arcs of the placed points `P_0 … P_n` with `settings`: arc i from `P_i` to
+/// `P_(i+1)`, the end tangents from the phantom points `2P_0 − P_1` and
+/// `2P_n − P_(n−1)`. Needs at least two points.
+///
+/// # Errors
+/// [`Error::ZeroSegment`] for two consecutive points at the same place (a
+/// zero-length segment, whose knot interval would be divided by).
+pub(crate) fn arcs(placed: &[Point], settings: CatmullRom) -> Result<Vec<CatmullRomArc>> {
+    if let Some(first) = placed.windows(2).position(|w| w[0] == w[1]) {
+        return Err(Error::ZeroSegment {
+            first,
+            second: first + 1,
+        });
     }
+    let n = placed.len() - 1;
+    let point = |i: isize| -> Point {
+        if i < 0 {
+            placed[0] + (placed[0] - placed[1])
+        } else if i as usize > n {
+            placed[n] + (placed[n] - placed[n - 1])
+        } else {
+            placed[i as usize]
+        }
+    };
+    Ok((0..n)
+        .map(|i| {
+            let j = i as isize;
+            let controls = [point(j - 1), point(j), point(j + 1), point(j + 2)];
+            CatmullRomArc::new(controls, [i == 0, i + 1 == n], settings)
+        })
+        .collect())
 }
 
-/// One Catmull-Rom arc, from its four control points `P_j … P_(j+3)`.
+/// One Catmull-Rom arc i, from its four control points `P_(i−1) … P_(i+2)`,
+/// the first or the last of them a phantom point at an end of the curve.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct CatmullRomArc {
-    /// `P_j … P_(j+3)`.
+    /// `P_(i−1) … P_(i+2)`, phantom points included.
     pub(crate) controls: [Point; 4],
-    /// The Hermite form: from `P_(j+1)` to `P_(j+2)` with the scaled tangents.
+    /// Whether `controls[0]` is the phantom `2P_0 − P_1` and `controls[3]` the
+    /// phantom `2P_n − P_(n−1)`.
+    phantom: [bool; 2],
+    /// The Hermite form: from `P_i` to `P_(i+1)` with the scaled tangents.
     pub(crate) hermite: HermiteArc,
-    /// The weights of `P_j … P_(j+3)` in the two tangents: `M = Σ m[0][i]·P_(j+i)`,
-    /// `M' = Σ m[1][i]·P_(j+i)` (each row sums to 0).
+    /// The weights of the four controls in the two tangent vectors:
+    /// `h_i·m_i = Σ m[0][k]·controls[k]`, `h_i·m_(i+1) = Σ m[1][k]·controls[k]`
+    /// (each row sums to 0), scaled by `1 − τ`.
     tangent_weights: [[f64; 4]; 2],
 }
 
 impl CatmullRomArc {
-    /// The arc of `controls` with `settings`.
-    pub(crate) fn new(controls: [Point; 4], settings: CatmullRom) -> Self {
+    /// The arc of `controls` (four points, no two consecutive ones equal) with
+    /// `settings`; `phantom` says which end control is a phantom point.
+    fn new(controls: [Point; 4], phantom: [bool; 2], settings: CatmullRom) -> Self {
         let [p0, p1, p2, p3] = controls;
         let [d0, d1, d2] = settings.intervals(&controls);
         let scale = 1.0 - settings.tension.get();
         let chord = p2 - p1;
+        // h·m = h·[(P1 − P0)/h0 − (P2 − P0)/(h0 + h)] + (P2 − P1), likewise at P2.
         let m0 = chord + (quotient(p1 - p0, d0) - quotient(p2 - p0, d0 + d1)) * d1;
         let m1 = chord + (quotient(p3 - p2, d2) - quotient(p3 - p1, d1 + d2)) * d1;
         // The same tangents as weights of the four points (for the basis plot and
         // the live formula): M = a·P0 + b·P1 + c·P2 with a + b + c = 0, likewise M'.
-        let (q01, q02) = (ratio(d1, d0), ratio(d1, d0 + d1));
-        let (q23, q13) = (ratio(d1, d2), ratio(d1, d1 + d2));
+        let (q01, q02) = (d1 / d0, d1 / (d0 + d1));
+        let (q23, q13) = (d1 / d2, d1 / (d1 + d2));
         let w0 = [q02 - q01, q01 - 1.0, 1.0 - q02, 0.0];
         let w1 = [0.0, q13 - 1.0, 1.0 - q23, q23 - q13];
         Self {
             controls,
+            phantom,
             hermite: HermiteArc {
                 p0: p1,
                 p1: p2,
@@ -303,7 +337,8 @@ impl CatmullRomArc {
         self.hermite.power()
     }
 
-    /// The weights of `P_j … P_(j+3)` at `u`: `C(u) = Σ w_i·P_(j+i)`, summing to 1.
+    /// The weights of the four controls at `u` (phantom points included):
+    /// `C(u) = Σ w_k·controls[k]`, summing to 1.
     pub(crate) fn weights(&self, u: f64) -> [f64; 4] {
         let [f1, f2, f3, f4] = crate::hermite::hermite_basis(u);
         let [m0, m1] = self.tangent_weights;
@@ -315,10 +350,45 @@ impl CatmullRomArc {
         w[2] += f2;
         w
     }
+
+    /// The placed points arc `arc` is made of: `P_(arc−1) … P_(arc+2)` without
+    /// the phantom ones.
+    pub(crate) fn weighted(&self, arc: usize) -> std::ops::Range<usize> {
+        let first = if self.phantom[0] { arc } else { arc - 1 };
+        let last = if self.phantom[1] { arc + 1 } else { arc + 2 };
+        first..last + 1
+    }
+
+    /// The weights of the placed points of [`Self::weighted`] at `u`: a phantom
+    /// point's weight w goes to the points it is made of (`2P_0 − P_1`: 2w to
+    /// `P_0`, −w to `P_1`). They sum to 1.
+    pub(crate) fn placed_weights(&self, u: f64) -> Vec<f64> {
+        let [a, mut b, mut c, d] = self.weights(u);
+        if self.phantom[0] {
+            b += 2.0 * a;
+            c -= a;
+        }
+        if self.phantom[1] {
+            c += 2.0 * d;
+            b -= d;
+        }
+        let mut w = Vec::with_capacity(4);
+        if !self.phantom[0] {
+            w.push(a);
+        }
+        w.push(b);
+        w.push(c);
+        if !self.phantom[1] {
+            w.push(d);
+        }
+        w
+    }
 }
 
 /// The four basis functions of the uniform (α = 0) cardinal spline of tension
-/// `tension` at `u`, the weights of `P_j … P_(j+3)`; with `s = (1 − τ)/2`:
+/// `tension` at `u`, the weights of `P_(i−1) … P_(i+2)` in an inner arc i (in an
+/// end arc a phantom point's weight goes to the points it is made of); with
+/// `s = (1 − τ)/2`:
 ///
 /// `[−s·u + 2s·u² − s·u³, 1 + (s − 3)·u² + (2 − s)·u³, s·u + (3 − 2s)·u² + (s − 2)·u³, −s·u² + s·u³]`.
 ///
@@ -408,7 +478,7 @@ mod tests {
             alpha: Alpha::UNIFORM,
             tension: Tension::DEFAULT,
         };
-        let arc = CatmullRomArc::new(controls, settings);
+        let arc = CatmullRomArc::new(controls, [false, false], settings);
         assert_eq!(arc.hermite.v0, (controls[2] - controls[0]) * 0.5, "M1");
         assert_eq!(arc.hermite.v1, (controls[3] - controls[1]) * 0.5, "M2");
         for u in [0.0, 0.3, 0.5, 0.9, 1.0] {
@@ -429,7 +499,7 @@ mod tests {
                     alpha: Alpha::new(alpha).unwrap(),
                     tension: Tension::new(tension).unwrap(),
                 };
-                let arc = CatmullRomArc::new(controls, settings);
+                let arc = CatmullRomArc::new(controls, [false, false], settings);
                 let power = arc.power();
                 for u in [0.0, 0.2, 0.5, 0.7, 1.0] {
                     let w = arc.weights(u);
@@ -455,25 +525,91 @@ mod tests {
     }
 
     #[test]
-    fn repeated_points_give_finite_arcs() {
-        let twice = [p(1.0, 1.0), p(1.0, 1.0), p(3.0, 0.0), p(3.0, 0.0)];
-        let same = [p(2.0, 2.0); 4];
+    fn a_repeated_point_is_refused_and_never_divided_by() {
+        let placed = [
+            p(0.0, 0.0),
+            p(1.0, 1.0),
+            p(3.0, 0.0),
+            p(3.0, 0.0),
+            p(5.0, 1.0),
+        ];
         for alpha in [Alpha::UNIFORM, Alpha::CENTRIPETAL, Alpha::CHORDAL] {
             let settings = CatmullRom {
                 alpha,
                 tension: Tension::DEFAULT,
             };
-            for controls in [twice, same] {
-                let arc = CatmullRomArc::new(controls, settings);
-                let power = arc.power();
-                for u in [0.0, 0.5, 1.0] {
-                    let q = power.eval(u);
-                    assert!(q.is_finite(), "{alpha:?} {controls:?} u {u}: {q:?}");
-                    assert!(arc.weights(u).iter().all(|w| w.is_finite()), "weights");
+            assert_eq!(
+                arcs(&placed, settings),
+                Err(Error::ZeroSegment {
+                    first: 2,
+                    second: 3
+                }),
+                "{alpha:?}"
+            );
+            assert_eq!(
+                arcs(&[p(1.0, 1.0), p(1.0, 1.0)], settings),
+                Err(Error::ZeroSegment {
+                    first: 0,
+                    second: 1
+                }),
+                "{alpha:?}: two points at one place"
+            );
+        }
+        let message = Error::ZeroSegment {
+            first: 2,
+            second: 3,
+        }
+        .to_string();
+        assert_eq!(
+            message,
+            "P2 and P3 are at the same place: a Catmull-Rom segment needs two different points"
+        );
+    }
+
+    #[test]
+    fn the_end_tangents_come_from_mirrored_phantom_points() {
+        let placed = [p(0.0, 0.0), p(1.0, 2.0), p(4.0, 2.0), p(5.0, -1.0)];
+        for alpha in [0.0, 0.5, 1.0, 0.3] {
+            let settings = CatmullRom {
+                alpha: Alpha::new(alpha).unwrap(),
+                tension: Tension::new(0.25).unwrap(),
+            };
+            let arcs = arcs(&placed, settings).unwrap();
+            assert_eq!(arcs.len(), 3, "n + 1 points, n arcs");
+            let first = arcs[0];
+            assert_eq!(first.controls[0], p(-1.0, -2.0), "2P0 − P1");
+            assert_eq!(arcs[2].controls[3], p(6.0, -4.0), "2P3 − P2");
+            // The phantom makes h_(−1) = h_0 and the end tangent the chord: h_0·m_0 = P1 − P0.
+            let v = first.hermite.v0;
+            assert!(
+                (v.x - 0.75).abs() < 1e-14 && (v.y - 1.5).abs() < 1e-14,
+                "α {alpha}: {v:?}"
+            );
+            assert_eq!(first.weighted(0), 0..3, "arc 0 is made of P0, P1, P2");
+            assert_eq!(arcs[1].weighted(1), 0..4, "arc 1 of P0 … P3");
+            assert_eq!(arcs[2].weighted(2), 1..4, "arc 2 of P1, P2, P3");
+            for (i, arc) in arcs.iter().enumerate() {
+                for u in [0.0, 0.3, 1.0] {
+                    let w = arc.placed_weights(u);
+                    let q = arc.power().eval(u);
+                    let (mut x, mut y) = (0.0, 0.0);
+                    for (wk, k) in w.iter().zip(arc.weighted(i)) {
+                        x += wk * placed[k].x;
+                        y += wk * placed[k].y;
+                    }
+                    assert!(
+                        (q.x - x).abs() < 1e-13 && (q.y - y).abs() < 1e-13,
+                        "α {alpha} arc {i} u {u}: {q:?} vs ({x}, {y})"
+                    );
+                    let sum: f64 = w.iter().sum();
+                    assert!((sum - 1.0).abs() < 1e-14, "{w:?}");
                 }
-                assert_eq!(power.eval(0.0), controls[1], "starts at P1");
-                assert_eq!(power.eval(1.0), controls[2], "ends at P2");
             }
         }
+        let two = arcs(&[p(0.0, 0.0), p(3.0, 4.0)], CatmullRom::default()).unwrap();
+        assert_eq!(two.len(), 1, "two points, one arc");
+        assert_eq!(two[0].weighted(0), 0..2, "of both points");
+        assert_eq!(two[0].hermite.v0, Vec2::new(3.0, 4.0), "the chord");
+        assert_eq!(two[0].hermite.v1, Vec2::new(3.0, 4.0), "the chord");
     }
 }

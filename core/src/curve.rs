@@ -42,11 +42,12 @@ pub const MAX_CONSTRUCTION_POINTS: usize = 1_000;
 ///   the crate docs: eq. (5) misprints c1; eq. (12) is right). `R(j)` lies on the median from
 ///   `P_(j+1)`, halfway between `P_(j+1)` and the triangle's centroid.
 ///
-/// - Catmull-Rom (cardinal) arc j, from `P_j..P_(j+3)`: the Hermite arc from
-///   `P_(j+1)` to `P_(j+2)` whose tangents come from the neighbours, with the
+/// - Catmull-Rom (cardinal) arc j, from `P_(j−1)..P_(j+2)`: the Hermite arc from
+///   `P_j` to `P_(j+1)` whose tangents come from the neighbours, with the
 ///   parametrisation α and tension τ of its [`CatmullRom`] settings (see
 ///   [`CatmullRom`] and the module `catmull_rom`): the curve passes through
-///   `P_1 … P_(n−2)`, and `P_0`, `P_(n−1)` only steer its ends.
+///   every point `P_0 … P_n`; at the ends a phantom point mirrored through the
+///   end (`2P_0 − P_1`, `2P_n − P_(n−1)`) stands in for the missing neighbour.
 ///
 /// Hermite, Coons and Catmull-Rom arcs are evaluated by Horner's rule in power form about
 /// the nearer end: each end is hit exactly, neighbouring arcs meet bit for
@@ -76,10 +77,13 @@ enum Shape {
 ///   polynomials (non-negative).
 /// - Coons arc j: `weighted = [j, j+1, j+2, j+3]`, `weights` the four Coons
 ///   functions (non-negative), as in [`basis`].
-/// - Catmull-Rom arc j: `weighted = [j, j+1, j+2, j+3]`, `weights` this arc's
-///   functions (some negative): for α = 0 the cardinal functions of
-///   [`cardinal_basis`](crate::cardinal_basis), for α > 0 functions that depend on the
-///   distances between the four points.
+/// - Catmull-Rom arc j: `weighted = [j−1, j, j+1, j+2]` (without the indices
+///   before P0 or after Pn: the first and last arcs weigh three points, a lone
+///   arc two), `weights` this arc's functions (some negative): for an inner arc
+///   with α = 0 the cardinal functions of [`cardinal_basis`](crate::cardinal_basis),
+///   for α > 0 functions that depend on the distances between the points; a
+///   phantom end point's weight w is given to the points it is made of
+///   (`2P_0 − P_1`: 2w to P0, −w to P1).
 /// - Hermite arc j: `weighted = [2j, 2j+1, 2j+2, 2j+3]`, the entries
 ///   `P_j, tip_j, P_(j+1), tip_(j+1)`. The tangents `V = tip − P` carry the
 ///   functions F3 and F4, so the tips weigh `F3` and `F4` and the points weigh
@@ -114,8 +118,8 @@ pub enum Construction {
         levels: Vec<Vec<Point>>,
     },
     /// The arc's two points and their tangent vectors (not the tips). A
-    /// Catmull-Rom arc j is shown in this Hermite form too: from `P_(j+1)` to
-    /// `P_(j+2)` with the tangents its neighbours make (scaled by `1 − τ`).
+    /// Catmull-Rom arc j is shown in this Hermite form too: from `P_j` to
+    /// `P_(j+1)` with the tangents its neighbours make (scaled by `1 − τ`).
     Hermite {
         /// Start point `P_j`.
         p0: Point,
@@ -156,10 +160,11 @@ impl Curve {
 
     /// As [`Curve::new`], with the parametrisation and tension of a Catmull-Rom
     /// curve (other kinds have no settings and ignore them). `catmull-rom-n`
-    /// takes at least 4 points.
+    /// takes at least 2 points.
     ///
     /// # Errors
-    /// As [`Curve::new`].
+    /// As [`Curve::new`]; for Catmull-Rom also [`Error::ZeroSegment`] for two
+    /// consecutive points at the same place.
     pub fn with_settings(kind: CurveKind, placed: &[Point], settings: CatmullRom) -> Result<Self> {
         let per = kind.entries_per_point();
         let points = placed.len().div_ceil(per);
@@ -211,10 +216,9 @@ impl Curve {
             ),
             CurveFamily::CatmullRom => Shape::CatmullRom(
                 settings,
-                placed
-                    .windows(4)
-                    .map(|w| {
-                        let arc = CatmullRomArc::new([w[0], w[1], w[2], w[3]], settings);
+                catmull_rom::arcs(placed, settings)?
+                    .into_iter()
+                    .map(|arc| {
                         let power = arc.power();
                         (arc, power)
                     })
@@ -322,11 +326,11 @@ impl Curve {
             }
             Shape::CatmullRom(_, arcs) => {
                 let (a, c) = &arcs[arc];
-                let w = a.weights(t).to_vec();
+                let w = a.placed_weights(t);
                 ArcEval {
                     point: c.eval(t),
                     derivative: c.derivative(t),
-                    weighted: (arc..arc + 4).collect(),
+                    weighted: a.weighted(arc).collect(),
                     basis: w.clone(),
                     weights: w,
                 }

@@ -78,6 +78,15 @@ pub enum Error {
         "\"{0}\" is not a tension τ; expected a number from -1 to 1 (0 Catmull-Rom, 1 no tangents)"
     )]
     BadTension(Quoted),
+    /// Two consecutive Catmull-Rom points at the same place: a zero-length
+    /// segment, which the knot intervals would divide by.
+    #[error("P{first} and P{second} are at the same place: a Catmull-Rom segment needs two different points")]
+    ZeroSegment {
+        /// The index of the first of the two points (P0, P1, …).
+        first: usize,
+        /// The index of the second, `first + 1`.
+        second: usize,
+    },
     /// A curve parameter t that is not a number from 0 to 1.
     #[error("the parameter t = {0} must be a number from 0 to 1")]
     BadParameter(f64),
@@ -204,6 +213,7 @@ impl Error {
             Self::BadParameter(_) => Code::BadParameter,
             Self::BadAlpha(_) => Code::BadAlpha,
             Self::BadTension(_) => Code::BadTension,
+            Self::ZeroSegment { .. } => Code::ZeroSegment,
             Self::NoSuchArc { .. } => Code::NoSuchArc,
             Self::NotCubic(_) => Code::NotCubic,
             Self::ConstructionTooLarge { .. } => Code::ConstructionTooLarge,
@@ -255,6 +265,9 @@ impl Error {
             }
             Self::BadParameter(t) => vec![("t", (*t).into())],
             Self::BadAlpha(value) | Self::BadTension(value) => vec![("value", value.into())],
+            Self::ZeroSegment { first, second } => {
+                vec![("first", (*first).into()), ("second", (*second).into())]
+            }
             Self::NoSuchArc { arc, arcs } => vec![("arc", (*arc).into()), ("arcs", (*arcs).into())],
             Self::NotCubic(degree) => vec![("degree", (*degree).into())],
             Self::ConstructionTooLarge { points, limit } => {

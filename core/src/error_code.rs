@@ -107,6 +107,8 @@ codes! {
     BadAlpha = "curve.bad-alpha",
     /// A cardinal tension τ outside −1 … 1.
     BadTension = "curve.bad-tension",
+    /// Two consecutive Catmull-Rom points at the same place: a zero-length segment.
+    ZeroSegment = "curve.zero-segment",
     /// A Bézier of degree above 3 asked for as a cubic.
     NotCubic = "curve.not-cubic",
     /// A de Casteljau construction too large to show.

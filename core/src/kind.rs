@@ -17,7 +17,7 @@ pub enum CurveFamily {
     Bezier,
     /// Coons cubics (uniform cubic B-spline), one arc per four consecutive points.
     Coons,
-    /// Catmull-Rom (cardinal) cubics through the points, one arc per four
+    /// Catmull-Rom (cardinal) cubics through every point, one arc per two
     /// consecutive points.
     #[serde(rename = "catmull-rom")]
     CatmullRom,
@@ -59,7 +59,7 @@ pub enum CurveKind {
     /// n − 3 Coons arcs: n ≥ 4 points.
     #[serde(rename = "coons-n")]
     CoonsN,
-    /// n − 3 Catmull-Rom arcs through P1 … P(n−2): n ≥ 4 points, the ends only steer.
+    /// n − 1 Catmull-Rom arcs through all n points: n ≥ 2 points.
     #[serde(rename = "catmull-rom-n")]
     CatmullRomN,
 }
@@ -144,14 +144,14 @@ impl CurveKind {
         }
     }
 
-    /// The smallest number of control points (P): 2 for Hermite and Bézier, 4 for
-    /// Coons and Catmull-Rom.
+    /// The smallest number of control points (P): 2 for Hermite, Bézier and
+    /// Catmull-Rom, 4 for Coons.
     pub const fn min_points(self) -> usize {
         match self.fixed_points() {
             Some(n) => n,
             None => match self.family() {
-                CurveFamily::Coons | CurveFamily::CatmullRom => 4,
-                CurveFamily::Hermite | CurveFamily::Bezier => 2,
+                CurveFamily::Coons => 4,
+                CurveFamily::Hermite | CurveFamily::Bezier | CurveFamily::CatmullRom => 2,
             },
         }
     }
@@ -180,23 +180,25 @@ impl CurveKind {
             return 0;
         }
         match self.family() {
-            CurveFamily::Hermite => points - 1,
+            CurveFamily::Hermite | CurveFamily::CatmullRom => points - 1,
             CurveFamily::Bezier => 1,
-            CurveFamily::Coons | CurveFamily::CatmullRom => points - 3,
+            CurveFamily::Coons => points - 3,
         }
     }
 
     /// The arcs whose shape depends on control point `point` of a curve of
     /// `points` control points (empty if it has no arcs): a Hermite arc j joins
-    /// P(j) and P(j+1), a Coons arc j is shaped by P(j) … P(j+3), so is a
-    /// Catmull-Rom arc j (from P(j+1) to P(j+2)), and the one Bézier arc by all
-    /// of them. Moving that point changes only these arcs: at most four.
+    /// P(j) and P(j+1), a Coons arc j is shaped by P(j) … P(j+3), a Catmull-Rom
+    /// arc j (from P(j) to P(j+1)) by P(j−1) … P(j+2) (the phantom end points
+    /// `2P0 − P1` and `2Pn − P(n−1)` add no others), and the one Bézier arc by
+    /// all of them. Moving that point changes only these arcs: at most four.
     pub fn arcs_shaped_by(self, point: usize, points: usize) -> Range<usize> {
         let arcs = self.arcs_for(points);
         let (first, last) = match self.family() {
             CurveFamily::Hermite => (point.saturating_sub(1), point),
             CurveFamily::Bezier => (0, 0),
-            CurveFamily::Coons | CurveFamily::CatmullRom => (point.saturating_sub(3), point),
+            CurveFamily::Coons => (point.saturating_sub(3), point),
+            CurveFamily::CatmullRom => (point.saturating_sub(2), point + 1),
         };
         first.min(arcs)..(last + 1).min(arcs)
     }
@@ -280,11 +282,16 @@ mod tests {
         assert_eq!(CurveKind::CoonsN.arcs_for(3), 0, "too few for Coons");
         assert_eq!(
             CurveKind::CatmullRomN.arcs_for(6),
-            3,
-            "Catmull-Rom: through P1 … P4, three arcs"
+            5,
+            "Catmull-Rom: through P0 … P5, five arcs"
         );
         assert_eq!(
-            CurveKind::CatmullRomN.arcs_for(3),
+            CurveKind::CatmullRomN.arcs_for(2),
+            1,
+            "two points make one Catmull-Rom arc"
+        );
+        assert_eq!(
+            CurveKind::CatmullRomN.arcs_for(1),
             0,
             "too few for Catmull-Rom"
         );
@@ -305,11 +312,15 @@ mod tests {
             (BezierN, 7, 9, 0..1),
             (CoonsN, 2, 3, 0..0),
             (HermiteN, 9, 5, 4..4),
-            (CatmullRomN, 0, 8, 0..1),
-            (CatmullRomN, 4, 8, 1..5),
-            (CatmullRomN, 7, 8, 4..5),
-            (CatmullRomN, 3, 4, 0..1),
-            (CatmullRomN, 5, 200, 2..6),
+            (CatmullRomN, 0, 8, 0..2),
+            (CatmullRomN, 1, 8, 0..3),
+            (CatmullRomN, 4, 8, 2..6),
+            (CatmullRomN, 6, 8, 4..7),
+            (CatmullRomN, 7, 8, 5..7),
+            (CatmullRomN, 0, 2, 0..1),
+            (CatmullRomN, 1, 2, 0..1),
+            (CatmullRomN, 2, 3, 0..2),
+            (CatmullRomN, 5, 200, 3..7),
         ];
         for (kind, point, points, want) in cases {
             let got = kind.arcs_shaped_by(point, points);

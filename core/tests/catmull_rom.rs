@@ -1,8 +1,9 @@
 //! Catmull-Rom and cardinal curves: against independent implementations
 //! (`core/tests/data/catmull_rom_reference.json`, written by
 //! `scripts/catmull_rom_reference.py` from SciPy's `CubicHermiteSpline` and an
-//! mpmath Barry–Goldman pyramid), and their properties: through P1 … P(n−2),
-//! C¹ at the joins, local, no loop when centripetal on the example where uniform loops.
+//! mpmath Barry–Goldman pyramid, both with the phantom end points), and their
+//! properties: through every point P0 … Pn, C¹ at the joins, local, no loop when
+//! centripetal on the example where uniform loops, no zero-length segment.
 
 use std::path::Path;
 
@@ -99,7 +100,7 @@ fn zigzag() -> Vec<Point> {
         (7.5, 3.0),
         (3.0, 4.0),
         (-2.0, 1.75),
-        (-2.0, 1.75),
+        (-3.5, 0.25),
         (5.0, -3.0),
     ]
     .iter()
@@ -108,26 +109,76 @@ fn zigzag() -> Vec<Point> {
 }
 
 #[test]
-fn the_curve_passes_through_the_inner_points_and_not_the_ends() {
-    let points = zigzag();
-    for (alpha, tension) in [(0.0, 0.0), (0.5, 0.0), (1.0, 0.3), (0.25, -1.0), (0.5, 1.0)] {
-        let c = curve(&points, alpha, tension);
-        assert_eq!(c.arc_count(), points.len() - 3, "n − 3 arcs");
-        for arc in 0..c.arc_count() {
-            assert_eq!(
-                c.point(arc, 0.0),
-                Ok(points[arc + 1]),
-                "α {alpha}: arc {arc} starts at P{}",
-                arc + 1
-            );
-            assert_eq!(
-                c.point(arc, 1.0),
-                Ok(points[arc + 2]),
-                "α {alpha}: arc {arc} ends at P{}",
-                arc + 2
-            );
+fn the_curve_passes_through_every_point_the_ends_too() {
+    let two = [Point::new(10.0, 20.0), Point::new(250.0, -70.5)];
+    for points in [zigzag(), two[..].to_vec(), zigzag()[..3].to_vec()] {
+        for (alpha, tension) in [(0.0, 0.0), (0.5, 0.0), (1.0, 0.3), (0.25, -1.0), (0.5, 1.0)] {
+            let c = curve(&points, alpha, tension);
+            assert_eq!(c.arc_count(), points.len() - 1, "n + 1 points, n arcs");
+            for arc in 0..c.arc_count() {
+                assert_eq!(
+                    c.point(arc, 0.0),
+                    Ok(points[arc]),
+                    "α {alpha}: arc {arc} starts at P{arc}"
+                );
+                assert_eq!(
+                    c.point(arc, 1.0),
+                    Ok(points[arc + 1]),
+                    "α {alpha}: arc {arc} ends at P{}",
+                    arc + 1
+                );
+            }
         }
     }
+    // Two points: the phantom points lie on their line, so the one arc is the segment.
+    let c = curve(&two, 0.5, 0.0);
+    for u in [0.2, 0.5, 0.9] {
+        let p = c.point(0, u).unwrap();
+        let (a, b) = (p - two[0], two[1] - two[0]);
+        assert!(
+            (a.x * b.y - a.y * b.x).abs() < 1e-9,
+            "u = {u}: {p:?} off the segment"
+        );
+    }
+    assert_eq!(
+        CurveKind::CatmullRomN.min_points(),
+        2,
+        "two points are the least"
+    );
+    assert!(
+        Curve::new(CurveKind::CatmullRomN, &two[..1]).is_err(),
+        "one point is no curve"
+    );
+}
+
+#[test]
+fn a_zero_length_segment_is_refused_with_the_two_points() {
+    let mut points = zigzag();
+    points[5] = points[4];
+    for alpha in [0.0, 0.5, 1.0] {
+        let e = Curve::with_settings(CurveKind::CatmullRomN, &points, settings(alpha, 0.0))
+            .expect_err("a zero-length segment");
+        assert_eq!(
+            e.to_string(),
+            "P4 and P5 are at the same place: a Catmull-Rom segment needs two different points",
+            "α {alpha}"
+        );
+        assert_eq!(e.code().as_str(), "curve.zero-segment", "α {alpha}");
+    }
+    let text = "# curve: catmull-rom-n\n# alpha: 0\nx,y\n0,0\n100,0\n100,0\n300,100\n";
+    let e = read_csv(text.as_bytes())
+        .expect("the file itself reads")
+        .to_curve(None)
+        .expect_err("the curve is refused");
+    assert!(
+        e.to_string().starts_with("P1 and P2 are at the same place"),
+        "{e}"
+    );
+    let ends = [Point::new(5.0, 5.0), Point::new(5.0, 5.0)];
+    assert!(
+        Curve::new(CurveKind::CatmullRomN, &ends).is_err(),
+        "P0 = P1 would make the phantom point P0 too"
+    );
 }
 
 /// The knot interval `|b − a|^α`.
@@ -145,12 +196,9 @@ fn neighbouring_arcs_join_with_one_tangent() {
             let start = c.eval(arc + 1, 0.0).unwrap().derivative;
             // d/du of each arc is its knot interval times d/dt, and d/dt is continuous.
             let (d1, d2) = (
+                interval(points[arc], points[arc + 1], alpha),
                 interval(points[arc + 1], points[arc + 2], alpha),
-                interval(points[arc + 2], points[arc + 3], alpha),
             );
-            if d1 == 0.0 || d2 == 0.0 {
-                continue;
-            }
             let gap = end * (1.0 / d1) - start * (1.0 / d2);
             assert!(
                 gap.length() <= 1e-12 * scale(&points) * (1.0 / d1).max(1.0 / d2),
@@ -163,26 +211,31 @@ fn neighbouring_arcs_join_with_one_tangent() {
 
 #[test]
 fn a_moved_point_changes_only_the_arcs_it_shapes() {
-    let points: Vec<Point> = (0..12)
+    let all: Vec<Point> = (0..12)
         .map(|i| Point::new(f64::from(i) * 70.0, if i % 2 == 0 { 100.0 } else { 300.0 }))
         .collect();
-    for alpha in [0.0, 0.5, 1.0] {
-        let before = curve(&points, alpha, 0.0);
-        for moved in 0..points.len() {
-            let mut after_points = points.clone();
-            after_points[moved] = after_points[moved] + Vec2::new(13.0, -29.0);
-            let after = curve(&after_points, alpha, 0.0);
-            let shaped = CurveKind::CatmullRomN.arcs_shaped_by(moved, points.len());
-            assert!(shaped.len() <= 4, "at most four arcs: {shaped:?}");
-            for arc in 0..before.arc_count() {
-                let changed = [0.25, 0.5, 0.75]
-                    .iter()
-                    .any(|&u| before.point(arc, u) != after.point(arc, u));
-                assert_eq!(
-                    changed,
-                    shaped.contains(&arc),
-                    "α {alpha}: P{moved} moved, arc {arc} (shaped: {shaped:?})"
-                );
+    // Every count from the least (two points, both ends phantom) up, so that the
+    // phantom ends are checked on short curves and on long ones.
+    for n in 2..=all.len() {
+        let points = &all[..n];
+        for (alpha, tension) in [(0.0, 0.0), (0.5, 0.0), (1.0, 0.0), (0.3, -0.5)] {
+            let before = curve(points, alpha, tension);
+            for moved in 0..n {
+                let mut after_points = points.to_vec();
+                after_points[moved] = after_points[moved] + Vec2::new(13.0, -29.0);
+                let after = curve(&after_points, alpha, tension);
+                let shaped = CurveKind::CatmullRomN.arcs_shaped_by(moved, n);
+                assert!(shaped.len() <= 4, "at most four arcs: {shaped:?}");
+                for arc in 0..before.arc_count() {
+                    let changed = [0.25, 0.5, 0.75]
+                        .iter()
+                        .any(|&u| before.point(arc, u) != after.point(arc, u));
+                    assert_eq!(
+                        changed,
+                        shaped.contains(&arc),
+                        "{n} points, α {alpha}: P{moved} moved, arc {arc} (shaped: {shaped:?})"
+                    );
+                }
             }
         }
     }
@@ -219,7 +272,11 @@ fn the_example_loops_when_uniform_and_not_when_centripetal() {
     let looping: Vec<usize> = (0..uniform.arc_count())
         .filter(|&a| loops(&uniform, a))
         .collect();
-    assert_eq!(looping, [1, 3], "the uniform arcs over the short gaps loop");
+    assert_eq!(
+        looping,
+        [2, 4],
+        "the uniform arcs over the short gaps P2–P3 and P4–P5 loop"
+    );
     for alpha in [0.5, 1.0] {
         let c = curve(&points, alpha, 0.0);
         for arc in 0..c.arc_count() {
@@ -244,7 +301,7 @@ fn full_tension_draws_the_chords() {
     let points = zigzag();
     let c = curve(&points, 0.5, 1.0);
     for arc in 0..c.arc_count() {
-        let (a, b) = (points[arc + 1], points[arc + 2]);
+        let (a, b) = (points[arc], points[arc + 1]);
         for u in [0.1, 0.5, 0.8] {
             let p = c.point(arc, u).unwrap();
             let off = (p - a).x * (b - a).y - (p - a).y * (b - a).x;
@@ -263,10 +320,11 @@ fn weights_basis_and_construction_describe_the_same_arc() {
         let c = curve(&points, alpha, 0.2);
         for arc in 0..c.arc_count() {
             let e = c.eval(arc, 0.3).unwrap();
+            let last = points.len() - 1;
             assert_eq!(
                 e.weighted,
-                (arc..arc + 4).collect::<Vec<_>>(),
-                "P_j … P_(j+3)"
+                (arc.saturating_sub(1)..=(arc + 2).min(last)).collect::<Vec<_>>(),
+                "P_(j−1) … P_(j+2), the placed ones"
             );
             assert_eq!(e.weights, e.basis, "the basis is the weights");
             let sum: f64 = e.weights.iter().sum();
@@ -298,7 +356,7 @@ fn weights_basis_and_construction_describe_the_same_arc() {
             };
             assert_eq!(
                 (p0, p1),
-                (points[arc + 1], points[arc + 2]),
+                (points[arc], points[arc + 1]),
                 "arc {arc}: its ends"
             );
             assert_eq!(

@@ -99,6 +99,10 @@ pub fn error_samples() -> Vec<Value> {
         Error::BadParameter(1.25),
         Error::BadAlpha("2".into()),
         Error::BadTension("tight".into()),
+        Error::ZeroSegment {
+            first: 2,
+            second: 3,
+        },
         Error::NoSuchArc { arc: 3, arcs: 2 },
         Error::NotCubic(5),
         Error::ConstructionTooLarge {

@@ -40,6 +40,8 @@ export const errorsEn = {
     '"{value}" is not a parametrisation α; expected a number from 0 to 1 (0 uniform, 0.5 centripetal, 1 chordal)',
   "error.curve.bad-tension":
     '"{value}" is not a tension τ; expected a number from -1 to 1 (0 Catmull-Rom, 1 no tangents)',
+  "error.curve.zero-segment":
+    "P{first} and P{second} are at the same place: a Catmull-Rom segment needs two different points",
   "error.curve.no-such-arc":
     "arc {arc} does not exist: this curve has {arcs} arc(s), numbered from 0",
   "error.curve.not-cubic":

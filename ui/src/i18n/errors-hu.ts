@@ -40,6 +40,8 @@ export const errorsHu: Record<ErrorKey, string> = {
     "az α paraméterezés értéke („{value}”) érvénytelen; 0 és 1 közötti számnak kell lennie (0: egyenletes, 0,5: centripetális, 1: húrhossz szerinti)",
   "error.curve.bad-tension":
     "a τ feszítettség értéke („{value}”) érvénytelen; −1 és 1 közötti számnak kell lennie (0: Catmull-Rom, 1: nincs érintő)",
+  "error.curve.zero-segment":
+    "P{first} és P{second} ugyanott van: egy Catmull-Rom-szakaszhoz két különböző pont kell",
   "error.curve.no-such-arc": "nincs {arc}. ív: ennek a görbének {arcs} íve van, 0-tól számozva",
   "error.curve.not-cubic":
     "ennek a Bézier-görbének a foka {degree}, tehát nem harmadfokú, ezért nincs egyetlen harmadfokú Bézier-alakja",

@@ -40,6 +40,8 @@ export const errorsSk: Record<ErrorKey, string> = {
     "„{value}“ nie je parametrizácia α; očakáva sa číslo od 0 do 1 (0 rovnomerná, 0,5 centripetálna, 1 tetivová)",
   "error.curve.bad-tension":
     "„{value}“ nie je napätie τ; očakáva sa číslo od −1 do 1 (0 Catmull-Rom, 1 bez dotyčníc)",
+  "error.curve.zero-segment":
+    "P{first} a P{second} sú na tom istom mieste: úsek krivky Catmull-Rom potrebuje dva rôzne body",
   "error.curve.no-such-arc":
     "oblúk {arc} neexistuje: počet oblúkov tejto krivky je {arcs}, číslujú sa od 0",
   "error.curve.not-cubic":
