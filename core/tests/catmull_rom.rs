@@ -179,6 +179,17 @@ fn a_zero_length_segment_is_refused_with_the_two_points() {
         Curve::new(CurveKind::CatmullRomN, &ends).is_err(),
         "P0 = P1 would make the phantom point P0 too"
     );
+    let back = [
+        Point::new(0.0, 0.0),
+        Point::new(100.0, 0.0),
+        Point::new(50.0, 80.0),
+        Point::new(0.0, 0.0),
+    ];
+    for alpha in [0.0, 0.5, 1.0] {
+        let c = curve(&back, alpha, 0.0);
+        assert_eq!(c.point(2, 1.0), Ok(back[0]), "α {alpha}: back at the start");
+        assert!(c.point(1, 0.5).unwrap().is_finite(), "α {alpha}");
+    }
 }
 
 /// The knot interval `|b − a|^α`.
