@@ -8,12 +8,12 @@
  * "Degree" counts arcs for Hermite (each arc is a cubic) and the polynomial
  * degree for Bézier.
  */
-export type CurveKind = "hermite-1" | "hermite-2" | "hermite-3" | "hermite-n" | "bezier-1" | "bezier-2" | "bezier-3" | "bezier-n" | "coons-4" | "coons-n";
+export type CurveKind = "hermite-1" | "hermite-2" | "hermite-3" | "hermite-n" | "bezier-1" | "bezier-2" | "bezier-3" | "bezier-n" | "coons-4" | "coons-n" | "catmull-rom-n";
 
 /**
- * Interpolation (Hermite) or approximation (Bézier, Coons).
+ * Interpolation (Hermite, Catmull-Rom) or approximation (Bézier, Coons).
  */
-export type CurveFamily = "hermite" | "bezier" | "coons";
+export type CurveFamily = "hermite" | "bezier" | "coons" | "catmull-rom";
 
 /**
  * How many arcs a kind's control points make, once there are enough of them.
