@@ -17,8 +17,7 @@ pub use generate::{generate, SKETCH_TOLERANCE};
 
 use crate::compare::{compare_polylines, curve_polyline, polyline, sketch_polyline};
 use crate::{
-    Comparison, Curve, CurveKind, Entry, EntryKind, Error, Point, Project, Quoted, Result,
-    Tolerance,
+    Comparison, CurveKind, Entry, EntryKind, Error, Point, Project, Quoted, Result, Tolerance,
 };
 
 /// The result of checking an answer: pass or not, with the maximum and mean
@@ -156,7 +155,7 @@ impl Exercise {
         tolerance: Tolerance,
     ) -> Result<Self> {
         let kind = key.curve.ok_or(Error::NoCurveType)?;
-        Curve::new(kind, &key.placed())?;
+        key.to_curve(Some(kind))?;
         if sketch && !hidden.is_empty() {
             return Err(Error::BadExercise(
                 "a sketch exercise shows every point and vector; hide nothing, or do not ask for a sketch".into(),
@@ -265,7 +264,7 @@ pub fn score(exercise: &Exercise, answer: &[Point]) -> Result<Verdict> {
     let submission = exercise.answer_project(answer)?;
     let key = polyline(&exercise.key)?;
     let got = match submission.curve {
-        Some(kind) => curve_polyline(&Curve::new(kind, &submission.placed())?)?,
+        Some(kind) => curve_polyline(&submission.to_curve(Some(kind))?)?,
         None => sketch_polyline(answer)?,
     };
     Ok(compare_polylines(&key, &got, exercise.tolerance))

@@ -1,5 +1,5 @@
-//! The ten curve types of the paper (see the crate docs) and the rules for
-//! reading placed points.
+//! The curve types: the ten of the paper (see the crate docs), the families
+//! that follow them, and the rules for reading placed points.
 
 use std::fmt;
 use std::ops::Range;
@@ -7,7 +7,7 @@ use std::str::FromStr;
 
 use crate::{Error, Quoted};
 
-/// Interpolation (Hermite) or approximation (Bézier, Coons).
+/// Interpolation (Hermite, Catmull-Rom) or approximation (Bézier, Coons).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
@@ -18,6 +18,10 @@ pub enum CurveFamily {
     Bezier,
     /// Coons cubics (uniform cubic B-spline), one arc per four consecutive points.
     Coons,
+    /// Catmull-Rom (cardinal) cubics through every point, one arc per two
+    /// consecutive points.
+    #[serde(rename = "catmull-rom")]
+    CatmullRom,
 }
 
 /// How many arcs a kind's control points make, once there are enough of them.
@@ -83,11 +87,15 @@ pub enum CurveKind {
     /// n − 3 Coons arcs: n ≥ 4 points.
     #[serde(rename = "coons-n")]
     CoonsN,
+    /// n − 1 Catmull-Rom arcs through all n points: n ≥ 2 points.
+    #[serde(rename = "catmull-rom-n")]
+    CatmullRomN,
 }
 
 impl CurveKind {
-    /// All ten kinds, in the order of the paper's chooser.
-    pub const ALL: [Self; 10] = [
+    /// Every kind: the ten of the paper, in the order of its chooser, then the
+    /// families that follow them (Catmull-Rom).
+    pub const ALL: [Self; 11] = [
         Self::Hermite1,
         Self::Hermite2,
         Self::Hermite3,
@@ -98,6 +106,7 @@ impl CurveKind {
         Self::BezierN,
         Self::Coons4,
         Self::CoonsN,
+        Self::CatmullRomN,
     ];
 
     /// The id used in files and on the command line, e.g. `hermite-n`.
@@ -113,6 +122,7 @@ impl CurveKind {
             Self::BezierN => "bezier-n",
             Self::Coons4 => "coons-4",
             Self::CoonsN => "coons-n",
+            Self::CatmullRomN => "catmull-rom-n",
         }
     }
 
@@ -129,10 +139,11 @@ impl CurveKind {
             Self::BezierN => "Bézier, n-th degree",
             Self::Coons4 => "Coons cubic, 4 points",
             Self::CoonsN => "Coons cubic, n points",
+            Self::CatmullRomN => "Catmull-Rom, n points",
         }
     }
 
-    /// Hermite, Bézier or Coons.
+    /// Hermite, Bézier, Coons or Catmull-Rom.
     pub const fn family(self) -> CurveFamily {
         match self {
             Self::Hermite1 | Self::Hermite2 | Self::Hermite3 | Self::HermiteN => {
@@ -140,13 +151,17 @@ impl CurveKind {
             }
             Self::Bezier1 | Self::Bezier2 | Self::Bezier3 | Self::BezierN => CurveFamily::Bezier,
             Self::Coons4 | Self::CoonsN => CurveFamily::Coons,
+            Self::CatmullRomN => CurveFamily::CatmullRom,
         }
     }
 
-    /// Whether the curve passes through its control points (Hermite), and so is listed under
-    /// interpolation; else it approximates them (Bézier, Coons).
+    /// Whether the curve passes through its control points (Hermite, Catmull-Rom), and so is
+    /// listed under interpolation; else it approximates them (Bézier, Coons).
     pub const fn interpolates(self) -> bool {
-        matches!(self.family(), CurveFamily::Hermite)
+        matches!(
+            self.family(),
+            CurveFamily::Hermite | CurveFamily::CatmullRom
+        )
     }
 
     /// The n-point kind of the same family: the kind a file of another point count than this
@@ -156,13 +171,14 @@ impl CurveKind {
             CurveFamily::Hermite => Self::HermiteN,
             CurveFamily::Bezier => Self::BezierN,
             CurveFamily::Coons => Self::CoonsN,
+            CurveFamily::CatmullRom => Self::CatmullRomN,
         }
     }
 
     /// How many arcs the control points make (see [`arcs_for`](Self::arcs_for)).
     pub const fn arc_rule(self) -> ArcRule {
         match self.family() {
-            CurveFamily::Hermite => ArcRule::PointsLess(1),
+            CurveFamily::Hermite | CurveFamily::CatmullRom => ArcRule::PointsLess(1),
             CurveFamily::Bezier => ArcRule::One,
             CurveFamily::Coons => ArcRule::PointsLess(3),
         }
@@ -175,7 +191,7 @@ impl CurveKind {
             vector: if self.has_vectors() { Some("V") } else { None },
             joint: match self.family() {
                 CurveFamily::Coons => Some("R"),
-                CurveFamily::Hermite | CurveFamily::Bezier => None,
+                CurveFamily::Hermite | CurveFamily::Bezier | CurveFamily::CatmullRom => None,
             },
         }
     }
@@ -193,17 +209,18 @@ impl CurveKind {
             Self::Hermite2 | Self::Bezier2 => Some(3),
             Self::Hermite3 | Self::Bezier3 => Some(4),
             Self::Coons4 => Some(4),
-            Self::HermiteN | Self::BezierN | Self::CoonsN => None,
+            Self::HermiteN | Self::BezierN | Self::CoonsN | Self::CatmullRomN => None,
         }
     }
 
-    /// The smallest number of control points (P): 2 for Hermite and Bézier, 4 for Coons.
+    /// The smallest number of control points (P): 2 for Hermite, Bézier and
+    /// Catmull-Rom, 4 for Coons.
     pub const fn min_points(self) -> usize {
         match self.fixed_points() {
             Some(n) => n,
             None => match self.family() {
                 CurveFamily::Coons => 4,
-                CurveFamily::Hermite | CurveFamily::Bezier => 2,
+                CurveFamily::Hermite | CurveFamily::Bezier | CurveFamily::CatmullRom => 2,
             },
         }
     }
@@ -239,20 +256,23 @@ impl CurveKind {
 
     /// The arcs whose shape depends on control point `point` of a curve of
     /// `points` control points (empty if it has no arcs): a Hermite arc j joins
-    /// P(j) and P(j+1), a Coons arc j is shaped by P(j) … P(j+3), and the one
-    /// Bézier arc by all of them. Moving that point changes only these arcs.
+    /// P(j) and P(j+1), a Coons arc j is shaped by P(j) … P(j+3), a Catmull-Rom
+    /// arc j (from P(j) to P(j+1)) by P(j−1) … P(j+2) (the phantom end points
+    /// `2P0 − P1` and `2Pn − P(n−1)` add no others), and the one Bézier arc by
+    /// all of them. Moving that point changes only these arcs: at most four.
     pub fn arcs_shaped_by(self, point: usize, points: usize) -> Range<usize> {
         let arcs = self.arcs_for(points);
         let (first, last) = match self.family() {
             CurveFamily::Hermite => (point.saturating_sub(1), point),
             CurveFamily::Bezier => (0, 0),
             CurveFamily::Coons => (point.saturating_sub(3), point),
+            CurveFamily::CatmullRom => (point.saturating_sub(2), point + 1),
         };
         first.min(arcs)..(last + 1).min(arcs)
     }
 
-    /// Parses an id; `hermite`, `bezier` and `coons` (any case) are taken as
-    /// the n-variants.
+    /// Parses an id; `hermite`, `bezier`, `coons` and `catmull-rom` (any case)
+    /// are taken as the n-variants.
     ///
     /// # Errors
     /// [`Error::UnknownCurve`] for anything else.
@@ -265,6 +285,8 @@ impl CurveKind {
             Self::BezierN
         } else if is("coons") {
             Self::CoonsN
+        } else if is("catmull-rom") {
+            Self::CatmullRomN
         } else {
             Self::ALL
                 .into_iter()
@@ -308,6 +330,11 @@ mod tests {
             "hermite"
         );
         assert_eq!(CurveKind::parse("coons"), Ok(CurveKind::CoonsN), "coons");
+        assert_eq!(
+            CurveKind::parse("Catmull-Rom"),
+            Ok(CurveKind::CatmullRomN),
+            "catmull-rom"
+        );
         assert!(CurveKind::parse("spline").is_err(), "spline is no curve id");
     }
 
@@ -321,6 +348,21 @@ mod tests {
         assert_eq!(CurveKind::BezierN.arcs_for(10), 1, "a Bézier is one arc");
         assert_eq!(CurveKind::CoonsN.arcs_for(20), 17, "Coons: n - 3 arcs");
         assert_eq!(CurveKind::CoonsN.arcs_for(3), 0, "too few for Coons");
+        assert_eq!(
+            CurveKind::CatmullRomN.arcs_for(6),
+            5,
+            "Catmull-Rom: through P0 … P5, five arcs"
+        );
+        assert_eq!(
+            CurveKind::CatmullRomN.arcs_for(2),
+            1,
+            "two points make one Catmull-Rom arc"
+        );
+        assert_eq!(
+            CurveKind::CatmullRomN.arcs_for(1),
+            0,
+            "too few for Catmull-Rom"
+        );
     }
 
     #[test]
@@ -347,6 +389,15 @@ mod tests {
             (BezierN, 7, 9, 0..1),
             (CoonsN, 2, 3, 0..0),
             (HermiteN, 9, 5, 4..4),
+            (CatmullRomN, 0, 8, 0..2),
+            (CatmullRomN, 1, 8, 0..3),
+            (CatmullRomN, 4, 8, 2..6),
+            (CatmullRomN, 6, 8, 4..7),
+            (CatmullRomN, 7, 8, 5..7),
+            (CatmullRomN, 0, 2, 0..1),
+            (CatmullRomN, 1, 2, 0..1),
+            (CatmullRomN, 2, 3, 0..2),
+            (CatmullRomN, 5, 200, 3..7),
         ];
         for (kind, point, points, want) in cases {
             let got = kind.arcs_shaped_by(point, points);
