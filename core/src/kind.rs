@@ -196,6 +196,15 @@ impl CurveKind {
         }
     }
 
+    /// The settings of the whole curve that the user can change, besides its points: for
+    /// Catmull-Rom the parametrisation α and the tension τ; none for the ten of the paper.
+    pub const fn settings(self) -> &'static [Setting] {
+        match self.family() {
+            CurveFamily::CatmullRom => &[Setting::Alpha, Setting::Tension],
+            CurveFamily::Hermite | CurveFamily::Bezier | CurveFamily::Coons => &[],
+        }
+    }
+
     /// Whether the user places a vector tip after each point (Hermite).
     pub const fn has_vectors(self) -> bool {
         matches!(self.family(), CurveFamily::Hermite)
@@ -402,6 +411,53 @@ mod tests {
         for (kind, point, points, want) in cases {
             let got = kind.arcs_shaped_by(point, points);
             assert_eq!(got, want, "{kind:?}, P{point} of {points}");
+        }
+    }
+}
+
+/// A number that shapes the whole curve besides its points, as the interface offers it: its
+/// key (the metadata key of a project file too), its range, its default and the values with a
+/// name of their own.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[serde(rename_all = "kebab-case")]
+pub enum Setting {
+    /// The parametrisation α of Catmull-Rom (0 uniform, ½ centripetal, 1 chordal).
+    Alpha,
+    /// The tension τ of a cardinal spline (the tangents are scaled by 1 − τ).
+    Tension,
+}
+
+impl Setting {
+    /// The key, as in a project file's metadata line (`# alpha: 0.5`).
+    pub const fn key(self) -> &'static str {
+        match self {
+            Self::Alpha => crate::CatmullRom::ALPHA_KEY,
+            Self::Tension => crate::CatmullRom::TENSION_KEY,
+        }
+    }
+
+    /// The least and the most value.
+    pub const fn range(self) -> (f64, f64) {
+        match self {
+            Self::Alpha => (0.0, 1.0),
+            Self::Tension => (crate::Tension::MIN, crate::Tension::MAX),
+        }
+    }
+
+    /// The value a new curve starts with.
+    pub const fn default_value(self) -> f64 {
+        match self {
+            Self::Alpha => crate::Alpha::DEFAULT.get(),
+            Self::Tension => crate::Tension::DEFAULT.get(),
+        }
+    }
+
+    /// The values with a name of their own (α: uniform, centripetal, chordal), in order.
+    pub const fn named_values(self) -> &'static [f64] {
+        match self {
+            Self::Alpha => &[0.0, 0.5, 1.0],
+            Self::Tension => &[0.0],
         }
     }
 }

@@ -61,7 +61,7 @@ pub use exercise::{
     SKETCH_TOLERANCE,
 };
 pub use key::{read_key, Key, KeyError};
-pub use kind::{ArcRule, CurveFamily, CurveKind, PartNames};
+pub use kind::{ArcRule, CurveFamily, CurveKind, PartNames, Setting};
 pub use limits::{MAX_CSV_BYTES, MAX_CSV_ENTRIES, MAX_CSV_LINES, MAX_POINTS, MAX_SAMPLES};
 pub use point::{Point, Vec2};
 pub use project::{Entry, EntryKind, Project};

@@ -1,6 +1,8 @@
 //! The shapes the web view sends and receives, and their translation into core values.
 
-use curvelab_core::{ArcSampling, Curve, CurveKind, Point};
+use curvelab_core::{
+    Alpha, ArcSampling, CatmullRom, Curve, CurveFamily, CurveKind, Point, Project, Tension,
+};
 use serde::{Deserialize, Serialize};
 use ts_rs::TS;
 
@@ -26,6 +28,11 @@ pub struct CurveDto {
     #[serde(default)]
     #[ts(optional)]
     pub moved: Option<usize>,
+    /// The curve's settings besides its points (α and τ of Catmull-Rom); what is missing takes
+    /// its default, and a kind without settings ignores them.
+    #[serde(default)]
+    #[ts(optional)]
+    pub settings: Option<CurveSettings>,
 }
 
 impl CurveDto {
@@ -41,7 +48,63 @@ impl CurveDto {
 
     /// The validated curve.
     pub fn curve(&self) -> CmdResult<Curve> {
-        Ok(Curve::new(self.kind()?, &self.placed())?)
+        let settings = self.settings.unwrap_or_default().catmull_rom()?;
+        Ok(Curve::with_settings(
+            self.kind()?,
+            &self.placed(),
+            settings,
+        )?)
+    }
+}
+
+/// The settings of a curve besides its points, by the keys of [`curvelab_core::Setting`]: each
+/// kind reads the ones it has (`KindInfo::settings` lists them). Plain numbers on the wire,
+/// checked when the curve is made, so that a value out of range is refused with its own message.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize, TS)]
+pub struct CurveSettings {
+    /// The parametrisation α of Catmull-Rom, 0 … 1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[ts(optional)]
+    pub alpha: Option<f64>,
+    /// The tension τ of Catmull-Rom, −1 … 1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[ts(optional)]
+    pub tension: Option<f64>,
+}
+
+impl CurveSettings {
+    /// The Catmull-Rom settings these name, the defaults for what they do not.
+    ///
+    /// # Errors
+    /// The core's `BadAlpha` / `BadTension` for a value out of its range.
+    pub fn catmull_rom(self) -> CmdResult<CatmullRom> {
+        let mut settings = CatmullRom::default();
+        if let Some(alpha) = self.alpha {
+            settings.alpha = Alpha::new(alpha)?;
+        }
+        if let Some(tension) = self.tension {
+            settings.tension = Tension::new(tension)?;
+        }
+        Ok(settings)
+    }
+
+    /// The settings a project file names for its curve type: `None` for a kind without any.
+    ///
+    /// # Errors
+    /// The core's `BadAlpha` / `BadTension` for a bad `# alpha:` or `# tension:` line.
+    pub fn of_project(project: &Project) -> curvelab_core::Result<Option<Self>> {
+        match project.curve.map(CurveKind::family) {
+            Some(CurveFamily::CatmullRom) => {
+                let settings = CatmullRom::from_metadata(&project.metadata)?;
+                Ok(Some(Self {
+                    alpha: Some(settings.alpha.get()),
+                    tension: Some(settings.tension.get()),
+                }))
+            }
+            Some(CurveFamily::Hermite | CurveFamily::Bezier | CurveFamily::Coons) | None => {
+                Ok(None)
+            }
+        }
     }
 }
 
@@ -83,6 +146,10 @@ pub struct OpenedProject {
     pub points: Vec<Xy>,
     /// Per arc, the t values of the file's C rows (empty when it had none).
     pub replay: Vec<Vec<f64>>,
+    /// The settings the file names for its curve type (α and τ of Catmull-Rom), if it has any.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[ts(optional)]
+    pub settings: Option<CurveSettings>,
     /// The exercise, when the file is an exercise file (its solution is the project above).
     #[serde(skip_serializing_if = "Option::is_none")]
     #[ts(optional)]
@@ -117,4 +184,71 @@ pub struct ExportRequest {
 pub struct DirtyRequest {
     /// True when it has.
     pub dirty: bool,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ops::{csv_text, parse_project, Preset};
+
+    fn catmull(settings: Option<CurveSettings>) -> CurveDto {
+        CurveDto {
+            curve: "catmull-rom-n".to_owned(),
+            points: vec![[0.0, 0.0], [100.0, 50.0], [120.0, 40.0], [300.0, 0.0]],
+            arcs: Vec::new(),
+            moved: None,
+            settings,
+        }
+    }
+
+    #[test]
+    fn the_settings_of_a_request_shape_the_curve_and_are_checked() {
+        let uniform = CurveSettings {
+            alpha: Some(0.0),
+            tension: None,
+        };
+        let a = catmull(Some(uniform)).curve().expect("uniform");
+        let b = catmull(None).curve().expect("default");
+        assert_eq!(a.catmull_rom().map(|s| s.alpha.get()), Some(0.0));
+        assert_eq!(b.catmull_rom().map(|s| s.alpha.get()), Some(0.5));
+        assert_ne!(
+            a.eval(1, 0.5).expect("a").point,
+            b.eval(1, 0.5).expect("b").point
+        );
+        let bad = CurveSettings {
+            alpha: None,
+            tension: Some(1.5),
+        };
+        let err = catmull(Some(bad)).curve().expect_err("out of range");
+        assert_eq!(err.code, "curve.bad-tension", "{err:?}");
+    }
+
+    #[test]
+    fn a_saved_project_reads_back_with_its_settings() {
+        let settings = CurveSettings {
+            alpha: Some(1.0),
+            tension: Some(0.25),
+        };
+        let text = csv_text(&catmull(Some(settings)), Preset::Canonical).expect("csv");
+        assert!(text.contains("# alpha: 1\n"), "{text}");
+        assert!(text.contains("# tension: 0.25\n"), "{text}");
+        let opened = parse_project(text.as_bytes(), "c.csv").expect("read");
+        assert_eq!(opened.settings, Some(settings));
+        // A kind without settings reads none.
+        let hermite = CurveDto {
+            curve: "hermite-1".to_owned(),
+            points: vec![[0.0, 0.0], [10.0, 10.0], [50.0, 0.0], [60.0, 10.0]],
+            arcs: Vec::new(),
+            moved: None,
+            settings: Some(settings),
+        };
+        let text = csv_text(&hermite, Preset::Canonical).expect("csv");
+        assert!(!text.contains("alpha"), "{text}");
+        assert_eq!(
+            parse_project(text.as_bytes(), "h.csv")
+                .expect("read")
+                .settings,
+            None
+        );
+    }
 }

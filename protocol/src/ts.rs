@@ -4,16 +4,18 @@
 //! with a fresh generation and, with `CURVELAB_WRITE_JSON=1`, rewrites it.
 
 use curvelab_core::{
-    ArcRule, ArcSampling, Arg, Comparison, CurveFamily, CurveKind, PartNames, Quoted, Step,
+    ArcRule, ArcSampling, Arg, Comparison, CurveFamily, CurveKind, PartNames, Quoted, Setting, Step,
 };
 use ts_rs::{Config, TS};
 
-use crate::dto::{Chosen, CurveDto, DirtyRequest, ExportRequest, OpenFileRequest, OpenedProject};
+use crate::dto::{
+    Chosen, CurveDto, CurveSettings, DirtyRequest, ExportRequest, OpenFileRequest, OpenedProject,
+};
 use crate::error::{AppError, ErrorKind};
 use crate::ops::{
     BasisRequest, BasisTable, CheckRequest, Checked, ConstructionDto, EvalRequest, Evaluation,
     ExerciseDto, ExerciseFile, GenerateRequest, ImageRequest, ImportText, KindInfo, MakeRequest,
-    OpenedExercise, Preset, SaveExerciseRequest, StepFrom,
+    OpenedExercise, Preset, SaveExerciseRequest, SettingInfo, StepFrom,
 };
 
 /// The checked-in file, from the repository root.
@@ -38,10 +40,10 @@ pub fn typescript() -> String {
     // JSON has one kind of number: a u64 (an exercise's seed) crosses as a number too.
     let cfg = Config::new().with_large_int("number");
     let types: Vec<String> = declarations![&cfg;
-        CurveKind, CurveFamily, ArcRule, PartNames, Step, ArcSampling, Comparison, Quoted, Arg,
+        CurveKind, CurveFamily, ArcRule, PartNames, Setting, Step, ArcSampling, Comparison, Quoted, Arg,
         ErrorKind, AppError,
-        CurveDto, Chosen, OpenedProject, OpenFileRequest, ExportRequest, DirtyRequest,
-        KindInfo, StepFrom, EvalRequest, Evaluation, ConstructionDto, BasisRequest, BasisTable,
+        CurveSettings, CurveDto, Chosen, OpenedProject, OpenFileRequest, ExportRequest, DirtyRequest,
+        SettingInfo, KindInfo, StepFrom, EvalRequest, Evaluation, ConstructionDto, BasisRequest, BasisTable,
         ImportText, Preset, ImageRequest,
         ExerciseDto, GenerateRequest, CheckRequest, Checked, MakeRequest, SaveExerciseRequest,
         ExerciseFile, OpenedExercise,

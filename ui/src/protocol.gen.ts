@@ -39,6 +39,13 @@ vector: string | null,
 joint: string | null, };
 
 /**
+ * A number that shapes the whole curve besides its points, as the interface offers it: its
+ * key (the metadata key of a project file too), its range, its default and the values with a
+ * name of their own.
+ */
+export type Setting = "alpha" | "tension";
+
+/**
  * A validated sampling step Δt, in [`Step::MIN`, `Step::MAX`].
  *
  * In JSON it is a plain number; deserializing validates it like [`Step::new`].
@@ -122,6 +129,21 @@ line?: number,
 column?: number, };
 
 /**
+ * The settings of a curve besides its points, by the keys of [`curvelab_core::Setting`]: each
+ * kind reads the ones it has (`KindInfo::settings` lists them). Plain numbers on the wire,
+ * checked when the curve is made, so that a value out of range is refused with its own message.
+ */
+export type CurveSettings = { 
+/**
+ * The parametrisation α of Catmull-Rom, 0 … 1.
+ */
+alpha?: number, 
+/**
+ * The tension τ of Catmull-Rom, −1 … 1.
+ */
+tension?: number, };
+
+/**
  * A curve as the UI holds it: type, placed points, per-arc sampling.
  */
 export type CurveDto = { 
@@ -141,7 +163,12 @@ arcs: Array<ArcSampling>,
  * The one entry that moved since the last sampling, if only one did: then only the arcs it
  * shapes are sampled (a dragged point of a 200-point Coons curve reshapes four of 197).
  */
-moved?: number, };
+moved?: number, 
+/**
+ * The curve's settings besides its points (α and τ of Catmull-Rom); what is missing takes
+ * its default, and a kind without settings ignores them.
+ */
+settings?: CurveSettings, };
 
 /**
  * A file or folder the user chose, as the page knows it: a handle to name it by in later
@@ -187,6 +214,10 @@ points: Array<[number, number]>,
  */
 replay: Array<Array<number>>, 
 /**
+ * The settings the file names for its curve type (α and τ of Catmull-Rom), if it has any.
+ */
+settings?: CurveSettings, 
+/**
  * The exercise, when the file is an exercise file (its solution is the project above).
  */
 exercise?: ExerciseDto, };
@@ -231,6 +262,12 @@ export type DirtyRequest = {
 dirty: boolean, };
 
 /**
+ * One setting of a kind (see [`curvelab_core::Setting`]): its key, range, default and the
+ * values with names of their own, for a slider with marks.
+ */
+export type SettingInfo = { key: Setting, min: number, max: number, default: number, named: Array<number>, };
+
+/**
  * What the UI needs to know about a curve type to let the user place its points.
  */
 export type KindInfo = { id: CurveKind, label: string, family: CurveFamily, hasVectors: boolean, fixedPoints: number | null, minPoints: number, 
@@ -257,7 +294,11 @@ nKind: CurveKind,
 /**
  * The letters of the list's and the canvas's labels.
  */
-parts: PartNames, };
+parts: PartNames, 
+/**
+ * The settings of the whole curve besides its points, as the controls offer them.
+ */
+settings: Array<SettingInfo>, };
 
 /**
  * A change of Δt in the middle of an arc.
@@ -273,7 +314,11 @@ export type EvalRequest = { curve: CurveKind, points: Array<[number, number]>, a
  * points (level 0), which is all the formula panel needs: the full de Casteljau scheme of
  * a 200-point curve is 20 000 points on every drag step.
  */
-construction?: boolean, };
+construction?: boolean, 
+/**
+ * The curve's settings besides its points (see [`CurveDto::settings`]).
+ */
+settings?: CurveSettings, };
 
 /**
  * Everything about one point of the curve: where, which way, who pulls how much, how it is built.
@@ -384,7 +429,11 @@ tolerance: number,
 /**
  * The names of what is asked, e.g. `["V0", "V1"]` (filled in from the core's exercise).
  */
-asked: Array<string>, };
+asked: Array<string>, 
+/**
+ * The solution's settings besides its points (α and τ of Catmull-Rom), if its kind has any.
+ */
+settings?: CurveSettings, };
 
 /**
  * The request of `generate_exercise`.

@@ -1,12 +1,12 @@
 //! The curve operations: the kinds, sampling and evaluation.
 
 use curvelab_core::{
-    basis, step_ts_from, ArcRule, Construction, CurveFamily, CurveKind, PartNames, Step,
+    basis, step_ts_from, ArcRule, Construction, CurveFamily, CurveKind, PartNames, Setting, Step,
 };
 use serde::{Deserialize, Serialize};
 use ts_rs::TS;
 
-use crate::dto::{xy, CurveDto, Xy};
+use crate::dto::{xy, CurveDto, CurveSettings, Xy};
 use crate::error::CmdResult;
 
 /// What the UI needs to know about a curve type to let the user place its points.
@@ -33,6 +33,32 @@ pub struct KindInfo {
     n_kind: CurveKind,
     /// The letters of the list's and the canvas's labels.
     parts: PartNames,
+    /// The settings of the whole curve besides its points, as the controls offer them.
+    settings: Vec<SettingInfo>,
+}
+
+/// One setting of a kind (see [`curvelab_core::Setting`]): its key, range, default and the
+/// values with names of their own, for a slider with marks.
+#[derive(Debug, Clone, Serialize, TS)]
+pub struct SettingInfo {
+    key: Setting,
+    min: f64,
+    max: f64,
+    default: f64,
+    named: &'static [f64],
+}
+
+impl From<Setting> for SettingInfo {
+    fn from(key: Setting) -> Self {
+        let (min, max) = key.range();
+        Self {
+            key,
+            min,
+            max,
+            default: key.default_value(),
+            named: key.named_values(),
+        }
+    }
 }
 
 /// The app's version.
@@ -57,6 +83,12 @@ pub fn curve_kinds() -> Vec<KindInfo> {
             interpolates: k.interpolates(),
             n_kind: k.n_kind(),
             parts: k.part_names(),
+            settings: k
+                .settings()
+                .iter()
+                .copied()
+                .map(SettingInfo::from)
+                .collect(),
         })
         .collect()
 }
@@ -106,6 +138,10 @@ pub struct EvalRequest {
     #[serde(default)]
     #[ts(optional)]
     construction: Option<bool>,
+    /// The curve's settings besides its points (see [`CurveDto::settings`]).
+    #[serde(default)]
+    #[ts(optional)]
+    settings: Option<CurveSettings>,
 }
 
 /// Everything about one point of the curve: where, which way, who pulls how much, how it is built.
@@ -128,6 +164,7 @@ pub fn eval_curve(request: EvalRequest) -> CmdResult<Evaluation> {
         points: request.points,
         arcs: Vec::new(),
         moved: None,
+        settings: request.settings,
     };
     let curve = dto.curve()?;
     let eval = curve.eval(request.arc, request.t)?;

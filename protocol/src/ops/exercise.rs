@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 use ts_rs::TS;
 
 use super::Preset;
-use crate::dto::{to_points, xy, CurveDto, Xy};
+use crate::dto::{to_points, xy, CurveDto, CurveSettings, Xy};
 use crate::error::{AppError, CmdResult};
 
 /// An exercise as the UI holds it. `points` is the whole solution (the UI hides
@@ -37,6 +37,10 @@ pub struct ExerciseDto {
     /// The names of what is asked, e.g. `["V0", "V1"]` (filled in from the core's exercise).
     #[serde(default)]
     asked: Vec<String>,
+    /// The solution's settings besides its points (α and τ of Catmull-Rom), if its kind has any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[ts(optional)]
+    settings: Option<CurveSettings>,
 }
 
 impl ExerciseDto {
@@ -55,6 +59,8 @@ impl ExerciseDto {
             sketch: exercise.sketch,
             tolerance: exercise.tolerance.get(),
             asked: exercise.asked(),
+            // The key was read (or made) with these settings: they are valid.
+            settings: CurveSettings::of_project(&exercise.key).unwrap_or_default(),
         }
     }
 
@@ -64,6 +70,7 @@ impl ExerciseDto {
             points: self.points.clone(),
             arcs: Vec::new(),
             moved: None,
+            settings: self.settings,
         }
         .curve()?;
         let key = Project::from_curve(&curve);

@@ -7,7 +7,7 @@ use serde::Deserialize;
 use ts_rs::TS;
 
 use super::ExerciseDto;
-use crate::dto::{xy, CurveDto, OpenedProject};
+use crate::dto::{xy, CurveDto, CurveSettings, OpenedProject};
 use crate::error::{AppError, CmdResult, ErrorKind, ShellCode};
 
 /// Reads the CSV project in `bytes`, named `name` in messages; an exercise file also fills in
@@ -22,7 +22,10 @@ pub fn parse_project(bytes: &[u8], name: &str) -> CmdResult<OpenedProject> {
     } else {
         None
     };
+    let settings =
+        CurveSettings::of_project(&project).map_err(|err| AppError::from_file(name, &err))?;
     Ok(OpenedProject {
+        settings,
         exercise,
         file: None,
         name: name.to_owned(),
