@@ -17,6 +17,7 @@ import type {
   CurveDto,
   CurveFamily,
   CurveKind,
+  CurveSettings,
   DesktopCommand,
   ErrorKind,
   Evaluation,
@@ -42,6 +43,7 @@ async function listen<T>(event: string, cb: (e: { payload: T }) => void): Promis
 /** A point of the logical plane: x to the right, y up, default view 0..1000 × 0..700. */
 export type Xy = [number, number];
 
+export type { Setting, SettingInfo } from "./protocol.gen";
 // The shapes of the requests and replies are the Rust side's, generated (protocol.gen.ts); these
 // are the names the rest of the UI knows them by.
 export type {
@@ -52,6 +54,7 @@ export type {
   Construction,
   CsvPreset,
   CurveFamily,
+  CurveSettings,
   ErrorKind,
   Evaluation,
   ExerciseDto,
@@ -60,7 +63,7 @@ export type {
   OpenedProject,
 };
 
-/** The ten curve types. */
+/** The curve types. */
 export type CurveId = CurveKind;
 
 /**
@@ -141,14 +144,27 @@ export async function sampleCurve(
   points: Xy[],
   arcs: ArcSampling[],
   moved?: number,
+  settings?: CurveSettings,
 ): Promise<Float64Array> {
-  const raw = await call("sample_curve", curveRequest(curve, points, arcs, moved));
+  const raw = await call("sample_curve", curveRequest(curve, points, arcs, moved, settings));
   return toFloat64(raw);
 }
 
-/** The `sample_curve` request, of both cores; `moved` only when given. */
-function curveRequest(curve: CurveId, points: Xy[], arcs: ArcSampling[], moved?: number): CurveDto {
-  return moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved };
+/** The `sample_curve` request, of both cores; `moved` and `settings` only when given. */
+function curveRequest(
+  curve: CurveId,
+  points: Xy[],
+  arcs: ArcSampling[],
+  moved?: number,
+  settings?: CurveSettings,
+): CurveDto {
+  return {
+    curve,
+    points,
+    arcs,
+    ...(moved === undefined ? {} : { moved }),
+    ...(settings === undefined ? {} : { settings }),
+  };
 }
 
 /** What the live re-plot uses of the core compiled to WebAssembly (wasm/src/lib.rs). */
@@ -191,12 +207,13 @@ export function sampleCurveNow(
   points: Xy[],
   arcs: ArcSampling[],
   moved?: number,
+  settings?: CurveSettings,
 ): Float64Array | null {
   const core = liveCore;
   if (core === null || liveViaApp()) return null;
   const t0 = performance.now();
   try {
-    return core.sample_curve(JSON.stringify(curveRequest(curve, points, arcs, moved)));
+    return core.sample_curve(JSON.stringify(curveRequest(curve, points, arcs, moved, settings)));
   } catch {
     return null;
   } finally {
@@ -233,8 +250,9 @@ export function evalCurve(
   points: Xy[],
   arc: number,
   t: number,
+  settings?: CurveSettings,
 ): Promise<Evaluation> {
-  return call("eval_curve", { curve, points, arc, t });
+  return call("eval_curve", { curve, points, arc, t, ...(settings ? { settings } : {}) });
 }
 
 /**
@@ -246,8 +264,16 @@ export function evalPoint(
   points: Xy[],
   arc: number,
   t: number,
+  settings?: CurveSettings,
 ): Promise<Evaluation> {
-  return call("eval_curve", { curve, points, arc, t, construction: false });
+  return call("eval_curve", {
+    curve,
+    points,
+    arc,
+    t,
+    construction: false,
+    ...(settings ? { settings } : {}),
+  });
 }
 
 /** Shows the native open dialog; null when cancelled. */

@@ -22,6 +22,7 @@ import { type Controls, mountControls } from "./panels/controls";
 import { type CoordEditor, mountCoordEditor } from "./panels/coords";
 import { fmtT, ListView } from "./panels/list";
 import { arcReadout } from "./panels/readout";
+import { mountSettings, type SettingsPanel } from "./panels/settings";
 import { mountToolbar } from "./panels/toolbar";
 import { showWeights } from "./panels/weights";
 import { Scene } from "./render/scene";
@@ -40,10 +41,7 @@ export async function start(doc: Document): Promise<void> {
   mountHintsToggle(doc, storage);
   mountCollapse(doc, storage);
   try {
-    // Only the families this interface draws: the core lists Catmull-Rom too, whose
-    // controls and formulas come with its own interface.
-    const drawn: readonly string[] = ["hermite", "bezier", "coons"];
-    kinds = (await api.curveKinds()).filter((k) => drawn.includes(k.family));
+    kinds = await api.curveKinds();
     mark("kinds");
   } catch (e) {
     req(doc, "message").textContent = t("msg.kindsFailed", { error: errorText(e) });
@@ -132,6 +130,7 @@ class Ui {
   private rFor: Float64Array | null = null;
   private rBusy = false;
   private controls: Controls | null = null;
+  private settings: SettingsPanel | null = null;
   private coords: CoordEditor | null = null;
   /** Opens an exercise file that was opened or dropped (set by `start`). */
   openExercise: ((p: api.OpenedProject) => void) | null = null;
@@ -203,7 +202,7 @@ class Ui {
     }
     this.rBusy = true;
     api
-      .evalPoint(m.curve, m.curvePoints, 0, 0)
+      .evalPoint(m.curve, m.curvePoints, 0, 0, m.curveSettings)
       .then(
         (ev) => {
           if (this.rFor === s) this.rPointsOfCore = ev.rPoints;
@@ -244,6 +243,7 @@ class Ui {
     mountShortcuts(this.win, model, actions);
     mountCanvasKeys(this.canvas, model, actions);
     this.mountControls();
+    this.settings = mountSettings(doc, model);
     this.coords = mountCoordEditor(doc, model, () => this.canvas.focus());
 
     const redrawPoints = () => {
@@ -471,6 +471,7 @@ class Ui {
 
   private updateControls(): void {
     this.controls?.update();
+    this.settings?.update();
   }
 
   /** t, arc and scrubber readouts; cheap, runs each frame but touches the DOM only on change. */
@@ -500,7 +501,7 @@ class Ui {
     this.evalBusy = true;
     this.evalKey = key;
     api
-      .evalCurve(m.curve, m.curvePoints, c.arc, c.t)
+      .evalCurve(m.curve, m.curvePoints, c.arc, c.t, m.curveSettings)
       .then((ev) => {
         if (this.evalKey === key) {
           this.evaluation = ev;

@@ -77,7 +77,13 @@ export class ExerciseMode {
 
   /** Shows exercise mode with `ex`. */
   async enter(ex: ExerciseDto): Promise<void> {
-    const samples = await api.sampleCurve(ex.curve, ex.points, [{ step: 0.005 }]);
+    const samples = await api.sampleCurve(
+      ex.curve,
+      ex.points,
+      [{ step: 0.005 }],
+      undefined,
+      ex.settings,
+    );
     this.kind = kindById(await api.curveKinds(), ex.curve);
     this.ex = ex;
     this.keyCurve = polylineOf(samples);
@@ -148,7 +154,15 @@ export class ExerciseMode {
       this.answerCurve =
         checked.curve === null
           ? null
-          : polylineOf(await api.sampleCurve(checked.curve, checked.points, [{ step: 0.005 }]));
+          : polylineOf(
+              await api.sampleCurve(
+                checked.curve,
+                checked.points,
+                [{ step: 0.005 }],
+                undefined,
+                ex.settings,
+              ),
+            );
       this.update();
     });
   }

@@ -1,5 +1,5 @@
 // The basis functions over a grid of t, asked of the core one t at a time and cached per curve.
-import type { CurveId, Evaluation, Xy } from "../api";
+import type { CurveId, CurveSettings, Evaluation, Xy } from "../api";
 
 /** How many intervals the plot's t grid has (GRID + 1 values of t). */
 export const GRID = 50;
@@ -10,6 +10,7 @@ export type Evaluate = (
   points: Xy[],
   arc: number,
   t: number,
+  settings?: CurveSettings,
 ) => Promise<Evaluation>;
 
 /** basis[k][i]: function i at t = k / GRID. */
@@ -25,9 +26,14 @@ export class BasisSampler {
 
   constructor(private readonly evaluate: Evaluate) {}
 
-  /** The cache key: one table per Bézier degree, one per other family. */
-  static key(curve: CurveId, points: number): string {
-    return curve.startsWith("bezier") ? `bezier:${points - 1}` : (curve.split("-")[0] ?? curve);
+  /**
+   * The cache key: one table per Bézier degree, one per tension of Catmull-Rom, one per other
+   * family.
+   */
+  static key(curve: CurveId, points: number, settings?: CurveSettings): string {
+    if (curve.startsWith("bezier")) return `bezier:${points - 1}`;
+    if (curve.startsWith("catmull-rom")) return `catmull-rom:${settings?.tension ?? 0}`;
+    return curve.split("-")[0] ?? curve;
   }
 
   /**
@@ -35,7 +41,14 @@ export class BasisSampler {
    * The functions do not depend on the points, so it evaluates a stand-in curve of the same
    * family: one Hermite or Coons arc, or a Bézier curve of that degree.
    */
-  tableFor(curve: CurveId, degree: number): Promise<BasisTable> | null {
+  tableFor(curve: CurveId, degree: number, settings?: CurveSettings): Promise<BasisTable> | null {
+    if (curve.startsWith("catmull-rom")) {
+      // An inner arc (arc 1) of evenly spaced points: there the weights are the cardinal
+      // functions of τ for every α (the knot intervals are equal); uneven points and the end
+      // arcs have their own, which the live numbers and the weights panel show.
+      const pts = Array.from({ length: 5 }, (_, i) => [i, 0] as Xy);
+      return this.table(curve, pts, 1, settings);
+    }
     if (curve.startsWith("hermite"))
       return this.table("hermite-n", [
         [0, 0],
@@ -55,12 +68,12 @@ export class BasisSampler {
     return this.table(degree <= 3 ? (`bezier-${degree}` as CurveId) : "bezier-n", pts);
   }
 
-  /** The table for `curve` with these placed points (arc 0). */
-  table(curve: CurveId, points: Xy[]): Promise<BasisTable> {
-    const key = BasisSampler.key(curve, points.length);
+  /** The table for `curve` with these placed points, on `arc` (arc 0 unless given). */
+  table(curve: CurveId, points: Xy[], arc = 0, settings?: CurveSettings): Promise<BasisTable> {
+    const key = BasisSampler.key(curve, points.length, settings);
     let found = this.cache.get(key);
     if (!found) {
-      found = this.sample(curve, points).catch((e: unknown) => {
+      found = this.sample(curve, points, arc, settings).catch((e: unknown) => {
         this.cache.delete(key);
         throw e;
       });
@@ -69,9 +82,14 @@ export class BasisSampler {
     return found;
   }
 
-  private async sample(curve: CurveId, points: Xy[]): Promise<BasisTable> {
+  private async sample(
+    curve: CurveId,
+    points: Xy[],
+    arc: number,
+    settings?: CurveSettings,
+  ): Promise<BasisTable> {
     const ts = Array.from({ length: GRID + 1 }, (_, k) => (k === GRID ? 1 : k / GRID));
-    const evs = await Promise.all(ts.map((t) => this.evaluate(curve, points, 0, t)));
+    const evs = await Promise.all(ts.map((t) => this.evaluate(curve, points, arc, t, settings)));
     return evs.map((e) => e.basis);
   }
 }

@@ -1,5 +1,5 @@
 // The formula panel (F): the general form, the same formula with the numbers at t, the basis plot.
-import type { CurveId, Evaluation, Xy } from "../api";
+import type { CurveId, CurveSettings, Evaluation, Xy } from "../api";
 import { decimalComma, fmtNumber, language, type MessageKey, t as tr } from "../i18n";
 import { timed } from "../marks";
 import { BasisSampler, type Evaluate } from "./basis";
@@ -20,6 +20,8 @@ export interface FormulaSource {
   readonly curve: CurveId;
   readonly complete: boolean;
   readonly curvePoints: Xy[];
+  /** The settings besides the points the kind reads (α, τ), if it has any. */
+  readonly curveSettings?: CurveSettings | undefined;
   /** How many entries the curve takes: for Bézier-n, the chosen n + 1 points, placed or not. */
   readonly required: number;
   readonly arcTotal: number;
@@ -103,7 +105,8 @@ export class FormulaPanel {
       }
     }
     this.lastUpdate = performance.now();
-    const shapeKey = `${s.curve}:${s.curvePoints.length}:${s.required}:${s.arcTotal}`;
+    const settings = s.curveSettings ? JSON.stringify(s.curveSettings) : "";
+    const shapeKey = `${s.curve}:${s.curvePoints.length}:${s.required}:${s.arcTotal}:${settings}`;
     if (shapeKey !== this.shownCurve) {
       this.shownCurve = shapeKey;
       this.showGeneral();
@@ -144,6 +147,8 @@ export class FormulaPanel {
         this.degreeNote,
         tr("formula.degreeBezier", { n: Math.max(this.degree(), 1), count: this.degree() + 1 }),
       );
+    else if (f === "catmull-rom")
+      setSubscriptedText(this.degreeNote, tr("formula.degreeCatmullRom", { arcs: s.arcTotal }));
     else setSubscriptedText(this.degreeNote, tr("formula.degreeCoons", { arcs: s.arcTotal }));
     setSubscriptedText(this.about, tr(`about.${f}` as MessageKey));
     this.plot.setAttribute("aria-label", tr("formula.plotLabel"));
@@ -157,7 +162,7 @@ export class FormulaPanel {
     this.busy = true;
     this.evalKey = key;
     const s = this.src;
-    this.evaluate(s.curve, s.curvePoints, arc, t)
+    this.evaluate(s.curve, s.curvePoints, arc, t, s.curveSettings)
       .then((ev) => {
         if (this.evalKey !== key) return;
         this.evaluation = { key, ev, arc, t };
@@ -189,16 +194,17 @@ export class FormulaPanel {
 
   private fetchTable(): void {
     const s = this.src;
-    const key = BasisSampler.key(s.curve, this.degree() + 1);
+    const key = BasisSampler.key(s.curve, this.degree() + 1, s.curveSettings);
     if (this.table?.key === key) {
       this.drawPlot(this.evaluation?.t ?? null);
       return;
     }
-    const pending = this.sampler.tableFor(s.curve, this.degree());
+    const pending = this.sampler.tableFor(s.curve, this.degree(), s.curveSettings);
     this.plot.hidden = pending === null;
     pending
       ?.then((rows) => {
-        if (BasisSampler.key(this.src.curve, this.degree() + 1) !== key) return;
+        if (BasisSampler.key(this.src.curve, this.degree() + 1, this.src.curveSettings) !== key)
+          return;
         this.table = { key, rows };
         this.drawPlot(this.evaluation?.t ?? null);
       })

@@ -5,6 +5,8 @@ import { numberStyle } from "./panel";
 import {
   basisNames,
   bernsteinTex,
+  familyOf,
+  generalLinesTex,
   generalTex,
   type NumberStyle,
   substitutedTex,
@@ -141,5 +143,34 @@ describe("the formula with numbers", () => {
     expect(tex).toContain("_{\\color{#1f6feb}{P_{11}}}");
     expect(tex).not.toContain("P_{5}}");
     expect(sumOfTerms(terms("bezier-n", 0, ev))[0]).toBeCloseTo(55, 10);
+  });
+});
+
+describe("families", () => {
+  it("reads the family from the id as the core names its kinds", async () => {
+    const { KINDS } = await import("../model/fake.test-support");
+    for (const k of KINDS) expect(familyOf(k.id), k.id).toBe(k.family);
+  });
+
+  it("writes a Catmull-Rom arc in Hermite form with tangents made of the neighbours", () => {
+    const tex = generalLinesTex("catmull-rom-n");
+    expect(tex).toContain("C_j(t)");
+    expect(tex).toContain("T_{j+1}");
+    expect(tex).toContain("(1-\\tau)\\,h_j\\,m_j");
+    expect(tex).toContain("^{\\alpha}");
+    const ev: Evaluation = {
+      point: [1, 2],
+      derivative: [0, 0],
+      weights: [],
+      weighted: [],
+      basis: [0.5, 0.5, 0.125, -0.125],
+      construction: { type: "hermite", p0: [0, 0], p1: [2, 4], v0: [1, 1], v1: [3, 3] },
+      rPoints: [],
+    };
+    const ts = terms("catmull-rom-n", 2, ev);
+    expect(ts.map((x) => x.name)).toEqual(["P_{2}", "P_{3}", "T_{2}", "T_{3}"]);
+    // A tangent made of the neighbours has no tip the student placed.
+    expect(ts.every((x) => x.tip === undefined)).toBe(true);
+    expect(basisNames("catmull-rom-n", 3)).toHaveLength(4);
   });
 });

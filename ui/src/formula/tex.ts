@@ -10,9 +10,12 @@ export interface NumberStyle {
   comma: boolean;
 }
 
-/** The family of a curve id. */
+/**
+ * The family of a curve id: the core names every kind `<family>-<count>` (`hermite-2`,
+ * `catmull-rom-n`), which tex.test.ts checks against the core's kind table.
+ */
 export function familyOf(curve: CurveId): CurveFamily {
-  return curve.startsWith("hermite") ? "hermite" : curve.startsWith("bezier") ? "bezier" : "coons";
+  return curve.replace(/-(\d+|n)$/, "") as CurveFamily;
 }
 
 const HERMITE_F = ["2t^3-3t^2+1", "-2t^3+3t^2", "t^3-2t^2+t", "t^3-t^2"] as const;
@@ -23,6 +26,8 @@ export function basisNames(curve: CurveId, degree: number): string[] {
   const f = familyOf(curve);
   if (f === "hermite") return ["F_1(t)", "F_2(t)", "F_3(t)", "F_4(t)"];
   if (f === "coons") return ["c_0(t)", "c_1(t)", "c_2(t)", "c_3(t)"];
+  // The weights of P_{j-1} … P_{j+2} in arc j (the cardinal functions).
+  if (f === "catmull-rom") return ["w_{-1}(t)", "w_0(t)", "w_1(t)", "w_2(t)"];
   return Array.from({ length: degree + 1 }, (_, i) => `b_{${degree},${i}}(t)`);
 }
 
@@ -41,8 +46,16 @@ function binomial(n: number, k: number): number {
   return Math.round(r);
 }
 
-/** The general formula of `curve` as its head and its terms (each a basis function times an entry). */
-export function generalTerms(curve: CurveId): { head: string; terms: string[]; sixth: boolean } {
+/**
+ * The general formula of `curve` as its head and its terms (each a basis function times an
+ * entry), and the lines that say what the terms' names stand for.
+ */
+export function generalTerms(curve: CurveId): {
+  head: string;
+  terms: string[];
+  sixth: boolean;
+  where?: string[];
+} {
   const j = (k: number) => (k === 0 ? "j" : `j+${k}`);
   switch (curve) {
     case "hermite-1":
@@ -100,6 +113,25 @@ export function generalTerms(curve: CurveId): { head: string; terms: string[]; s
         sixth: true,
       };
     }
+    case "catmull-rom-n":
+      // Arc j in Hermite form; its tangents come from the neighbours (docs/catmull-rom.md).
+      return {
+        head: "C_j(t)",
+        terms: [
+          `(${HERMITE_F[0]})\\,P_j`,
+          `(${HERMITE_F[1]})\\,P_{j+1}`,
+          `(${HERMITE_F[2]})\\,T_j`,
+          `(${HERMITE_F[3]})\\,T_{j+1}`,
+        ],
+        sixth: false,
+        where: [
+          "T_j=(1-\\tau)\\,h_j\\,m_j",
+          "T_{j+1}=(1-\\tau)\\,h_j\\,m_{j+1}",
+          "h_j=\\lvert P_{j+1}-P_j\\rvert^{\\alpha}",
+          "m_j=\\tfrac{P_j-P_{j-1}}{h_{j-1}}+\\tfrac{P_{j+1}-P_j}{h_j}",
+          "\\qquad-\\tfrac{P_{j+1}-P_{j-1}}{h_{j-1}+h_j}",
+        ],
+      };
   }
 }
 
@@ -120,7 +152,8 @@ export function generalLinesTex(curve: CurveId): string {
     const close = i === g.terms.length - 1 && g.sixth ? "\\big]" : "";
     return `&${op}${open}${term}${close}`;
   });
-  return `\\begin{aligned}${g.head}${lines.join("\\\\")}\\end{aligned}`;
+  const where = (g.where ?? []).map((line) => `&\\scriptstyle ${line}`);
+  return `\\begin{aligned}${g.head}${[...lines, ...where].join("\\\\")}\\end{aligned}`;
 }
 
 /** True when the general form is written for arc j (the curve types that may have several arcs). */
@@ -158,11 +191,14 @@ export function terms(curve: CurveId, arc: number, ev: Evaluation): Term[] {
   if (c.type === "hermite") {
     const j = curve === "hermite-1" ? 0 : arc;
     const vector = (tip: Xy, from: number) => ({ xy: tip, from: `P_{${from}}` });
+    // A Hermite V_j is placed (its tip); a Catmull-Rom tangent T_j is made of the neighbours.
+    const placed = familyOf(curve) === "hermite";
+    const v = placed ? "V" : "T";
     const entries: [string, Xy, "P" | "V", Term["tip"]][] = [
       [`P_{${j}}`, c.p0, "P", undefined],
       [`P_{${j + 1}}`, c.p1, "P", undefined],
-      [`V_{${j}}`, c.v0, "V", vector(add(c.p0, c.v0), j)],
-      [`V_{${j + 1}}`, c.v1, "V", vector(add(c.p1, c.v1), j + 1)],
+      [`${v}_{${j}}`, c.v0, "V", placed ? vector(add(c.p0, c.v0), j) : undefined],
+      [`${v}_{${j + 1}}`, c.v1, "V", placed ? vector(add(c.p1, c.v1), j + 1) : undefined],
     ];
     return entries.map(([name, xy, role, tip], i) => ({
       name,

@@ -175,10 +175,11 @@ function fillExamples(doc: Document): void {
   const menu = doc.getElementById("examples-menu");
   if (!menu) return;
   const lang = language();
+  const paper = ["fig", "task", "shape"];
   const groups: [string, Example[]][] = [
-    ["fig", EXAMPLES.filter((e) => e.id.startsWith("fig"))],
-    ["task", EXAMPLES.filter((e) => e.id.startsWith("task"))],
-    ["shape", EXAMPLES.filter((e) => e.id.startsWith("shape"))],
+    ...paper.map((p): [string, Example[]] => [p, EXAMPLES.filter((e) => e.id.startsWith(p))]),
+    // The curve families after the paper's ten, each example named after its kind.
+    ["family", EXAMPLES.filter((e) => !paper.some((p) => e.id.startsWith(p)))],
   ];
   const items: HTMLElement[] = [];
   for (const [, list] of groups) {

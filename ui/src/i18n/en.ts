@@ -54,6 +54,7 @@ export const en = {
   "kind.bezier-n": "Bézier, n-th degree",
   "kind.coons-4": "Coons cubic, 4 points",
   "kind.coons-n": "Coons cubic, n points",
+  "kind.catmull-rom-n": "Catmull-Rom, n points",
   "hint.placeP": "Place P{i} with a left click ({k} of {n})",
   "hint.placeV": "Now place the vector of P{i} with a right click",
   "hint.placePFirst": "Place P{i} with a left click first",
@@ -197,6 +198,7 @@ export const en = {
   "family.hermite": "A Hermite curve",
   "family.bezier": "A Bézier curve",
   "family.coons": "A Coons curve",
+  "family.catmull-rom": "A Catmull-Rom curve",
   "formula.general": "General form",
   "formula.at": "At t = {t}, arc j = {j}:",
   "formula.atOne": "At t = {t}:",
@@ -204,6 +206,8 @@ export const en = {
   "formula.degreeHermite": "n = {n} arcs, each a cubic; arc j uses P_j, P_{j+1}, V_j, V_{j+1}.",
   "formula.degreeBezier": "Degree n = {n}: {count} control points.",
   "formula.degreeCoons": "{arcs} arcs; arc j uses P_j … P_{j+3}.",
+  "formula.degreeCatmullRom":
+    "{arcs} arcs, each a cubic through two points; arc j uses P_{j-1} … P_{j+2}.",
   "formula.basis": "Basis functions over t ∈ [0, 1]",
   "formula.plotLabel": "Plot of the basis functions; the vertical line marks the current t.",
   "about.hermite":
@@ -212,6 +216,18 @@ export const en = {
     "Bézier curves approximate: the curve starts at P_0 and ends at P_n, but the other points only pull it towards themselves. Its first and last segments of the control polygon are the tangents at the ends, and the whole curve stays inside the convex hull of its points. Each point influences the whole curve: its weight b_{n,i}(t) is largest at t = i/n.",
   "about.coons":
     "Coons cubics (uniform cubic B-splines) approximate: in general, the curve passes through none of the control points. Arc j starts at R(j) = (P_j + 4P_{j+1} + P_{j+2})/6 and ends at R(j+1) = (P_{j+1} + 4P_{j+2} + P_{j+3})/6 (on the canvas, the points R0, R1, …). R(j) lies on the median of the triangle P_j P_{j+1} P_{j+2} from P_{j+1}, halfway between P_{j+1} and the triangle's centroid (one third of the way from P_{j+1} to the midpoint of P_j P_{j+2}); R(j+1) is found the same way from P_{j+1} P_{j+2} P_{j+3}. Each arc depends on four points only, and neighbouring arcs join with C² continuity.",
+  "about.catmull-rom":
+    "Catmull-Rom curves interpolate: the curve passes through every placed point, and arc j runs from P_j to P_{j+1}. Nobody places the tangents: the tangent T_j at P_j is made of its neighbours P_{j-1} and P_{j+1}, so moving one point reshapes at most four arcs. At the two ends a mirrored point (2P_0 − P_1, 2P_n − P_{n-1}) stands in for the missing neighbour. α says how the distances between the points count: 0 uniform, ½ centripetal (never a cusp or a loop inside an arc), 1 chordal. The tension τ shortens the tangents (τ = 1 gives straight segments) or lengthens them (τ < 0).",
+  "setting.alpha": "α",
+  "setting.alpha.title":
+    "The parametrisation α: how the distances between the points count (0 uniform, ½ centripetal, 1 chordal)",
+  "setting.tension": "τ",
+  "setting.tension.title":
+    "The tension τ: the tangents are scaled by 1 − τ (0 Catmull-Rom, 1 straight segments)",
+  "setting.alpha.0": "uniform",
+  "setting.alpha.0.5": "centripetal",
+  "setting.alpha.1": "chordal",
+  "setting.tension.0": "Catmull-Rom",
   "help.offer": "New to CurveLab? A 12-step tour shows every part of the screen.",
   "help.offerResume": "Continue the tour where you left it (step {step} of 12)?",
   "help.start": "Start the tour",

@@ -55,6 +55,7 @@ export const hu: Catalog = {
   "kind.bezier-n": "Bézier, n-edfokú",
   "kind.coons-4": "Coons, 4 pont",
   "kind.coons-n": "Coons, n pont",
+  "kind.catmull-rom-n": "Catmull-Rom, n pont",
   "hint.placeP": "Helyezze el a P{i} pontot bal kattintással ({k} / {n})",
   "hint.placeV": "Most helyezze el a P{i} pont vektorát jobb kattintással",
   "hint.placePFirst": "Előbb helyezze el a P{i} pontot bal kattintással",
@@ -208,6 +209,7 @@ export const hu: Catalog = {
   "family.hermite": "A Hermite-görbe",
   "family.bezier": "A Bézier-görbe",
   "family.coons": "A Coons-görbe",
+  "family.catmull-rom": "A Catmull-Rom-görbe",
   "formula.general": "Általános alak",
   "formula.at": "t = {t} esetén, a j = {j} indexű íven:",
   "formula.atOne": "t = {t} esetén:",
@@ -217,6 +219,8 @@ export const hu: Catalog = {
     "n = {n} ív, mindegyik harmadfokú; a j. ív a P_j, P_{j+1}, V_j, V_{j+1} adatokat használja.",
   "formula.degreeBezier": "Fokszám n = {n}: {count} kontrollpont.",
   "formula.degreeCoons": "{arcs} ív; a j. ív a P_j … P_{j+3} pontokat használja.",
+  "formula.degreeCatmullRom":
+    "{arcs} ív, mindegyik harmadfokú két pont között; a j. ív a P_{j-1} … P_{j+2} pontokat használja.",
   "formula.basis": "Bázisfüggvények a t ∈ [0, 1] intervallumon",
   "formula.plotLabel": "A bázisfüggvények grafikonja; a függőleges vonal az aktuális t-t jelöli.",
   "about.hermite":
@@ -225,6 +229,18 @@ export const hu: Catalog = {
     "A Bézier-görbék approximálnak: a görbe P_0-ban kezdődik és P_n-ben végződik, a többi pont csak maga felé húzza. A kontrollpoligon első és utolsó oldala a végpontokbeli érintő, és az egész görbe a pontjai konvex burkán belül marad. Minden pont az egész görbére hat: a súlya, b_{n,i}(t), t = i/n-nél a legnagyobb.",
   "about.coons":
     "A Coons-féle harmadfokú görbék (egyenletes harmadfokú B-spline-ok) approximálnak: a görbe általában egyik kontrollponton sem halad át. A j. ív kezdőpontja R(j) = (P_j + 4P_{j+1} + P_{j+2})/6, végpontja R(j+1) = (P_{j+1} + 4P_{j+2} + P_{j+3})/6 (a vásznon ezek az R0, R1, … pontok). R(j) a P_j P_{j+1} P_{j+2} háromszög P_{j+1}-ből induló súlyvonalán fekszik, félúton P_{j+1} és a háromszög súlypontja között (a P_{j+1}-től a P_j P_{j+2} szakasz felezőpontjáig vezető út harmadánál); R(j+1) ugyanígy adódik a P_{j+1} P_{j+2} P_{j+3} háromszögből. Minden ív csak négy ponttól függ, a szomszédos ívek C² folytonossággal csatlakoznak.",
+  "about.catmull-rom":
+    "A Catmull-Rom-görbék interpolálnak: a görbe minden lerakott ponton átmegy, a j. ív P_j-től P_{j+1}-ig tart. Az érintőket senki sem rakja le: a P_j-beli T_j érintő a P_{j-1} és P_{j+1} szomszédokból adódik, így egy pont mozgatása legfeljebb négy ívet változtat meg. A két végen a hiányzó szomszédot egy tükrözött pont (2P_0 − P_1, 2P_n − P_{n-1}) helyettesíti. α azt adja meg, hogyan számítanak a pontok közti távolságok: 0 egyenletes, ½ centripetális (íven belül soha nincs csúcs vagy hurok), 1 húr szerinti. A τ feszítés rövidíti (τ = 1 egyenes szakaszokat ad) vagy nyújtja (τ < 0) az érintőket.",
+  "setting.alpha": "α",
+  "setting.alpha.title":
+    "Az α paraméterezés: hogyan számítanak a pontok közti távolságok (0 egyenletes, ½ centripetális, 1 húr szerinti)",
+  "setting.tension": "τ",
+  "setting.tension.title":
+    "A τ feszítés: az érintők 1 − τ-szorosukra változnak (0 Catmull-Rom, 1 egyenes szakaszok)",
+  "setting.alpha.0": "egyenletes",
+  "setting.alpha.0.5": "centripetális",
+  "setting.alpha.1": "húr szerinti",
+  "setting.tension.0": "Catmull-Rom",
   "help.offer": "Új a CurveLabban? A 12 lépéses bemutató a képernyő minden részét megmutatja.",
   "help.offerResume": "Folytatja a bemutatót ott, ahol abbahagyta ({step}. lépés a 12-ből)?",
   "help.start": "Bemutató indítása",

@@ -66,6 +66,11 @@ export function t(key: MessageKey, vars: Record<string, string | number> = {}): 
   return format(CATALOGS[current][key] ?? en[key], vars, current);
 }
 
+/** True when the catalogs have a text under `key` (a key made from data, such as a value's name). */
+export function isMessageKey(key: string): key is MessageKey {
+  return key in en;
+}
+
 /** The plural-form keys: `{base}.one`, `{base}.few` (Slovak 2–4), `{base}.many` (Slovak decimals), `{base}.other`. */
 export type PluralBase = MessageKey extends infer K
   ? K extends `${infer B}.one`

@@ -55,6 +55,7 @@ export const sk: Catalog = {
   "kind.bezier-n": "Bézierova, stupeň n",
   "kind.coons-4": "Coonsova, 4 body",
   "kind.coons-n": "Coonsova, n bodov",
+  "kind.catmull-rom-n": "Catmull-Romova, n bodov",
   "hint.placeP": "Umiestnite P{i} ľavým kliknutím ({k} z {n})",
   "hint.placeV": "Teraz umiestnite vektor bodu P{i} pravým kliknutím",
   "hint.placePFirst": "Najprv umiestnite P{i} ľavým kliknutím",
@@ -205,6 +206,7 @@ export const sk: Catalog = {
   "family.hermite": "Hermitova krivka",
   "family.bezier": "Bézierova krivka",
   "family.coons": "Coonsova krivka",
+  "family.catmull-rom": "Catmull-Romova krivka",
   "formula.general": "Všeobecný tvar",
   "formula.at": "Pre t = {t}, oblúk j = {j}:",
   "formula.atOne": "Pre t = {t}:",
@@ -213,6 +215,8 @@ export const sk: Catalog = {
     "Počet oblúkov n = {n}, každý oblúk je kubika; oblúk j používa P_j, P_{j+1}, V_j, V_{j+1}.",
   "formula.degreeBezier": "Stupeň n = {n}: počet riadiacich bodov je {count}.",
   "formula.degreeCoons": "Oblúkov: {arcs}; oblúk j používa P_j … P_{j+3}.",
+  "formula.degreeCatmullRom":
+    "Oblúkov: {arcs}, každý je kubika medzi dvoma bodmi; oblúk j používa P_{j-1} … P_{j+2}.",
   "formula.basis": "Bázové funkcie pre t ∈ [0, 1]",
   "formula.plotLabel": "Graf bázových funkcií; zvislá čiara označuje aktuálne t.",
   "about.hermite":
@@ -221,6 +225,17 @@ export const sk: Catalog = {
     "Bézierove krivky aproximujú: krivka začína v P_0 a končí v P_n, ostatné body ju len priťahujú k sebe. Prvá a posledná strana riadiaceho polygónu sú dotyčnice v koncových bodoch a celá krivka leží v konvexnom obale svojich bodov. Každý bod ovplyvňuje celú krivku: jeho váha b_{n,i}(t) je najväčšia pri t = i/n.",
   "about.coons":
     "Coonsove kubiky (uniformné kubické B-spline krivky) aproximujú: krivka vo všeobecnosti neprechádza žiadnym riadiacim bodom. Oblúk j začína v R(j) = (P_j + 4P_{j+1} + P_{j+2})/6 a končí v R(j+1) = (P_{j+1} + 4P_{j+2} + P_{j+3})/6 (na plátne sú to body R0, R1, …). R(j) leží na ťažnici trojuholníka P_j P_{j+1} P_{j+2} z vrcholu P_{j+1}, v polovici medzi P_{j+1} a ťažiskom trojuholníka (v tretine cesty od P_{j+1} k stredu úsečky P_j P_{j+2}); R(j+1) sa nájde rovnako z P_{j+1} P_{j+2} P_{j+3}. Každý oblúk závisí len od štyroch bodov a susedné oblúky sa napájajú so spojitosťou C².",
+  "about.catmull-rom":
+    "Catmull-Romove krivky interpolujú: krivka prechádza každým umiestneným bodom a oblúk j vedie z P_j do P_{j+1}. Dotyčnice nikto neumiestňuje: dotyčnica T_j v bode P_j vzniká zo susedov P_{j-1} a P_{j+1}, preto posunutie jedného bodu zmení najviac štyri oblúky. Na oboch koncoch zastúpi chýbajúceho suseda zrkadlený bod (2P_0 − P_1, 2P_n − P_{n-1}). α určuje, ako sa počítajú vzdialenosti medzi bodmi: 0 rovnomerná, ½ centripetálna (vnútri oblúka nikdy bod vratu ani slučka), 1 tetivová. Napätie τ dotyčnice skracuje (τ = 1 dá úsečky) alebo predlžuje (τ < 0).",
+  "setting.alpha": "α",
+  "setting.alpha.title":
+    "Parametrizácia α: ako sa počítajú vzdialenosti medzi bodmi (0 rovnomerná, ½ centripetálna, 1 tetivová)",
+  "setting.tension": "τ",
+  "setting.tension.title": "Napätie τ: dotyčnice sa násobia číslom 1 − τ (0 Catmull-Rom, 1 úsečky)",
+  "setting.alpha.0": "rovnomerná",
+  "setting.alpha.0.5": "centripetálna",
+  "setting.alpha.1": "tetivová",
+  "setting.tension.0": "Catmull-Rom",
   "help.offer":
     "Používate CurveLab prvýkrát? Prehliadka v 12 krokoch vám ukáže každú časť obrazovky.",
   "help.offerResume": "Pokračovať v prehliadke tam, kde ste skončili (krok {step} z 12)?",

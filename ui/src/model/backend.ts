@@ -1,5 +1,5 @@
 // What the model needs from the core: api.ts satisfies it, tests pass a fake.
-import type { ArcSampling, CurveId, Evaluation, Xy } from "../api";
+import type { ArcSampling, CurveId, CurveSettings, Evaluation, Xy } from "../api";
 
 /** The core's curve services, as the model uses them. */
 export interface Backend {
@@ -10,6 +10,7 @@ export interface Backend {
     points: Xy[],
     arcs: ArcSampling[],
     moved?: number,
+    settings?: CurveSettings,
   ): Promise<Float64Array>;
   /**
    * `sampleCurve` answered at once, in the page, or null when it cannot be (then `sampleCurve`
@@ -20,9 +21,16 @@ export interface Backend {
     points: Xy[],
     arcs: ArcSampling[],
     moved?: number,
+    settings?: CurveSettings,
   ): Float64Array | null;
   /** from, from+step, … ending at exactly 1. */
   stepTs(from: number, step: number): Promise<number[]>;
   /** One arc evaluated at t with its construction. */
-  evalCurve(curve: CurveId, points: Xy[], arc: number, t: number): Promise<Evaluation>;
+  evalCurve(
+    curve: CurveId,
+    points: Xy[],
+    arc: number,
+    t: number,
+    settings?: CurveSettings,
+  ): Promise<Evaluation>;
 }

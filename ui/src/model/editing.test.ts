@@ -269,3 +269,57 @@ describe("the project's file", () => {
     expect(m.dirty).toBe(true);
   });
 });
+
+describe("settings besides the points", () => {
+  it("a Catmull-Rom curve starts at the core's defaults and sends them with every sampling", async () => {
+    const { m, b } = model("catmull-rom-n");
+    expect(m.curveSettings).toEqual({ alpha: 0.5, tension: 0 });
+    for (const p of P.slice(0, 5)) m.place("P", p);
+    await flush();
+    expect(b.calls.at(-1)?.settings).toEqual({ alpha: 0.5, tension: 0 });
+    expect(m.dto().settings).toEqual({ alpha: 0.5, tension: 0 });
+  });
+
+  it("a slider's whole move is one undo step, and re-plots as it moves", async () => {
+    const { m, b } = model("catmull-rom-n");
+    for (const p of P.slice(0, 5)) m.place("P", p);
+    await flush();
+    const before = b.calls.length;
+    await m.setSetting("alpha", 0.3, false);
+    await m.setSetting("alpha", 0.1, false);
+    await m.setSetting("alpha", 0, true);
+    expect(b.calls.length - before).toBe(3);
+    expect(b.calls.at(-1)?.settings).toEqual({ alpha: 0, tension: 0 });
+    expect(m.setting("alpha")).toBe(0);
+    await m.undo();
+    expect(m.setting("alpha")).toBe(0.5);
+    await m.redo();
+    expect(m.setting("alpha")).toBe(0);
+  });
+
+  it("clamps a value to its range and ignores a setting the kind does not have", async () => {
+    const { m } = model("catmull-rom-n");
+    await m.setSetting("tension", 7, true);
+    expect(m.setting("tension")).toBe(1);
+    const h = model("hermite-1").m;
+    await h.setSetting("alpha", 0, true);
+    expect(h.curveSettings).toBeUndefined();
+    expect(h.canUndo).toBe(false);
+    expect("settings" in h.dto()).toBe(false);
+  });
+
+  it("takes the settings of an opened file, and Reset goes back to the defaults", async () => {
+    const { m } = model("hermite-1");
+    m.load({
+      file: null,
+      name: "c.csv",
+      curve: "catmull-rom-n",
+      points: P.slice(0, 4),
+      replay: [],
+      settings: { alpha: 1, tension: 0.25 },
+    });
+    expect(m.curveSettings).toEqual({ alpha: 1, tension: 0.25 });
+    m.reset();
+    expect(m.curveSettings).toEqual({ alpha: 0.5, tension: 0 });
+  });
+});

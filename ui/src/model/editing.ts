@@ -1,6 +1,16 @@
 // Editing and undo: the placed points and the rules of placing them, the curve type and count,
 // undo/redo, and whether the project has unsaved changes and which file it belongs to.
-import type { ArcSampling, Chosen, CurveId, KindInfo, OpenedProject, ProjectDto, Xy } from "../api";
+import type {
+  ArcSampling,
+  Chosen,
+  CurveId,
+  CurveSettings,
+  KindInfo,
+  OpenedProject,
+  ProjectDto,
+  Setting,
+  Xy,
+} from "../api";
 import { type Message, msg } from "../i18n/message";
 import { midwayEntries } from "./edit";
 import type { Emitter } from "./emitter";
@@ -46,6 +56,10 @@ export class Editing {
   points: Xy[] = [];
   /** The sampling of each arc, as plotted (exported with the project). */
   arcs: ArcSampling[] = [];
+  /** The settings besides the points the user changed (α, τ), by key; the rest are at default. */
+  settings: CurveSettings = {};
+  /** The project before the setting being dragged on its slider changed, until it is let go. */
+  private settingBefore: Snapshot | null = null;
   selected: number | null = null;
   dirty = false;
   /**
@@ -121,7 +135,53 @@ export class Editing {
 
   /** The project as the core needs it for export and images. */
   dto(): ProjectDto {
-    return { curve: this.curve, points: this.curvePoints, arcs: this.arcs.map(copyArc) };
+    const settings = this.curveSettings;
+    return {
+      curve: this.curve,
+      points: this.curvePoints,
+      arcs: this.arcs.map(copyArc),
+      ...(settings ? { settings } : {}),
+    };
+  }
+
+  // ---- settings ------------------------------------------------------------------------------
+
+  /**
+   * The settings the current kind reads, each at its value or default (the core's kind table
+   * says which there are); undefined for a kind that has none, so its requests stay as they are.
+   */
+  get curveSettings(): CurveSettings | undefined {
+    const infos = this.kind.settings;
+    if (infos.length === 0) return undefined;
+    const out: CurveSettings = {};
+    for (const info of infos) out[info.key] = this.settings[info.key] ?? info.default;
+    return out;
+  }
+
+  /** The value of setting `key` of the current kind (its default when unchanged). */
+  setting(key: Setting): number {
+    const info = this.kind.settings.find((s) => s.key === key);
+    return this.settings[key] ?? info?.default ?? 0;
+  }
+
+  /**
+   * Sets `key` to `value` (clamped to its range) and re-plots. A slider calls it while it moves
+   * with `final` false and once more when let go: the whole move is one undo step.
+   */
+  async setSetting(key: Setting, value: number, final: boolean): Promise<void> {
+    const info = this.kind.settings.find((s) => s.key === key);
+    if (!info || !Number.isFinite(value)) return;
+    const v = Math.min(info.max, Math.max(info.min, value));
+    if (v !== this.setting(key)) {
+      this.settingBefore ??= this.snapshot();
+      this.settings = { ...this.settings, [key]: v };
+      this.changed();
+      if (this.complete) await this.plot.replot();
+    }
+    if (final && this.settingBefore) {
+      this.history.push(this.settingBefore);
+      this.settingBefore = null;
+    }
   }
 
   // ---- placing -------------------------------------------------------------------------------
@@ -279,6 +339,7 @@ export class Editing {
     this.checkpoint();
     this.points = [];
     this.arcs = [];
+    this.settings = {};
     this.selected = null;
     this.events.emit("selection", null);
     this.changed();
@@ -302,6 +363,7 @@ export class Editing {
       }
     }
     this.curve = curve;
+    this.settings = { ...(opened.settings ?? {}) };
     const k = this.kind;
     // The reader refuses larger files; a file of more points than its own type takes keeps them,
     // so that the core says how many that type takes.
@@ -357,6 +419,7 @@ export class Editing {
       target: this.target,
       points: this.points.map((p) => [p[0], p[1]] as Xy),
       arcs: this.arcs.map(copyArc),
+      settings: { ...this.settings },
     };
   }
 
@@ -374,6 +437,7 @@ export class Editing {
     this.target = s.target;
     this.points = s.points.map((p) => [p[0], p[1]] as Xy);
     this.arcs = s.arcs.map(copyArc);
+    this.settings = { ...s.settings };
     if (this.selected !== null && this.selected >= this.points.length) {
       this.selected = null;
       this.events.emit("selection", null);

@@ -1,5 +1,5 @@
 // What the project's parts tell the views: the events, and the state of the simulation.
-import type { ArcSampling, Chosen, CurveId, Xy } from "../api";
+import type { ArcSampling, Chosen, CurveId, CurveSettings, Xy } from "../api";
 import type { Message } from "../i18n/message";
 
 /** Where the simulation is. */
@@ -11,6 +11,8 @@ export interface Snapshot {
   target: number;
   points: Xy[];
   arcs: ArcSampling[];
+  /** The settings besides the points (α, τ), by key; a missing one is at its default. */
+  settings: CurveSettings;
 }
 
 /** A message for the user; `level` picks its colour. */

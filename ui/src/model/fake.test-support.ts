@@ -1,5 +1,5 @@
 // A fake core for the model's tests: the same KindInfo as the real one, straight-line "curves".
-import type { ArcSampling, CurveId, Evaluation, KindInfo, Xy } from "../api";
+import type { ArcSampling, CurveId, CurveSettings, Evaluation, KindInfo, Xy } from "../api";
 import type { Backend } from "./backend";
 import kindsJson from "./curve-kinds.json?raw";
 import { arcCount, entriesPerPoint, kindById } from "./kinds";
@@ -22,7 +22,13 @@ export function tsOf(a: ArcSampling): number[] {
 
 /** A backend that records its calls; arc j runs straight from entry j to entry j+1. */
 export class FakeBackend implements Backend {
-  calls: { curve: CurveId; points: Xy[]; arcs: ArcSampling[]; moved?: number }[] = [];
+  calls: {
+    curve: CurveId;
+    points: Xy[];
+    arcs: ArcSampling[];
+    moved?: number;
+    settings?: CurveSettings;
+  }[] = [];
   stepCalls: [number, number][] = [];
   fail: string | null = null;
 
@@ -36,8 +42,9 @@ export class FakeBackend implements Backend {
     points: Xy[],
     arcs: ArcSampling[],
     moved?: number,
+    settings?: CurveSettings,
   ): Promise<Float64Array> {
-    this.calls.push(curveCall(curve, points, arcs, moved));
+    this.calls.push(curveCall(curve, points, arcs, moved, settings));
     if (this.fail) throw { kind: "invalid-input", message: this.fail };
     return this.samplesOf(curve, points, arcs, moved);
   }
@@ -47,10 +54,11 @@ export class FakeBackend implements Backend {
     points: Xy[],
     arcs: ArcSampling[],
     moved?: number,
+    settings?: CurveSettings,
   ): Float64Array | null {
     if (!this.now || this.fail) return null;
     this.nowCalls++;
-    this.calls.push(curveCall(curve, points, arcs, moved));
+    this.calls.push(curveCall(curve, points, arcs, moved, settings));
     return this.samplesOf(curve, points, arcs, moved);
   }
 
@@ -102,9 +110,21 @@ export async function flush(): Promise<void> {
   for (let i = 0; i < 10; i++) await Promise.resolve();
 }
 
-/** A `sample_curve` request as `calls` keeps it: `moved` only when given. */
-function curveCall(curve: CurveId, points: Xy[], arcs: ArcSampling[], moved?: number) {
-  return moved === undefined ? { curve, points, arcs } : { curve, points, arcs, moved };
+/** A `sample_curve` request as `calls` keeps it: `moved` and `settings` only when given. */
+function curveCall(
+  curve: CurveId,
+  points: Xy[],
+  arcs: ArcSampling[],
+  moved?: number,
+  settings?: CurveSettings,
+) {
+  return {
+    curve,
+    points,
+    arcs,
+    ...(moved === undefined ? {} : { moved }),
+    ...(settings === undefined ? {} : { settings }),
+  };
 }
 
 /** A model of `curve` on a fresh fake core, and that core. */

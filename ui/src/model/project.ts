@@ -1,6 +1,15 @@
 // The project a student works on, as the app sees it: one façade over its three parts, editing
 // and undo (`editing.ts`), re-plotting (`replot.ts`) and playback (`playback.ts`).
-import type { Chosen, CurveId, KindInfo, OpenedProject, ProjectDto, Xy } from "../api";
+import type {
+  Chosen,
+  CurveId,
+  CurveSettings,
+  KindInfo,
+  OpenedProject,
+  ProjectDto,
+  Setting,
+  Xy,
+} from "../api";
 import type { Message } from "../i18n/message";
 import type { Backend } from "./backend";
 import { Editing, type Plotting } from "./editing";
@@ -115,6 +124,15 @@ export class Model {
   }
   setCurve(id: CurveId): void {
     this.edit.setCurve(id);
+  }
+  get curveSettings(): CurveSettings | undefined {
+    return this.edit.curveSettings;
+  }
+  setting(key: Setting): number {
+    return this.edit.setting(key);
+  }
+  setSetting(key: Setting, value: number, final: boolean): Promise<void> {
+    return this.edit.setSetting(key, value, final);
   }
   setTarget(n: number): Message | null {
     return this.edit.setTarget(n);

@@ -85,6 +85,8 @@ export class Replot {
         this.edit.curve,
         this.edit.curvePoints,
         this.edit.arcs.map(copyArc),
+        undefined,
+        this.edit.curveSettings,
       );
       if (gen !== this.generation) return false;
       this.samples = s;
@@ -158,6 +160,7 @@ export class Replot {
         this.edit.curvePoints,
         this.edit.arcs.map(copyArc),
         i,
+        this.edit.curveSettings,
       );
       if (part !== null) {
         this.liveMoved = null;
@@ -218,6 +221,7 @@ export class Replot {
         this.edit.curvePoints,
         this.edit.arcs.map(copyArc),
         i,
+        this.edit.curveSettings,
       );
     } catch (e) {
       if (gen !== this.generation) return;

@@ -26,7 +26,10 @@ describe("curve chooser", () => {
       ids: [...g.querySelectorAll("input")].map((i) => i.value),
     }));
     expect(groups).toEqual([
-      { title: "Interpolation", ids: ["hermite-1", "hermite-2", "hermite-3", "hermite-n"] },
+      {
+        title: "Interpolation",
+        ids: ["hermite-1", "hermite-2", "hermite-3", "hermite-n", "catmull-rom-n"],
+      },
       {
         title: "Approximation",
         ids: ["bezier-1", "bezier-2", "bezier-3", "bezier-n", "coons-4", "coons-n"],
