@@ -505,6 +505,10 @@ describe("the web build offline", () => {
     await own.close();
     await page.reload();
     await page.waitForSelector('#curve-chooser input[value="coons-n"]', { timeout: 10_000 });
-    expect(await page.$$eval("#curve-chooser input", (els) => els.length)).toBe(10);
+    // One radio per kind of the core's table.
+    const kinds = JSON.parse(
+      readFileSync(join(REPO, "ui", "src", "model", "curve-kinds.json"), "utf8"),
+    );
+    expect(await page.$$eval("#curve-chooser input", (els) => els.length)).toBe(kinds.length);
   });
 });

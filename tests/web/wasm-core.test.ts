@@ -60,10 +60,15 @@ describe("the WebAssembly core against the native one", () => {
       curve: string | null;
       points: [number, number][];
       replay: number[][];
+      settings?: Record<string, number>;
     };
     const curve = opened.curve ?? "bezier-n";
     const arcs = opened.replay.length ? opened.replay.map((ts) => ({ ts })) : [{ step: 0.01 }];
-    const wasm = core.sample_curve(JSON.stringify({ curve, points: opened.points, arcs }));
+    // The file's settings (a Catmull-Rom file's α and τ), as the page sends them.
+    const settings = opened.settings ? { settings: opened.settings } : {};
+    const wasm = core.sample_curve(
+      JSON.stringify({ curve, points: opened.points, arcs, ...settings }),
+    );
 
     const native = execFileSync(CLI, ["sample", file, "--curve", curve], {
       cwd: REPO,

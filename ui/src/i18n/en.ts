@@ -54,7 +54,7 @@ export const en = {
   "kind.bezier-n": "Bézier, n-th degree",
   "kind.coons-4": "Coons cubic, 4 points",
   "kind.coons-n": "Coons cubic, n points",
-  "kind.catmull-rom-n": "Catmull-Rom, n points",
+  "kind.catmull-rom-n": "Catmull-Rom",
   "hint.placeP": "Place P{i} with a left click ({k} of {n})",
   "hint.placeV": "Now place the vector of P{i} with a right click",
   "hint.placePFirst": "Place P{i} with a left click first",

@@ -55,7 +55,7 @@ export const hu: Catalog = {
   "kind.bezier-n": "Bézier, n-edfokú",
   "kind.coons-4": "Coons, 4 pont",
   "kind.coons-n": "Coons, n pont",
-  "kind.catmull-rom-n": "Catmull-Rom, n pont",
+  "kind.catmull-rom-n": "Catmull-Rom-görbe",
   "hint.placeP": "Helyezze el a P{i} pontot bal kattintással ({k} / {n})",
   "hint.placeV": "Most helyezze el a P{i} pont vektorát jobb kattintással",
   "hint.placePFirst": "Előbb helyezze el a P{i} pontot bal kattintással",

@@ -55,7 +55,7 @@ export const sk: Catalog = {
   "kind.bezier-n": "Bézierova, stupeň n",
   "kind.coons-4": "Coonsova, 4 body",
   "kind.coons-n": "Coonsova, n bodov",
-  "kind.catmull-rom-n": "Catmull-Romova, n bodov",
+  "kind.catmull-rom-n": "Catmull-Romova",
   "hint.placeP": "Umiestnite P{i} ľavým kliknutím ({k} z {n})",
   "hint.placeV": "Teraz umiestnite vektor bodu P{i} pravým kliknutím",
   "hint.placePFirst": "Najprv umiestnite P{i} ľavým kliknutím",
