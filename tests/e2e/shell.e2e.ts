@@ -27,6 +27,7 @@ describe("the CurveLab window", () => {
       "bezier-n",
       "coons-4",
       "coons-n",
+      "catmull-rom-n",
     ]);
     expect(kinds.find((k) => k.id === "coons-n")?.minPoints).toBe(4);
   });
