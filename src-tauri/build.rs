@@ -8,7 +8,8 @@ fn main() {
     .expect("failed to run the Tauri build script");
 }
 
-/// Every command the shell registers; keep in step with `generate_handler!` in `lib.rs`.
+/// Every command the shell registers: the protocol's command table (`generate_handler!` in
+/// `lib.rs` is written from it), which a test of `lib.rs` compares this list with.
 const fn curvelab_commands() -> &'static [&'static str] {
     &[
         "app_version",

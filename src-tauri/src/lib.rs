@@ -27,6 +27,16 @@ const OPEN_FAILED_EVENT: &str = "curvelab://open-failed";
 /// The event that carries a dropped set of files or folders, for the review to list.
 const REVIEW_EVENT: &str = "curvelab://review";
 
+/// The handler of every command of the protocol's table (`curvelab_protocol::commands`), each by
+/// the function of its name in `commands`: a command of the table without its function here fails
+/// to compile, and a command function the table lacks is never registered (dead code, which the
+/// lints refuse).
+macro_rules! handler {
+    ($($serves:ident $name:ident: $request:ty => $reply:ty;)*) => {
+        tauri::generate_handler![$(commands::$name),*]
+    };
+}
+
 /// Builds and runs the app; returns when the last window closes.
 pub fn run() {
     #[cfg(target_os = "linux")]
@@ -42,34 +52,7 @@ pub fn run() {
             window_size::setup(app)
         })
         .on_window_event(on_window_event)
-        .invoke_handler(tauri::generate_handler![
-            commands::app_version,
-            commands::curve_kinds,
-            commands::sample_curve,
-            commands::step_ts,
-            commands::eval_curve,
-            commands::basis_table,
-            commands::open_project,
-            commands::open_file,
-            commands::import_text,
-            commands::export_project,
-            commands::save_image,
-            commands::set_dirty,
-            commands::review_pick_files,
-            commands::review_pick_folder,
-            commands::review_list,
-            commands::review_stop_listing,
-            commands::review_inspect,
-            commands::review_thumbnail,
-            commands::review_pick_key,
-            commands::review_set_key,
-            commands::review_export_summary,
-            commands::generate_exercise,
-            commands::check_answer,
-            commands::make_exercise,
-            commands::save_exercise,
-            commands::open_exercise,
-        ])
+        .invoke_handler(curvelab_protocol::with_commands!(handler))
         .run(tauri::generate_context!())
         .expect("CurveLab could not start its window");
 }
@@ -182,4 +165,46 @@ fn confirm_close<R: Runtime>(window: &Window<R>) {
                 let _ = window.destroy();
             }
         });
+}
+
+#[cfg(test)]
+mod command_table {
+    use curvelab_protocol::commands::NAMES;
+
+    /// The commands `build.rs` makes permissions for (its list, which a build script cannot take
+    /// from the protocol crate without compiling it a second time for the build).
+    fn permitted() -> Vec<&'static str> {
+        let build = include_str!("../build.rs");
+        let list = build
+            .split_once("&[")
+            .and_then(|(_, rest)| rest.split_once(']'))
+            .map_or("", |(list, _)| list);
+        list.split(',')
+            .map(|s| s.trim().trim_matches('"'))
+            .filter(|s| !s.is_empty())
+            .collect()
+    }
+
+    #[test]
+    fn build_rs_makes_a_permission_for_each_command_of_the_table() {
+        assert_eq!(
+            permitted(),
+            NAMES,
+            "build.rs's list is not the protocol's command table"
+        );
+    }
+
+    #[test]
+    fn the_main_window_is_granted_each_command_of_the_table_and_no_other() {
+        let capability = include_str!("../capabilities/main.json");
+        let granted: Vec<String> = capability
+            .split('"')
+            .filter(|s| s.starts_with("allow-"))
+            .map(|s| s.trim_start_matches("allow-").replace('-', "_"))
+            .collect();
+        assert_eq!(
+            granted, NAMES,
+            "capabilities/main.json does not grant the command table"
+        );
+    }
 }
