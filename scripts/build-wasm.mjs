@@ -1,7 +1,7 @@
 // Builds the core compiled to WebAssembly into wasm/pkg/, which both UIs bundle: the web build
 // answers every command with it, and the app re-plots a dragged curve with it in the page
 // (ui/src/api.ts, `sampleCurveNow`). Run by `npm run build:ui`, `npm run dev` and
-// `npm run build:web`, on every OS (hence Node, not a shell script).
+// `npm run build:web` and `npm run typecheck`, on every OS (hence Node, not a shell script).
 //
 // Installs what it needs when missing: the wasm32-unknown-unknown target and wasm-bindgen-cli
 // of exactly the wasm-bindgen crate's version in Cargo.lock. Quick when wasm/pkg is newer than
@@ -84,6 +84,7 @@ function build() {
   const fresh =
     existsSync(out) &&
     existsSync("wasm/pkg/curvelab_wasm.js") &&
+    existsSync("wasm/pkg/curvelab_wasm.d.ts") &&
     Math.max(...sources.map(newest)) < statSync(out).mtimeMs;
   if (fresh) return;
   tools();
@@ -104,7 +105,8 @@ function build() {
   run("wasm-bindgen", [
     "--target",
     "web",
-    "--no-typescript",
+    // Its declarations are the page's types of the module (ui/tsconfig.json maps
+    // "curvelab-wasm" to them): nobody writes them by hand.
     "--remove-name-section",
     "--remove-producers-section",
     "--out-dir",

@@ -214,7 +214,9 @@ async function exportProject(request: ExportRequest): Promise<Chosen | null> {
 }
 
 async function saveImage(request: ImageRequest, name: string): Promise<string | null> {
-  const png = call(() => core.render_png(JSON.stringify(request)));
+  // wasm-bindgen copies the bytes out of the module's memory into an ArrayBuffer of their own
+  // (never a shared one), which is what a Blob takes.
+  const png = call(() => core.render_png(JSON.stringify(request))) as Uint8Array<ArrayBuffer>;
   const saved = await guarded("png", () => saveFile(win, "png", png, name, null, true));
   return saved ? saved.name : null;
 }
