@@ -352,10 +352,14 @@ mod tests {
     }
 
     #[test]
-    fn kinds_list_all_ten_types() {
+    fn kinds_list_every_kind_of_the_core() {
         let kinds = curve_kinds().expect("lists");
         let value: Vec<serde_json::Value> = serde_json::from_str(&kinds).expect("JSON");
-        assert_eq!(value.len(), 10, "kinds: {kinds}");
+        assert_eq!(
+            value.len(),
+            curvelab_core::CurveKind::ALL.len(),
+            "kinds: {kinds}"
+        );
         assert_eq!(value[0]["hasVectors"], true, "kinds: {kinds}");
     }
 }
