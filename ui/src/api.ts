@@ -133,7 +133,7 @@ export function appVersion(): Promise<string> {
   return call("app_version", null);
 }
 
-/** The ten curve types with their placement rules. */
+/** The curve types with their placement rules and settings. */
 export function curveKinds(): Promise<KindInfo[]> {
   return call("curve_kinds", null);
 }

@@ -3,7 +3,8 @@
 // (protocol/src/commands.rs), regenerate: CURVELAB_WRITE_JSON=1 cargo test -p curvelab-protocol
 
 /**
- * One of the ten curve types, named as the paper names them.
+ * One of the curve types: the ten of the paper, named as it names them, and
+ * the families after them.
  *
  * "Degree" counts arcs for Hermite (each arc is a cubic) and the polynomial
  * degree for Bézier.

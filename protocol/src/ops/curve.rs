@@ -66,7 +66,7 @@ pub const fn app_version() -> &'static str {
     env!("CARGO_PKG_VERSION")
 }
 
-/// The ten curve types with their placement rules.
+/// The curve types with their placement rules and settings.
 pub fn curve_kinds() -> Vec<KindInfo> {
     CurveKind::ALL
         .into_iter()

@@ -1,4 +1,4 @@
-// The formulas of the ten curve types as TeX: the general form and the form with numbers at t.
+// The formulas of the curve types as TeX: the general form and the form with numbers at t.
 import type { CurveFamily, CurveId, Evaluation, Xy } from "../api";
 import { ROLE } from "../roles.gen";
 
