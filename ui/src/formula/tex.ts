@@ -59,29 +59,11 @@ export function generalTerms(curve: CurveId): {
   const j = (k: number) => (k === 0 ? "j" : `j+${k}`);
   switch (curve) {
     case "hermite-1":
-      return {
-        head: "H(t)",
-        terms: [
-          `(${HERMITE_F[0]})\\,P_0`,
-          `(${HERMITE_F[1]})\\,P_1`,
-          `(${HERMITE_F[2]})\\,V_0`,
-          `(${HERMITE_F[3]})\\,V_1`,
-        ],
-        sixth: false,
-      };
+      return { head: "H(t)", terms: hermiteTerms("0", "1", "V"), sixth: false };
     case "hermite-2":
     case "hermite-3":
     case "hermite-n":
-      return {
-        head: "H_j(t)",
-        terms: [
-          `(${HERMITE_F[0]})\\,P_j`,
-          `(${HERMITE_F[1]})\\,P_{j+1}`,
-          `(${HERMITE_F[2]})\\,V_j`,
-          `(${HERMITE_F[3]})\\,V_{j+1}`,
-        ],
-        sixth: false,
-      };
+      return { head: "H_j(t)", terms: hermiteTerms("j", "{j+1}", "V"), sixth: false };
     case "bezier-1":
       return { head: "B(t)", terms: ["(1-t)\\,P_0", "t\\,P_1"], sixth: false };
     case "bezier-2":
@@ -117,12 +99,7 @@ export function generalTerms(curve: CurveId): {
       // Arc j in Hermite form; its tangents come from the neighbours (docs/catmull-rom.md).
       return {
         head: "C_j(t)",
-        terms: [
-          `(${HERMITE_F[0]})\\,P_j`,
-          `(${HERMITE_F[1]})\\,P_{j+1}`,
-          `(${HERMITE_F[2]})\\,T_j`,
-          `(${HERMITE_F[3]})\\,T_{j+1}`,
-        ],
+        terms: hermiteTerms("j", "{j+1}", "T"),
         sixth: false,
         where: [
           "T_j=(1-\\tau)\\,h_j\\,m_j",
@@ -133,6 +110,15 @@ export function generalTerms(curve: CurveId): {
         ],
       };
   }
+}
+
+/**
+ * The four terms of a Hermite-form arc from P_a to P_b with the tangents `v`_a and `v`_b (V: the
+ * placed vectors of Hermite; T: the tangents Catmull-Rom makes of the neighbours).
+ */
+function hermiteTerms(a: string, b: string, v: "V" | "T"): string[] {
+  const names = [`P_${a}`, `P_${b}`, `${v}_${a}`, `${v}_${b}`];
+  return names.map((name, i) => `(${HERMITE_F[i]})\\,${name}`);
 }
 
 /** The general formula of `curve` on one line, as TeX. */
