@@ -10,9 +10,8 @@
 //! - `desktop`: only the desktop app (the teacher's review, reading a file by its handle); the
 //!   browser's backend refuses it with a message saying so.
 //!
-//! The request is what the page sends as `request` (`()` for none). [`Shell`] stands for the
-//! review's types, which the shell declares itself, and [`Samples`] and [`Png`] for the binary
-//! replies that skip JSON.
+//! The request is what the page sends as `request` (`()` for none). [`Samples`] and [`Png`]
+//! stand for the binary replies that skip JSON.
 
 use ts_rs::{Config, TS};
 
@@ -35,15 +34,19 @@ macro_rules! with_commands {
                 => ::std::option::Option<$crate::dto::Chosen>;
             page save_image: $crate::ops::ImageRequest => ::std::option::Option<::std::string::String>;
             page set_dirty: $crate::dto::DirtyRequest => ();
-            desktop review_pick_files: () => $crate::commands::Shell;
-            desktop review_pick_folder: () => $crate::commands::Shell;
-            desktop review_list: $crate::commands::Shell => $crate::commands::Shell;
+            desktop review_pick_files: () => ::std::option::Option<::std::vec::Vec<$crate::dto::Chosen>>;
+            desktop review_pick_folder: () => ::std::option::Option<::std::vec::Vec<$crate::dto::Chosen>>;
+            desktop review_list: $crate::ops::review::ListRequest
+                => ::std::option::Option<::std::vec::Vec<$crate::dto::Chosen>>;
             desktop review_stop_listing: () => ();
-            desktop review_inspect: $crate::commands::Shell => $crate::commands::Shell;
-            desktop review_thumbnail: $crate::commands::Shell => $crate::commands::Png;
-            desktop review_pick_key: () => $crate::commands::Shell;
-            desktop review_set_key: $crate::commands::Shell => $crate::commands::Shell;
-            desktop review_export_summary: $crate::commands::Shell => $crate::commands::Shell;
+            desktop review_inspect: $crate::ops::review::InspectRequest
+                => ::std::vec::Vec<$crate::ops::review::Submission>;
+            desktop review_thumbnail: $crate::ops::review::ThumbnailRequest => $crate::commands::Png;
+            desktop review_pick_key: () => ::std::option::Option<$crate::ops::review::KeyInfo>;
+            desktop review_set_key: $crate::ops::review::SetKeyRequest
+                => ::std::option::Option<$crate::ops::review::KeyInfo>;
+            desktop review_export_summary: $crate::ops::review::SummaryRequest
+                => ::std::option::Option<::std::string::String>;
             core generate_exercise: $crate::ops::GenerateRequest => $crate::ops::ExerciseDto;
             core check_answer: $crate::ops::CheckRequest => $crate::ops::Checked;
             core make_exercise: $crate::ops::MakeRequest => $crate::ops::ExerciseDto;
@@ -53,11 +56,6 @@ macro_rules! with_commands {
         }
     };
 }
-
-/// A request or reply of the teacher's review, whose types the desktop shell declares; the UI
-/// types them in `api.ts` (`ReviewCommands`), checked there against this table's names.
-#[derive(Debug, Clone, Copy)]
-pub struct Shell;
 
 /// The samples of `sample_curve`: little-endian f64s, `[arc, t, x, y]` per sample, as bytes
 /// from the shell and as a `Float64Array` from the browser's core; never JSON.
@@ -85,7 +83,6 @@ macro_rules! ts_as {
 }
 
 ts_as! {
-    Shell = "unknown";
     Samples = "ArrayBuffer | number[] | Uint8Array | Float64Array";
     Png = "ArrayBuffer | number[] | Uint8Array";
 }

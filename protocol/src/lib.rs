@@ -15,5 +15,6 @@ pub mod checked_in;
 pub mod commands;
 pub mod dto;
 pub mod error;
+pub mod events;
 pub mod ops;
 pub mod ts;

@@ -12,10 +12,15 @@ use crate::dto::{
     Chosen, CurveDto, CurveSettings, DirtyRequest, ExportRequest, OpenFileRequest, OpenedProject,
 };
 use crate::error::{AppError, ErrorKind};
+use crate::events::{OpenFailed, ReviewDrop};
 use crate::ops::{
     BasisRequest, BasisTable, CheckRequest, Checked, ConstructionDto, EvalRequest, Evaluation,
     ExerciseDto, ExerciseFile, GenerateRequest, ImageRequest, ImportText, KindInfo, MakeRequest,
     OpenedExercise, Preset, SaveExerciseRequest, SettingInfo, StepFrom,
+};
+use crate::ops::review::{
+    InspectRequest, KeyInfo, ListProgress, ListRequest, SetKeyRequest, Submission, SummaryRequest,
+    SummaryRow, ThumbnailRequest,
 };
 
 /// The checked-in file, from the repository root.
@@ -47,6 +52,9 @@ pub fn typescript() -> String {
         ImportText, Preset, ImageRequest,
         ExerciseDto, GenerateRequest, CheckRequest, Checked, MakeRequest, SaveExerciseRequest,
         ExerciseFile, OpenedExercise,
+        ListRequest, ListProgress, InspectRequest, Submission, ThumbnailRequest, KeyInfo, SetKeyRequest,
+        SummaryRow, SummaryRequest,
+        OpenFailed, ReviewDrop,
     ];
     let mut out = String::from(
         "// Generated from the Rust types of curvelab-protocol and curvelab-core by ts-rs (see\n\
@@ -60,6 +68,10 @@ pub fn typescript() -> String {
     out += "/** Every command the page invokes, with its request (sent as `request`) and its reply. */\n";
     out += "export type Commands = {\n";
     out += &crate::commands::typescript_map(&cfg);
+    out += "};\n\n";
+    out += "/** Every event the desktop shell sends the page, by its name, with its payload. */\n";
+    out += "export type Events = {\n";
+    out += &crate::events::typescript_map(&cfg);
     out += "};\n\n";
     out += &names(
         "The commands whose work both front ends share, the WebAssembly build exporting each by its name.",

@@ -11,21 +11,13 @@ mod work;
 
 use std::path::{Path, PathBuf};
 
-use curvelab_protocol::dto::Chosen;
-use curvelab_protocol::error::AppError;
+use curvelab_protocol::events::{self, Event, OpenFailed, ReviewDrop};
 use serde::Serialize;
 use tauri::{DragDropEvent, Emitter, Manager, Runtime, Window, WindowEvent};
 use tauri_plugin_dialog::{DialogExt, MessageDialogButtons, MessageDialogKind};
 
 use crate::chosen::{Access, Grants, Kind};
 use crate::session::Session;
-
-/// The event that carries a project read from a dropped file.
-const OPENED_EVENT: &str = "curvelab://opened";
-/// The event that says why a drop was not opened.
-const OPEN_FAILED_EVENT: &str = "curvelab://open-failed";
-/// The event that carries a dropped set of files or folders, for the review to list.
-const REVIEW_EVENT: &str = "curvelab://review";
 
 /// The handler of every command of the protocol's table (`curvelab_protocol::commands`), each by
 /// the function of its name in `commands`: a command of the table without its function here fails
@@ -91,17 +83,10 @@ fn on_window_event<R: Runtime>(window: &Window<R>, event: &WindowEvent) {
     }
 }
 
-/// Why a drop was not opened, for the UI to show.
-#[derive(Debug, Clone, Serialize)]
-struct OpenFailed {
-    file: String,
-    error: AppError,
-}
-
-/// A drop that goes to the review: the dropped files and folders, for it to list.
-#[derive(Debug, Clone, Serialize)]
-struct ReviewDrop {
-    items: Vec<Chosen>,
+/// Sends the page `event` with its payload, whose type the protocol's event table gives.
+fn emit<R: Runtime, T: Serialize + Clone>(window: &Window<R>, event: Event<T>, payload: T) {
+    // A window that is gone hears nothing; there is no one to tell.
+    let _ = window.emit(event.name, payload);
 }
 
 /// Opens one dropped CSV file; several files or a folder go to the review. The files are
@@ -116,13 +101,13 @@ fn dropped<R: Runtime>(window: &Window<R>, paths: &[PathBuf]) {
     let app = window.app_handle();
     if let [path] = paths {
         if !is_folder(path) {
-            let _ = match commands::open_as_project(app, path) {
-                Ok(opened) => window.emit(OPENED_EVENT, opened),
+            match commands::open_as_project(app, path) {
+                Ok(opened) => emit(window, events::OPENED, opened),
                 Err(error) => {
                     let file = path.display().to_string();
-                    window.emit(OPEN_FAILED_EVENT, OpenFailed { file, error })
+                    emit(window, events::OPEN_FAILED, OpenFailed { file, error });
                 }
-            };
+            }
             return;
         }
     }
@@ -138,7 +123,7 @@ fn dropped<R: Runtime>(window: &Window<R>, paths: &[PathBuf]) {
             grants.grant(path, kind, Access::Read)
         })
         .collect();
-    let _ = window.emit(REVIEW_EVENT, ReviewDrop { items });
+    emit(window, events::REVIEW, ReviewDrop { items });
 }
 
 /// Whether `path` is a folder (or a link to one); reads only its metadata.

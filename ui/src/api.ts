@@ -1,4 +1,4 @@
-// The only module that talks to Rust: one typed async wrapper per command, plus the two events.
+// The only module that talks to Rust: one typed async wrapper per command, plus its events.
 // In the app Rust answers through Tauri; in the web build (`vite --mode web`) the same commands
 // go to the core compiled to WebAssembly (web/backend.ts, loaded on first use, and left out of
 // the desktop bundle). Nothing outside this module knows which one it runs on.
@@ -18,13 +18,19 @@ import type {
   CurveFamily,
   CurveKind,
   CurveSettings,
-  DesktopCommand,
   ErrorKind,
   Evaluation,
+  Events,
   ExerciseDto,
+  KeyInfo,
   KindInfo,
+  ListProgress,
   OpenedExercise,
   OpenedProject,
+  ReviewDrop,
+  OpenFailed as ShellOpenFailed,
+  Submission,
+  SummaryRow,
 } from "./protocol.gen";
 
 /** True in the web build: the browser's backend answers the commands. */
@@ -35,9 +41,13 @@ async function invoke<T>(cmd: string, args?: Record<string, unknown>): Promise<T
   return tauriInvoke<T>(cmd, args);
 }
 
-async function listen<T>(event: string, cb: (e: { payload: T }) => void): Promise<UnlistenFn> {
-  if (IN_BROWSER) return (await import("./web/backend")).listen<T>(event, cb);
-  return tauriListen<T>(event, cb);
+/** Calls `cb` with the payload of every `event` the shell (or the browser's page) sends. */
+async function listen<E extends keyof Heard>(
+  event: E,
+  cb: (payload: Heard[E]) => void,
+): Promise<UnlistenFn> {
+  if (IN_BROWSER) return (await import("./web/backend")).listen(event, cb);
+  return tauriListen<Heard[E]>(event, (e) => cb(e.payload));
 }
 
 /** A point of the logical plane: x to the right, y up, default view 0..1000 × 0..700. */
@@ -59,9 +69,16 @@ export type {
   Evaluation,
   ExerciseDto,
   KindInfo,
+  ListProgress,
   OpenedExercise,
   OpenedProject,
+  ReviewDrop,
+  Submission,
+  SummaryRow,
 };
+
+/** The key file of a review. */
+export type ReviewKey = KeyInfo;
 
 /** The curve types. */
 export type CurveId = CurveKind;
@@ -79,11 +96,13 @@ export type Verdict = Comparison;
 /** The project as the core needs it for export and images. */
 export type ProjectDto = Omit<CurveDto, "moved">;
 
-/** The payload of "curvelab://open-failed". */
-export interface OpenFailed {
-  file: string;
-  error: ApiError;
-}
+/** Why a dropped file was not opened: the shell's reason, or the browser page's own. */
+export type OpenFailed = Omit<ShellOpenFailed, "error"> & { error: ApiError };
+
+/** The events as the page hears them (the generated table, with the page's own errors too). */
+export type Heard = Omit<Events, "curvelab://open-failed"> & {
+  "curvelab://open-failed": OpenFailed;
+};
 
 /** True when a value has the shape of an ApiError. */
 export function isApiError(e: unknown): e is ApiError {
@@ -103,24 +122,18 @@ export function toApiError(e: unknown): ApiError {
 }
 
 /**
- * Every command with its request and reply: the generated table, with the review's shapes (which
- * the shell declares) filled in from `ReviewCommands` below.
- */
-type Api = Omit<Commands, keyof ReviewCommands> & ReviewCommands;
-
-/**
  * Invokes `cmd` with its `request` (null for none) and any `extra` arguments beside it; rejects
  * with an ApiError.
  */
-async function call<C extends keyof Api>(
+async function call<C extends keyof Commands>(
   cmd: C,
-  request: Api[C]["request"],
+  request: Commands[C]["request"],
   extra?: Record<string, unknown>,
-): Promise<Api[C]["reply"]> {
+): Promise<Commands[C]["reply"]> {
   const t0 = performance.now();
   const args = request === null ? extra : { request, ...extra };
   try {
-    return await invoke<Api[C]["reply"]>(cmd, args);
+    return await invoke<Commands[C]["reply"]>(cmd, args);
   } catch (e) {
     throw toApiError(e);
   } finally {
@@ -353,92 +366,15 @@ export function openExercise(): Promise<OpenedExercise | null> {
 
 /** Calls back when a CSV dropped on the window was read. */
 export function onOpened(cb: (p: OpenedProject) => void): Promise<UnlistenFn> {
-  return listen<OpenedProject>("curvelab://opened", (e) => cb(e.payload));
+  return listen("curvelab://opened", cb);
 }
 
 /** Calls back when a dropped file could not be opened. */
 export function onOpenFailed(cb: (p: OpenFailed) => void): Promise<UnlistenFn> {
-  return listen<OpenFailed>("curvelab://open-failed", (e) => cb(e.payload));
+  return listen("curvelab://open-failed", cb);
 }
 
 // ---- teacher review ----------------------------------------------------------------------------
-
-/** What the review knows of one submitted file. */
-export interface Submission {
-  /** The handle of its file. */
-  file: string;
-  name: string;
-  curve: CurveId | null;
-  /** Control points P. */
-  points: number;
-  /** Hermite vectors V. */
-  vectors: number;
-  /** Why it cannot be shown or scored (the import error, with line and column). */
-  error?: ApiError;
-  /** Its distance to the key, when a key is chosen. */
-  comparison?: Comparison;
-}
-
-/** The key file of a review. */
-export interface ReviewKey {
-  name: string;
-  /** Where it is, for the tooltip. */
-  shown: string;
-  curve: CurveId | null;
-  points: number;
-  vectors: number;
-  /** The tolerance to check against: the one the key states, else the core's default. */
-  tolerance: number;
-}
-
-/** One line of the review summary, in the gallery's order (the columns of `curvelab check`). */
-export interface SummaryRow {
-  file: string;
-  curve: CurveId | null;
-  /** Null when the file could not be read. */
-  points: number | null;
-  /** The key's tolerance, when a key is chosen. */
-  tolerance: number | null;
-  comparison: Comparison | null;
-  error: string | null;
-  /** The line of the file where reading it failed. */
-  line: number | null;
-}
-
-/**
- * The review's requests and replies, which the desktop shell declares; by the generated table's
- * names (`Pick` fails to compile when a review command there is renamed or gone).
- */
-type ReviewCommands = Pick<
-  {
-    review_pick_files: { request: null; reply: Chosen[] | null };
-    review_pick_folder: { request: null; reply: Chosen[] | null };
-    review_list: { request: { items: string[] }; reply: Chosen[] | null };
-    review_stop_listing: { request: null; reply: null };
-    review_inspect: { request: { files: string[]; tolerance: number }; reply: Submission[] };
-    review_thumbnail: {
-      request: { file: string; scale: number; dark: boolean };
-      reply: Commands["review_thumbnail"]["reply"];
-    };
-    review_pick_key: { request: null; reply: ReviewKey | null };
-    review_set_key: { request: { file: string | null }; reply: ReviewKey | null };
-    review_export_summary: { request: { rows: SummaryRow[] }; reply: string | null };
-  },
-  Extract<DesktopCommand, `review_${string}`>
->;
-
-/** The payload of "curvelab://review": the dropped files and folders, for the review to list. */
-export interface ReviewDrop {
-  items: Chosen[];
-}
-
-/** How far the listing of a review's folders is. */
-export interface ListProgress {
-  /** Entries of the folders looked at so far. */
-  looked: number;
-  /** CSV files found so far. */
-  found: number;
-}
 
 /**
  * Whether the teacher's review of many files works here: it reads whole folders and keeps every
@@ -505,5 +441,5 @@ export function reviewExportSummary(rows: SummaryRow[]): Promise<string | null> 
 
 /** Calls back when several files or a folder were dropped on the window. */
 export function onReview(cb: (d: ReviewDrop) => void): Promise<UnlistenFn> {
-  return listen<ReviewDrop>("curvelab://review", (e) => cb(e.payload));
+  return listen("curvelab://review", cb);
 }

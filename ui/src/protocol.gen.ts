@@ -491,6 +491,153 @@ text: string, };
  */
 export type OpenedExercise = { name: string, exercise: ExerciseDto, };
 
+/**
+ * The request of `review_list`.
+ */
+export type ListRequest = { 
+/**
+ * Handles of chosen or dropped files and folders.
+ */
+items: Array<string>, };
+
+/**
+ * How far the listing of a review's folders is: what `review_list` tells on its way.
+ */
+export type ListProgress = { 
+/**
+ * Entries of the folders looked at so far.
+ */
+looked: number, 
+/**
+ * CSV files found so far.
+ */
+found: number, };
+
+/**
+ * The request of `review_inspect`.
+ */
+export type InspectRequest = { 
+/**
+ * Handles of the files, as `review_list` gave them.
+ */
+files: Array<string>, tolerance: number, };
+
+/**
+ * What the gallery shows of one submission.
+ */
+export type Submission = { 
+/**
+ * The handle it was asked for by.
+ */
+file: string, 
+/**
+ * The file name.
+ */
+name: string, 
+/**
+ * The curve type the file names, if it names one.
+ */
+curve: CurveKind | null, 
+/**
+ * How many control points P it has.
+ */
+points: number, 
+/**
+ * How many Hermite vectors V it has.
+ */
+vectors: number, 
+/**
+ * Why it cannot be shown or scored: the import error (with line and column) or the curve's.
+ */
+error?: AppError, 
+/**
+ * Its distance to the key, when a key is chosen and both make a curve.
+ */
+comparison?: Comparison, };
+
+/**
+ * The request of `review_thumbnail`.
+ */
+export type ThumbnailRequest = { 
+/**
+ * The handle of the file.
+ */
+file: string, 
+/**
+ * Pixels per unit of the plane, 0.25 … 0.5 (more on a high-density screen).
+ */
+scale: number, 
+/**
+ * Draw on the dark background.
+ */
+dark: boolean, };
+
+/**
+ * The key file as the review shows it.
+ */
+export type KeyInfo = { name: string, 
+/**
+ * Where it is, for the tooltip.
+ */
+shown: string, curve: CurveKind | null, points: number, vectors: number, 
+/**
+ * The tolerance to check against, in canvas units.
+ */
+tolerance: number, };
+
+/**
+ * The request of `review_set_key`.
+ */
+export type SetKeyRequest = { 
+/**
+ * The handle of a chosen file, or null for no key.
+ */
+file: string | null, };
+
+/**
+ * One line of the summary, as the gallery knows it (the columns of `curvelab check --summary`).
+ */
+export type SummaryRow = { file: string, curve: CurveKind | null, 
+/**
+ * `None` when the file could not be read.
+ */
+points: number | null, 
+/**
+ * The key's tolerance, when a key is chosen.
+ */
+tolerance: number | null, comparison: Comparison | null, error: string | null, 
+/**
+ * The line of the file where reading it failed.
+ */
+line: number | null, };
+
+/**
+ * The request of `review_export_summary`.
+ */
+export type SummaryRequest = { rows: Array<SummaryRow>, };
+
+/**
+ * Why a dropped file was not opened, for the page to show.
+ */
+export type OpenFailed = { 
+/**
+ * The file's name (empty when no single file was dropped).
+ */
+file: string, 
+/**
+ * What was wrong, with the line and column when it was the file's content.
+ */
+error: AppError, };
+
+/**
+ * A drop that goes to the teacher's review: the dropped files and folders, for it to list.
+ */
+export type ReviewDrop = { 
+/**
+ * The dropped files and folders.
+ */
+items: Array<Chosen>, };
+
 /** Every command the page invokes, with its request (sent as `request`) and its reply. */
 export type Commands = {
   app_version: { request: null; reply: string };
@@ -505,20 +652,27 @@ export type Commands = {
   export_project: { request: ExportRequest; reply: Chosen | null };
   save_image: { request: ImageRequest; reply: string | null };
   set_dirty: { request: DirtyRequest; reply: null };
-  review_pick_files: { request: null; reply: unknown };
-  review_pick_folder: { request: null; reply: unknown };
-  review_list: { request: unknown; reply: unknown };
+  review_pick_files: { request: null; reply: Array<Chosen> | null };
+  review_pick_folder: { request: null; reply: Array<Chosen> | null };
+  review_list: { request: ListRequest; reply: Array<Chosen> | null };
   review_stop_listing: { request: null; reply: null };
-  review_inspect: { request: unknown; reply: unknown };
-  review_thumbnail: { request: unknown; reply: ArrayBuffer | number[] | Uint8Array };
-  review_pick_key: { request: null; reply: unknown };
-  review_set_key: { request: unknown; reply: unknown };
-  review_export_summary: { request: unknown; reply: unknown };
+  review_inspect: { request: InspectRequest; reply: Array<Submission> };
+  review_thumbnail: { request: ThumbnailRequest; reply: ArrayBuffer | number[] | Uint8Array };
+  review_pick_key: { request: null; reply: KeyInfo | null };
+  review_set_key: { request: SetKeyRequest; reply: KeyInfo | null };
+  review_export_summary: { request: SummaryRequest; reply: string | null };
   generate_exercise: { request: GenerateRequest; reply: ExerciseDto };
   check_answer: { request: CheckRequest; reply: Checked };
   make_exercise: { request: MakeRequest; reply: ExerciseDto };
   save_exercise: { request: SaveExerciseRequest; reply: string | null };
   open_exercise: { request: null; reply: OpenedExercise | null };
+};
+
+/** Every event the desktop shell sends the page, by its name, with its payload. */
+export type Events = {
+  "curvelab://opened": OpenedProject;
+  "curvelab://open-failed": OpenFailed;
+  "curvelab://review": ReviewDrop;
 };
 
 /** The commands whose work both front ends share, the WebAssembly build exporting each by its name. */

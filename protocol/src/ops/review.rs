@@ -7,6 +7,7 @@ use curvelab_core::{
     Tolerance, DEFAULT_TOLERANCE,
 };
 use serde::{Deserialize, Serialize};
+use ts_rs::TS;
 
 use crate::error::{AppError, CmdResult, ErrorKind, ShellCode};
 
@@ -21,7 +22,7 @@ const THUMBNAIL_SCALES: std::ops::RangeInclusive<f32> = 0.25..=0.5;
 const THUMBNAIL_WEIGHT: f32 = 2.5;
 
 /// What the gallery shows of one submission.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, TS)]
 #[serde(rename_all = "camelCase")]
 pub struct Submission {
     /// The handle it was asked for by.
@@ -29,6 +30,7 @@ pub struct Submission {
     /// The file name.
     pub name: String,
     /// The curve type the file names, if it names one.
+    #[ts(as = "Option<CurveKind>")]
     pub curve: Option<&'static str>,
     /// How many control points P it has.
     pub points: usize,
@@ -36,9 +38,11 @@ pub struct Submission {
     pub vectors: usize,
     /// Why it cannot be shown or scored: the import error (with line and column) or the curve's.
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[ts(optional)]
     pub error: Option<AppError>,
     /// Its distance to the key, when a key is chosen and both make a curve.
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[ts(optional)]
     pub comparison: Option<Comparison>,
 }
 
@@ -58,8 +62,31 @@ impl Submission {
     }
 }
 
+/// The request of `review_list`.
+#[derive(Debug, Clone, Deserialize, TS)]
+pub struct ListRequest {
+    /// Handles of chosen or dropped files and folders.
+    pub items: Vec<String>,
+}
+
+/// How far the listing of a review's folders is: what `review_list` tells on its way.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, TS)]
+pub struct ListProgress {
+    /// Entries of the folders looked at so far.
+    pub looked: usize,
+    /// CSV files found so far.
+    pub found: usize,
+}
+
+/// The request of `review_set_key`.
+#[derive(Debug, Clone, Deserialize, TS)]
+pub struct SetKeyRequest {
+    /// The handle of a chosen file, or null for no key.
+    pub file: Option<String>,
+}
+
 /// The request of `review_inspect`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, TS)]
 pub struct InspectRequest {
     /// Handles of the files, as `review_list` gave them.
     pub files: Vec<String>,
@@ -125,7 +152,7 @@ fn read(bytes: &[u8], name: &str) -> CmdResult<Project> {
 }
 
 /// The request of `review_thumbnail`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, TS)]
 pub struct ThumbnailRequest {
     /// The handle of the file.
     pub file: String,
@@ -176,12 +203,13 @@ fn thumbnail_scene(project: &Project) -> curvelab_core::Result<Scene> {
 }
 
 /// The key file as the review shows it.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, TS)]
 #[serde(rename_all = "camelCase")]
 pub struct KeyInfo {
     name: String,
     /// Where it is, for the tooltip.
     shown: String,
+    #[ts(as = "Option<CurveKind>")]
     curve: Option<&'static str>,
     points: usize,
     vectors: usize,
@@ -218,22 +246,24 @@ pub fn read_key(name: String, shown: String, bytes: &[u8]) -> CmdResult<ChosenKe
     Ok(ChosenKey { info, project })
 }
 
-/// One line of the summary, as the gallery knows it.
-#[derive(Debug, Clone, Deserialize)]
+/// One line of the summary, as the gallery knows it (the columns of `curvelab check --summary`).
+#[derive(Debug, Clone, Deserialize, TS)]
 pub struct SummaryRow {
     file: String,
+    #[ts(as = "Option<CurveKind>")]
     curve: Option<String>,
-    /// `None` when the file could not be read.
+    /// Null when the file could not be read.
     points: Option<usize>,
     /// The key's tolerance, when a key is chosen.
     tolerance: Option<f64>,
     comparison: Option<Comparison>,
     error: Option<String>,
+    /// The line of the file where reading it failed.
     line: Option<usize>,
 }
 
 /// The request of `review_export_summary`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, TS)]
 pub struct SummaryRequest {
     rows: Vec<SummaryRow>,
 }

@@ -41,6 +41,8 @@ function summary(file: string, tolerance: number, keyed: boolean): Submission {
       error: {
         kind: "csv",
         message: 'bad.csv: line 4, column 3: "1.234,5" is not a number',
+        code: "csv.not-a-number",
+        args: { value: "1.234,5", source: "bad.csv" },
         line: 4,
         column: 3,
       },

@@ -26,7 +26,12 @@ const broken = (path: string) =>
   read(path, {
     curve: null,
     points: 0,
-    error: { kind: "csv", message: `${baseName(path)}: line 4, column 3: not a number` },
+    error: {
+      kind: "csv",
+      message: `${baseName(path)}: line 4, column 3: "x" is not a number`,
+      code: "csv.not-a-number",
+      args: { value: "x", source: baseName(path) },
+    },
   });
 
 const names = (s: ReviewState) => s.items.map((e) => e.name);
@@ -130,7 +135,15 @@ describe("stepping with the keyboard", () => {
     s.update([
       read("/a.csv"),
       broken("/b.csv"),
-      read("/c.csv", { error: { kind: "invalid-input", message: "c.csv: too few points" } }),
+      read("/c.csv", {
+        error: {
+          kind: "invalid-input",
+          message:
+            'c.csv: A "Bézier, third degree" curve needs at least 4 points, but 2 were given',
+          code: "curve.too-few-points",
+          args: { kind: "bezier-3", needed: 4, got: 2, source: "c.csv" },
+        },
+      }),
       read("/d.csv"),
     ]);
     s.focus = 0;

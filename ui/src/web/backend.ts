@@ -3,7 +3,14 @@
 // web build) and calls it exactly as it calls Tauri's `invoke` and `listen`.
 
 import init, * as core from "curvelab-wasm";
-import type { ApiError, Chosen, OpenedExercise, OpenedProject } from "../api";
+import {
+  type ApiError,
+  type Chosen,
+  type Heard,
+  type OpenedExercise,
+  type OpenedProject,
+  toApiError,
+} from "../api";
 import { t } from "../i18n";
 import type {
   Commands,
@@ -15,15 +22,10 @@ import type {
 } from "../protocol.gen";
 import { type FileType, pickFile, saveFile } from "./files";
 
-/** The event shape of Tauri's `listen`, which api.ts unwraps. */
-export interface WebEvent<T> {
-  payload: T;
-}
-
-type Handler = (e: WebEvent<unknown>) => void;
+type Handler = (payload: never) => void;
 
 const win = window;
-const listeners = new Map<string, Set<Handler>>();
+const listeners = new Map<keyof Heard, Set<Handler>>();
 const ready = init().then(() => {
   mountDrop(win.document);
   mountCloseGuard();
@@ -53,20 +55,20 @@ export async function invoke<T>(cmd: string, args: Record<string, unknown> = {})
   return (await run(cmd, args.request, args)) as T;
 }
 
-/** Calls `handler` for every `event` (the drop events "curvelab://opened" and "…/open-failed"). */
-export async function listen<T>(
-  event: string,
-  handler: (e: WebEvent<T>) => void,
+/** Calls `handler` with the payload of every `event` (here the drops: "curvelab://opened" and "…/open-failed"). */
+export async function listen<E extends keyof Heard>(
+  event: E,
+  handler: (payload: Heard[E]) => void,
 ): Promise<() => void> {
   const set = listeners.get(event) ?? new Set<Handler>();
   listeners.set(event, set);
-  const h = handler as Handler;
-  set.add(h);
-  return () => set.delete(h);
+  set.add(handler);
+  return () => set.delete(handler);
 }
 
-function emit(event: string, payload: unknown): void {
-  for (const h of listeners.get(event) ?? []) h({ payload });
+function emit<E extends keyof Heard>(event: E, payload: Heard[E]): void {
+  // Each set holds only the handlers of its own event (see `listen`).
+  for (const h of listeners.get(event) ?? []) (h as (payload: Heard[E]) => void)(payload);
 }
 
 /** What the browser answers a command with: its reply, or a promise of it. */
@@ -257,7 +259,8 @@ function mountDrop(doc: Document): void {
     }
     readProject(file, null).then(
       (opened) => emit("curvelab://opened", opened),
-      (error: unknown) => emit("curvelab://open-failed", { file: file.name, error }),
+      (error: unknown) =>
+        emit("curvelab://open-failed", { file: file.name, error: toApiError(error) }),
     );
   });
 }

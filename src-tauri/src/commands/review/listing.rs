@@ -8,22 +8,13 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use curvelab_protocol::error::{AppError, CmdResult, ErrorKind, ShellCode};
-use serde::Serialize;
+use curvelab_protocol::ops::review::ListProgress;
 
 use crate::chosen::Kind;
 use crate::save::io_error;
 
 /// The most files one review holds: a large course's hand-ins, several times over.
 pub(crate) const MAX_REVIEW_FILES: usize = 5000;
-
-/// How far a listing is: what the review shows while it lists.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
-pub(crate) struct Progress {
-    /// Entries of the folders looked at so far.
-    pub(crate) looked: usize,
-    /// CSV files found so far.
-    pub(crate) found: usize,
-}
 
 /// The listing under way: a newer listing, or the user's Cancel, ends the older one.
 #[derive(Debug, Default)]
@@ -59,10 +50,10 @@ impl Listings {
 /// nothing is left to review, or more than [`MAX_REVIEW_FILES`] files.
 pub(crate) fn submissions(
     items: &[(PathBuf, Kind)],
-    keep_going: &mut dyn FnMut(Progress) -> bool,
+    keep_going: &mut dyn FnMut(ListProgress) -> bool,
 ) -> CmdResult<Option<Vec<PathBuf>>> {
     let mut out = Vec::new();
-    let mut progress = Progress::default();
+    let mut progress = ListProgress::default();
     for (path, kind) in items {
         match kind {
             Kind::Folder => {
@@ -111,8 +102,8 @@ pub(crate) fn submissions(
 fn csv_files_in(
     dir: &Path,
     out: &mut Vec<PathBuf>,
-    progress: &mut Progress,
-    keep_going: &mut dyn FnMut(Progress) -> bool,
+    progress: &mut ListProgress,
+    keep_going: &mut dyn FnMut(ListProgress) -> bool,
 ) -> CmdResult<bool> {
     let entries = fs::read_dir(dir).map_err(|e| io_error("open", dir, &e))?;
     let mut files = Vec::new();
@@ -207,7 +198,7 @@ mod tests {
         assert_eq!(whole.map(|f| f.len()), Some(50), "every file");
         assert_eq!(
             heard.last(),
-            Some(&Progress {
+            Some(&ListProgress {
                 looked: 50,
                 found: 50
             }),

@@ -5,7 +5,7 @@
 
 mod listing;
 
-pub(crate) use listing::{submissions, Listings, Progress};
+pub(crate) use listing::{submissions, Listings};
 
 use std::path::Path;
 use std::sync::Mutex;
@@ -15,9 +15,9 @@ use curvelab_core::Tolerance;
 use curvelab_protocol::dto::Chosen;
 use curvelab_protocol::error::CmdResult;
 use curvelab_protocol::ops::review::{
-    self, ChosenKey, InspectRequest, KeyInfo, Submission, SummaryRequest, ThumbnailRequest,
+    self, ChosenKey, InspectRequest, KeyInfo, ListProgress, ListRequest, SetKeyRequest, Submission,
+    SummaryRequest, ThumbnailRequest,
 };
-use serde::Deserialize;
 use tauri::ipc::{Channel, Response};
 use tauri::{AppHandle, Manager, Runtime, State};
 use tauri_plugin_dialog::DialogExt;
@@ -100,13 +100,6 @@ pub(crate) async fn review_pick_folder<R: Runtime>(
     .await
 }
 
-/// The request of `review_list`.
-#[derive(Debug, Clone, Deserialize)]
-pub(crate) struct ListRequest {
-    /// Handles of chosen or dropped files and folders.
-    items: Vec<String>,
-}
-
 /// The CSV files of some chosen or dropped files and folders; `progress` hears how far the
 /// listing is, about ten times a second. `None` when it was cancelled (`review_stop_listing`) or
 /// a newer listing began.
@@ -114,7 +107,7 @@ pub(crate) struct ListRequest {
 pub(crate) async fn review_list<R: Runtime>(
     app: AppHandle<R>,
     request: ListRequest,
-    progress: Channel<Progress>,
+    progress: Channel<ListProgress>,
 ) -> CmdResult<Option<Vec<Chosen>>> {
     blocking(move || {
         let grants = app.state::<Grants>();
@@ -126,7 +119,7 @@ pub(crate) async fn review_list<R: Runtime>(
         let listings = app.state::<Listings>();
         let listing = listings.start();
         let mut told = Instant::now();
-        let mut keep_going = |p: Progress| {
+        let mut keep_going = |p: ListProgress| {
             if told.elapsed() >= PROGRESS_EVERY {
                 told = Instant::now();
                 let _ = progress.send(p);
@@ -233,18 +226,11 @@ pub(crate) async fn review_pick_key<R: Runtime>(app: AppHandle<R>) -> CmdResult<
     .await
 }
 
-/// The request of `review_set_key`.
-#[derive(Debug, Clone, Deserialize)]
-pub(crate) struct SetKey {
-    /// The handle of a chosen file, or null for no key.
-    file: Option<String>,
-}
-
 /// Uses the file of a handle as the key, or no key when it is null.
 #[tauri::command]
 pub(crate) async fn review_set_key<R: Runtime>(
     app: AppHandle<R>,
-    request: SetKey,
+    request: SetKeyRequest,
 ) -> CmdResult<Option<KeyInfo>> {
     blocking(move || {
         let key = app.state::<ReviewKey>();
