@@ -42,6 +42,7 @@
 //! Centripetal (α = ½) arcs have no cusp and no self-intersection (Yuksel et
 //! al. 2011); uniform arcs can form both where points are unevenly spaced.
 
+use crate::checked::checked_number;
 use crate::cubic::PowerCubic;
 use crate::hermite::HermiteArc;
 use crate::{Error, Point, Quoted, Result, Vec2};
@@ -97,24 +98,7 @@ impl Alpha {
     }
 }
 
-impl Default for Alpha {
-    fn default() -> Self {
-        Self::DEFAULT
-    }
-}
-
-impl TryFrom<f64> for Alpha {
-    type Error = Error;
-    fn try_from(alpha: f64) -> Result<Self> {
-        Self::new(alpha)
-    }
-}
-
-impl From<Alpha> for f64 {
-    fn from(alpha: Alpha) -> Self {
-        alpha.0
-    }
-}
+checked_number!(Alpha(f64), default Alpha::DEFAULT);
 
 /// The tension τ of a cardinal spline: a number from −1 to 1; the tangents are
 /// scaled by `1 − τ`.
@@ -150,24 +134,7 @@ impl Tension {
     }
 }
 
-impl Default for Tension {
-    fn default() -> Self {
-        Self::DEFAULT
-    }
-}
-
-impl TryFrom<f64> for Tension {
-    type Error = Error;
-    fn try_from(tension: f64) -> Result<Self> {
-        Self::new(tension)
-    }
-}
-
-impl From<Tension> for f64 {
-    fn from(tension: Tension) -> Self {
-        tension.0
-    }
-}
+checked_number!(Tension(f64), default Tension::DEFAULT);
 
 /// The settings of a Catmull-Rom curve: its parametrisation and its tension.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]

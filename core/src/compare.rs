@@ -25,6 +25,7 @@
 use std::fmt;
 use std::str::FromStr;
 
+use crate::checked::checked_number;
 use crate::{ArcSampling, Curve, Error, ParseValueError, Point, Project, Result, Step};
 
 /// The tolerance used when none is given: 10 canvas units, 1% of the width of
@@ -62,24 +63,7 @@ impl Tolerance {
     }
 }
 
-impl Default for Tolerance {
-    fn default() -> Self {
-        DEFAULT_TOLERANCE
-    }
-}
-
-impl TryFrom<f64> for Tolerance {
-    type Error = Error;
-    fn try_from(d: f64) -> Result<Self> {
-        Self::new(d)
-    }
-}
-
-impl From<Tolerance> for f64 {
-    fn from(tolerance: Tolerance) -> Self {
-        tolerance.0
-    }
-}
+checked_number!(Tolerance(f64), default DEFAULT_TOLERANCE);
 
 impl fmt::Display for Tolerance {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {

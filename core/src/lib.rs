@@ -27,6 +27,7 @@
 mod bernstein;
 mod bezier;
 mod catmull_rom;
+mod checked;
 mod compare;
 mod coons;
 mod csv_io;

@@ -2,6 +2,7 @@
 
 use std::ops::Range;
 
+use crate::checked::checked_number;
 use crate::curve::check_t;
 use crate::{Curve, Error, Point, Result, MAX_SAMPLES};
 
@@ -24,19 +25,6 @@ pub struct Sample {
 #[cfg_attr(feature = "ts", ts(type = "number"))]
 #[serde(try_from = "f64", into = "f64")]
 pub struct Step(f64);
-
-impl TryFrom<f64> for Step {
-    type Error = Error;
-    fn try_from(dt: f64) -> Result<Self> {
-        Self::new(dt)
-    }
-}
-
-impl From<Step> for f64 {
-    fn from(step: Step) -> Self {
-        step.0
-    }
-}
 
 impl Step {
     /// The smallest step, 0.0001 (10 001 samples per arc).
@@ -88,11 +76,7 @@ impl Step {
     }
 }
 
-impl Default for Step {
-    fn default() -> Self {
-        Self::DEFAULT
-    }
-}
+checked_number!(Step(f64), default Step::DEFAULT);
 
 /// The parameters `0, Δt, 2Δt, …` below 1, then exactly 1.
 ///

@@ -19,6 +19,7 @@ pub use palette::{Palette, Rgb, Theme, UiRole, UI_ROLES};
 use std::fmt;
 use std::str::FromStr;
 
+use crate::checked::checked_number;
 use crate::{Code, CurveFamily, CurveKind, Error, ParseValueError, Point, Result, Sample};
 
 /// The smallest accepted [`Scale`].
@@ -58,24 +59,7 @@ impl Scale {
     }
 }
 
-impl Default for Scale {
-    fn default() -> Self {
-        Self::ONE
-    }
-}
-
-impl TryFrom<f32> for Scale {
-    type Error = Error;
-    fn try_from(s: f32) -> Result<Self> {
-        Self::new(s)
-    }
-}
-
-impl From<Scale> for f32 {
-    fn from(scale: Scale) -> Self {
-        scale.0
-    }
-}
+checked_number!(Scale(f32), default Scale::ONE);
 
 impl fmt::Display for Scale {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
