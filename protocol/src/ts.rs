@@ -13,14 +13,14 @@ use crate::dto::{
 };
 use crate::error::{AppError, ErrorKind};
 use crate::events::{OpenFailed, ReviewDrop};
+use crate::ops::review::{
+    InspectRequest, KeyInfo, ListProgress, ListRequest, SetKeyRequest, Submission, SummaryRequest,
+    SummaryRow, ThumbnailRequest,
+};
 use crate::ops::{
     BasisRequest, BasisTable, CheckRequest, Checked, ConstructionDto, EvalRequest, Evaluation,
     ExerciseDto, ExerciseFile, GenerateRequest, ImageRequest, ImportText, KindInfo, MakeRequest,
     OpenedExercise, Preset, SaveExerciseRequest, SettingInfo, StepFrom,
-};
-use crate::ops::review::{
-    InspectRequest, KeyInfo, ListProgress, ListRequest, SetKeyRequest, Submission, SummaryRequest,
-    SummaryRow, ThumbnailRequest,
 };
 
 /// The checked-in file, from the repository root.
