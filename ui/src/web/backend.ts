@@ -3,14 +3,7 @@
 // web build) and calls it exactly as it calls Tauri's `invoke` and `listen`.
 
 import init, * as core from "curvelab-wasm";
-import {
-  type ApiError,
-  type Chosen,
-  type Heard,
-  type OpenedExercise,
-  type OpenedProject,
-  toApiError,
-} from "../api";
+import type { ApiError, Chosen, Heard, OpenedExercise, OpenedProject } from "../api";
 import { t } from "../i18n";
 import type {
   Commands,
@@ -259,8 +252,8 @@ function mountDrop(doc: Document): void {
     }
     readProject(file, null).then(
       (opened) => emit("curvelab://opened", opened),
-      (error: unknown) =>
-        emit("curvelab://open-failed", { file: file.name, error: toApiError(error) }),
+      // readProject rejects only with an ApiError (`call`, `readBytes`).
+      (error: ApiError) => emit("curvelab://open-failed", { file: file.name, error }),
     );
   });
 }
