@@ -322,4 +322,18 @@ describe("settings besides the points", () => {
     m.reset();
     expect(m.curveSettings).toEqual({ alpha: 0.5, tension: 0 });
   });
+
+  it("Reset on an empty canvas still puts a moved setting back, and is undoable", async () => {
+    const { m } = model("catmull-rom-n");
+    expect(m.blank, "nothing to reset at the start").toBe(true);
+    await m.setSetting("alpha", 1, true);
+    expect(m.blank, "α moved is something to reset").toBe(false);
+    m.reset();
+    expect(m.setting("alpha")).toBe(0.5);
+    expect(m.blank).toBe(true);
+    await m.undo();
+    expect(m.setting("alpha")).toBe(1);
+    await m.setSetting("alpha", 0.5, true);
+    expect(m.blank, "moved back to its default").toBe(true);
+  });
 });

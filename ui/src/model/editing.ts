@@ -158,6 +158,16 @@ export class Editing {
     return out;
   }
 
+  /**
+   * Nothing for Reset to clear: no point placed and every setting at its default (α moved on an
+   * empty canvas is still something to reset).
+   */
+  get blank(): boolean {
+    const atDefault = ([key, v]: [string, number | undefined]) =>
+      this.kinds.every((k) => k.settings.every((s) => s.key !== key || s.default === v));
+    return this.points.length === 0 && Object.entries(this.settings).every(atDefault);
+  }
+
   /** The value of setting `key` of the current kind (its default when unchanged). */
   setting(key: Setting): number {
     const info = this.kind.settings.find((s) => s.key === key);
@@ -335,7 +345,7 @@ export class Editing {
   reset(): void {
     this.forgetFile();
     this.origin = null;
-    if (this.points.length === 0 && this.plot.simState === "idle") return;
+    if (this.blank && this.plot.simState === "idle") return;
     this.checkpoint();
     this.points = [];
     this.arcs = [];

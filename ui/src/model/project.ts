@@ -89,6 +89,10 @@ export class Model {
   get required(): number {
     return this.edit.required;
   }
+  /** Nothing for Reset to clear (see `Editing.blank`). */
+  get blank(): boolean {
+    return this.edit.blank;
+  }
   get complete(): boolean {
     return this.edit.complete;
   }

@@ -88,7 +88,7 @@ export function mountControls(doc: Document, model: Model, hooks: ControlHooks):
     const dis = (id: string, v: boolean) =>
       setDisabled(req(doc, id) as HTMLButtonElement | HTMLInputElement, v);
     const idle = s === "idle";
-    dis("reset", model.points.length === 0 && idle);
+    dis("reset", model.blank && idle);
     dis("play", idle);
     dis("step-back", idle);
     dis("step-forward", idle);
