@@ -12,6 +12,7 @@ import {
   clickTool,
   keys,
   listCounts,
+  planeToScreen,
   setInput,
   setPointCount,
   textOf,
@@ -87,6 +88,51 @@ describe("a Catmull-Rom curve", () => {
     });
     await waitForSim(b(), "done");
     expect(await canvasImage(b())).toBe(centripetal);
+  });
+
+  it("lights the arcs a dragged point shapes: four of seven arcs here, all of a Bézier curve", async () => {
+    await chooseCurve(b(), "catmull-rom-n");
+    await setPointCount(b(), 8);
+    await setInput(b(), "speed", "100");
+    const points = [100, 220, 340, 460, 580, 700, 820, 940].map((x, i): [number, number] => [
+      x,
+      i % 2 === 0 ? 200 : 500,
+    ]);
+    for (const [x, y] of points) await clickPlane(b(), x, y, 1);
+    await waitForSim(b(), "done");
+    const lit = () => b().$("#canvas").getAttribute("data-lit");
+    /** Holds the mouse down on plane point `at` and moves it up; the lit arcs while it is held. */
+    const litWhileDragging = async (at: [number, number], name: string) => {
+      const [x, y] = await planeToScreen(b(), ...at);
+      xdo("mousemove", String(x), String(y));
+      await b().pause(100);
+      xdo("mousedown", "1");
+      for (let i = 1; i <= 6; i++) {
+        xdo("mousemove", String(x), String(y - 6 * i));
+        await b().pause(30);
+      }
+      await b().pause(300);
+      const during = { lit: await lit(), hint: await textOf(b(), "#hint") };
+      await shot(b(), name);
+      xdo("mouseup", "1");
+      await b().pause(200);
+      return during;
+    };
+    // P3 shapes the arcs from P1 to P5: arcs 1 to 4 of the seven.
+    expect(await litWhileDragging(points[3] as [number, number], "drag-lit")).toEqual({
+      lit: "1-4",
+      hint: "Moving P3 changes only the lit arcs: j = 1…4 (of 0…6)",
+    });
+    expect(await lit(), "nothing is lit once the point is let go").toBe("");
+    // The same points as a Bézier curve of degree 7: one arc, which every point shapes.
+    await b().$("#undo").click();
+    await waitForSim(b(), "done");
+    await chooseCurve(b(), "bezier-n");
+    await waitForSim(b(), "done");
+    expect(await litWhileDragging(points[3] as [number, number], "drag-lit-bezier")).toEqual({
+      lit: "0-0",
+      hint: "Moving P3 changes the whole curve",
+    });
   });
 
   it("opens the uniform example with its α, and saves a new τ with the project", async () => {

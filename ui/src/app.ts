@@ -159,6 +159,7 @@ class Ui {
         plotted: m.plotted,
         ofMove: m.samplesOfMove,
         replaced: m.replaced,
+        shaped: m.dragging ? m.shaped : null,
       }),
       overlay: () => {
         const c = m.current();
@@ -256,7 +257,10 @@ class Ui {
       this.updateHint();
       this.updateControls();
     });
-    model.events.on("drag", redrawPoints);
+    model.events.on("drag", () => {
+      redrawPoints();
+      this.updateHint();
+    });
     // The hints' wording follows the last input: a screen that is touched, or a mouse.
     // What the last press was made with, also on body[data-input]: the tour (help/tour.ts)
     // speaks of taps after a touch.
@@ -282,6 +286,8 @@ class Ui {
       this.evaluation = null;
       this.evalKey = "";
       this.requestEval();
+      // While a point is dragged, the hint says which arcs it moves (see `Model.hint`).
+      if (model.dragging) this.updateHint();
       this.loop.wake();
     });
     model.events.on("plotted", () => {

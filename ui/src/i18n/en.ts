@@ -60,6 +60,8 @@ export const en = {
   "hint.placePFirst": "Place P{i} with a left click first",
   "hint.allPlaced": "All points are placed: drag a point to move it, or press Reset to start again",
   "hint.noVectors": 'A "{kind}" curve has no vectors: place points with a left click',
+  "hint.shapesSome": "Moving {entry} changes only the lit arcs: j = {first}…{last} (of 0…{end})",
+  "hint.shapesAll": "Moving {entry} changes the whole curve",
   "hint.placeP.touch": "Tap to place P{i} ({k} of {n})",
   "hint.placeV.touch": "Now place the vector of P{i}: hold a finger where its tip goes",
   "hint.placePFirst.touch": "Place P{i} with a tap first",

@@ -63,6 +63,9 @@ export const hu: Catalog = {
     "Minden pont a helyén van: egy pontot húzással mozgathat, vagy a Törlés gombbal újrakezdheti",
   "hint.noVectors":
     "A „{kind}” görbének nincsenek vektorai: a pontokat bal kattintással helyezze el",
+  "hint.shapesSome":
+    "A {entry} mozgatásakor csak a kiemelt ívek változnak: j = {first}…{last} (0…{end})",
+  "hint.shapesAll": "A {entry} mozgatásakor az egész görbe változik",
   "hint.placeP.touch": "Koppintással helyezze el a P{i} pontot ({k} / {n})",
   "hint.placeV.touch":
     "Most helyezze el a P{i} pont vektorát: tartsa az ujját ott, ahol a vége lesz",

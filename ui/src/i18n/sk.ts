@@ -62,6 +62,9 @@ export const sk: Catalog = {
   "hint.allPlaced":
     "Všetky body sú umiestnené: bod môžete posunúť ťahaním alebo začať odznova tlačidlom Vymazať",
   "hint.noVectors": "Typ „{kind}“ nemá vektory: body umiestňujte ľavým kliknutím",
+  "hint.shapesSome":
+    "Pri posune {entry} sa menia len zvýraznené oblúky: j = {first}…{last} (z 0…{end})",
+  "hint.shapesAll": "Pri posune {entry} sa mení celá krivka",
   "hint.placeP.touch": "Ťuknutím umiestnite P{i} ({k} z {n})",
   "hint.placeV.touch":
     "Teraz umiestnite vektor bodu P{i}: podržte prst tam, kde má byť jeho koniec",

@@ -10,7 +10,7 @@ import type {
   Setting,
   Xy,
 } from "../api";
-import type { Message } from "../i18n/message";
+import { type Message, msg } from "../i18n/message";
 import type { Backend } from "./backend";
 import { Editing, type Plotting } from "./editing";
 import { Emitter } from "./emitter";
@@ -18,7 +18,7 @@ import type { ModelEvents, Notice, SimState } from "./events";
 import type { EntryKind } from "./kinds";
 import { Playback } from "./playback";
 import { Replot } from "./replot";
-import type { Replaced } from "./sampling";
+import type { ArcSpan, Replaced } from "./sampling";
 
 export type { Message } from "../i18n/message";
 export type { ModelEvents, Notice, SimState, Snapshot } from "./events";
@@ -117,8 +117,15 @@ export class Model {
   label(i: number): string {
     return this.edit.label(i);
   }
+  /** What the hint by the pointer says: what to place next, or while a point is dragged, what it moves. */
   hint(): Message | null {
-    return this.edit.hint();
+    const shaped = this.dragging ? this.shaped : null;
+    const i = this.selected;
+    if (shaped === null || i === null) return this.edit.hint();
+    const entry = this.edit.label(i);
+    const end = this.arcTotal - 1;
+    if (shaped.first === 0 && shaped.last === end) return msg("hint.shapesAll", { entry });
+    return msg("hint.shapesSome", { entry, first: shaped.first, last: shaped.last, end });
   }
   dto(): ProjectDto {
     return this.edit.dto();
@@ -184,6 +191,10 @@ export class Model {
   /** How `samples` came from the buffer before them, when only part of it changed. */
   get replaced(): Replaced | null {
     return this.plot.replaced;
+  }
+  /** The arcs the entry being dragged shapes, as the core answered (see `Replot.shaped`). */
+  get shaped(): ArcSpan | null {
+    return this.plot.shaped;
   }
   /** The number of samples of the current curve. */
   get total(): number {

@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import type { Xy } from "../api";
-import { wordMessage } from "../i18n/message";
+import { msg, wordMessage } from "../i18n/message";
 import { FakeBackend, flush, KINDS, fakeModel as model } from "./fake.test-support";
 import { Model } from "./project";
 
@@ -75,6 +75,27 @@ describe("a drag", () => {
     expect(b.calls.length - n, "and nothing went through the app").toBe(2);
     expect(m.samples.at(-2)).toBe(103);
     expect(m.simState).toBe("done");
+  });
+
+  it("knows the arcs a dragged point shapes, and the hint says so until it is let go", async () => {
+    const b = new FakeBackend();
+    const m = new Model(b, KINDS, "coons-n");
+    expect(m.setTarget(8)).toBeNull();
+    // This fake's arc j runs from entry j to entry j + 1: P2 shapes arcs 1 and 2 of 0…4.
+    for (let i = 0; i < 8; i++) m.place("P", [i * 100, (i % 2) * 200]);
+    await flush();
+    m.advance(m.total);
+    expect(m.simState).toBe("done");
+    b.now = true;
+    m.select(2);
+    m.beginMove(2);
+    m.moveLive(2, [210, 20]);
+    m.flushLive();
+    expect(m.shaped).toEqual({ first: 1, last: 2 });
+    expect(m.hint()).toEqual(msg("hint.shapesSome", { entry: "P2", first: 1, last: 2, end: 4 }));
+    await m.endMove();
+    expect(m.dragging).toBe(false);
+    expect(m.hint(), "let go: the usual hint").toBeNull();
   });
 
   it("asks the app at once while the page's core cannot answer", async () => {

@@ -8,7 +8,15 @@ import type { Editing } from "./editing";
 import type { Emitter } from "./emitter";
 import type { ModelEvents, Snapshot } from "./events";
 import type { Playback } from "./playback";
-import { copyArc, fitArcs, type Replaced, sampleCount, splice } from "./sampling";
+import {
+  type ArcSpan,
+  arcSpan,
+  copyArc,
+  fitArcs,
+  type Replaced,
+  sampleCount,
+  splice,
+} from "./sampling";
 
 /** The samples of the curve, and how they are brought up to date after each edit. */
 export class Replot {
@@ -16,6 +24,11 @@ export class Replot {
   samples: Float64Array = new Float64Array(0);
   /** How `samples` came from the buffer before them, when only part of it changed; else null. */
   replaced: Replaced | null = null;
+  /**
+   * The arcs the last moved entry shapes, first to last (the core's answer for it), while the
+   * samples are its splice; null after any other re-plot. What the canvas lights during a drag.
+   */
+  shaped: ArcSpan | null = null;
   /** How many live moves there were (`moveLive`), so that a drawn curve can say which it shows. */
   moves = 0;
   /** The value of `moves` when the current samples were asked for: they show every move up to it. */
@@ -91,6 +104,7 @@ export class Replot {
       if (gen !== this.generation) return false;
       this.samples = s;
       this.replaced = kept > 0 ? { base, from: kept, to: sampleCount(base) } : null;
+      this.shaped = null;
       this.samplesOfMove = ofMove;
       return true;
     } catch (e) {
@@ -106,6 +120,7 @@ export class Replot {
     this.nextGeneration();
     this.samples = new Float64Array(0);
     this.replaced = null;
+    this.shaped = null;
     this.play.idle();
   }
 
@@ -125,6 +140,7 @@ export class Replot {
   beginMove(i: number): void {
     if (i < 0 || i >= this.edit.points.length) return;
     this.dragBefore = this.edit.snapshot();
+    this.shaped = null;
     this.liveNow = true;
     this.edit.select(i);
     this.events.emit("drag", true);
@@ -243,6 +259,7 @@ export class Replot {
     const s = splice(old, part);
     this.samples = s.samples;
     this.replaced = s.replaced;
+    this.shaped = arcSpan(part);
     this.samplesOfMove = ofMove;
     this.play.showAll();
   }

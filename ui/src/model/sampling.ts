@@ -30,6 +30,19 @@ export function sampleAt(samples: Float64Array, i: number): SampleRow {
  * were replaced, the ones before `from` are kept as they were, and so are the ones after `to`
  * when both buffers are of the same length. The painter redraws only that part.
  */
+/** Arcs `first` to `last` of a curve, both counted. */
+export interface ArcSpan {
+  first: number;
+  last: number;
+}
+
+/** The arcs a flat [arc, t, x, y] buffer holds samples of (ordered by arc); null when empty. */
+export function arcSpan(samples: Float64Array): ArcSpan | null {
+  const n = sampleCount(samples);
+  if (n === 0) return null;
+  return { first: samples[0] as number, last: samples[(n - 1) * 4] as number };
+}
+
 export interface Replaced {
   base: Float64Array;
   from: number;

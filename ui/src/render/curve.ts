@@ -1,5 +1,5 @@
 // The plotted samples on their own layer, drawn incrementally: only what is new each frame.
-import type { Replaced } from "../model/sampling";
+import type { ArcSpan, Replaced } from "../model/sampling";
 import { Ink } from "./ink";
 import { ROLE } from "./theme";
 import type { View } from "./view";
@@ -90,6 +90,71 @@ export class CurvePainter {
     ink.flush(ctx);
     return full;
   }
+
+  /** Where the samples of `samples` lie on `v`, kept while the buffer on the layer and the view stay. */
+  geometry(v: View, samples: Float64Array): Geometry {
+    const g = this.geo;
+    if (g && g.samples === samples && g.view === viewKey(v)) return g;
+    const fresh = geometryOf(v, samples);
+    if (samples === this.buffer) this.geo = fresh;
+    return fresh;
+  }
+}
+
+/** How wide the light over the arcs a dragged point shapes is, in CSS pixels. */
+const SHAPED_W = 11;
+
+/**
+ * Lights the arcs `span` of the samples `g` holds: a wide, faint band of the curve's colour along
+ * them, so that a drag shows which arcs one point shapes (all of a Bézier curve, four of a Coons
+ * or Catmull-Rom curve). `ctx` is in CSS pixels; returns the band's box in device pixels.
+ */
+export function drawShaped(
+  ctx: CanvasRenderingContext2D,
+  v: View,
+  g: Geometry,
+  span: ArcSpan,
+): Box | null {
+  const s = g.samples;
+  const w = SHAPED_W * v.k * v.dpr;
+  let box: Box | null = null;
+  ctx.save();
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.globalAlpha = 0.3;
+  ctx.strokeStyle = ROLE.curve;
+  ctx.lineWidth = w;
+  ctx.lineCap = "round";
+  ctx.lineJoin = "round";
+  ctx.beginPath();
+  for (let j = 0; j + 1 < g.starts.length; j++) {
+    const from = g.starts[j] as number;
+    const arc = s[from * 4] as number;
+    if (arc < span.first || arc > span.last) continue;
+    const to = g.starts[j + 1] as number;
+    for (let i = from; i < to; i++) {
+      const x = g.xy[2 * i] as number;
+      const y = g.xy[2 * i + 1] as number;
+      if (i === from) ctx.moveTo(x, y);
+      else ctx.lineTo(x, y);
+    }
+    const b: Box = [
+      (g.boxes[4 * j] as number) - w,
+      (g.boxes[4 * j + 1] as number) - w,
+      (g.boxes[4 * j + 2] as number) + w,
+      (g.boxes[4 * j + 3] as number) + w,
+    ];
+    box = box
+      ? [
+          Math.min(box[0], b[0]),
+          Math.min(box[1], b[1]),
+          Math.max(box[2], b[2]),
+          Math.max(box[3], b[3]),
+        ]
+      : b;
+  }
+  ctx.stroke();
+  ctx.restore();
+  return box;
 }
 
 /**

@@ -1,8 +1,8 @@
 // Composes the layers onto the visible canvas: grid, plotted curve, points, overlay.
 
 import { mark, timed } from "../marks";
-import type { Replaced } from "../model/sampling";
-import { type Box, CurvePainter } from "./curve";
+import type { ArcSpan, Replaced } from "../model/sampling";
+import { type Box, CurvePainter, drawShaped } from "./curve";
 import { drawGrid } from "./grid";
 import { Layer } from "./layer";
 import { drawOverlay, type OverlayState } from "./overlay";
@@ -22,6 +22,8 @@ export interface SceneSource {
     plotted: number;
     ofMove: number;
     replaced: Replaced | null;
+    /** While an entry is dragged: the arcs it shapes, which the canvas lights (see `Model.shaped`). */
+    shaped: ArcSpan | null;
   };
   overlay(): OverlayState;
 }
@@ -126,6 +128,7 @@ export class Scene {
       drawPoints(this.pts.ctx, v, state, this.theme);
       if (this.stillFor !== null) this.live.clear();
       this.stillFor = null;
+      this.canvas.dataset.lit = "";
       this.movedBox = null;
       return "all";
     }
@@ -135,10 +138,18 @@ export class Scene {
       this.stillFor = m;
     }
     const css = movingBox(v, state);
-    const box: Box | null = css && [css[0] * v.dpr, css[1] * v.dpr, css[2] * v.dpr, css[3] * v.dpr];
+    let box: Box | null = css && [css[0] * v.dpr, css[1] * v.dpr, css[2] * v.dpr, css[3] * v.dpr];
+    this.live.clear();
+    // Under the dragged entry, the arcs it shapes, lit: where a move of this point changes the curve.
+    const { samples, shaped } = this.source.samples();
+    if (box && shaped && samples.length > 0) {
+      const lit = drawShaped(this.live.ctx, v, this.painter.geometry(v, samples), shaped);
+      box = lit && (union(box, lit) as Box);
+    }
+    // For tests and the curious: which arcs are lit, "first-last".
+    this.canvas.dataset.lit = shaped ? `${shaped.first}-${shaped.last}` : "";
     const changed = (this.movedBox && box && union(this.movedBox, box)) || "all";
     this.movedBox = box;
-    this.live.clear();
     drawPoints(this.live.ctx, v, state, this.theme, "moving");
     return changed;
   }
@@ -156,6 +167,7 @@ export class Scene {
     }
     let curveDrawn = false;
     let ofMove = 0;
+    const curveSynced = this.curveDirty;
     if (this.curveDirty) {
       const s = this.source.samples();
       timed("scene.curve", () =>
@@ -167,6 +179,8 @@ export class Scene {
       ofMove = s.ofMove;
       this.curveDirty = false;
     }
+    // The lit arcs follow the curve: a drag's re-plot may come a frame after the point moved.
+    if (this.stillFor !== null && curveSynced) this.pointsDirty = true;
     if (this.pointsDirty) {
       const p = timed("scene.points", () => this.drawPointLayers());
       changed = union(changed, p);
@@ -182,7 +196,10 @@ export class Scene {
       ctx.setTransform(1, 0, 0, 1, 0, 0);
       const layers = [this.grid, this.curve, this.pts];
       if (this.stillFor !== null) layers.push(this.live);
+      // Cleared first: the picture is its layers alone, whatever was composed there before (the
+      // plane's last row of pixels is only partly covered, and would darken with each compose).
       if (changed === "all") {
+        ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
         for (const l of layers) ctx.drawImage(l.canvas, 0, 0);
         return;
       }
@@ -196,6 +213,7 @@ export class Scene {
       if (x1 <= x0 || y1 <= y0) return;
       const w = x1 - x0;
       const h = y1 - y0;
+      ctx.clearRect(x0, y0, w, h);
       for (const l of layers) ctx.drawImage(l.canvas, x0, y0, w, h, x0, y0, w, h);
     });
     ctx.setTransform(v.dpr, 0, 0, v.dpr, 0, 0);
