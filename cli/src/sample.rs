@@ -16,8 +16,9 @@ use crate::output::{say, Stdout};
 pub(crate) struct SampleArgs {
     /// The CSV file to read.
     file: PathBuf,
-    /// The curve type: hermite-1..3, hermite-n, bezier-1..3, bezier-n, coons-4, coons-n, catmull-rom-n
-    /// (hermite, bezier, coons mean the n-variants).
+    /// The curve type: hermite-1..3, hermite-n, bezier-1..3, bezier-n, coons-4, coons-n, catmull-rom-n,
+    /// natural-n
+    /// (hermite, bezier, coons, catmull-rom, natural mean the n-variants).
     #[arg(long, value_name = "ID", value_parser = input::parse_curve)]
     curve: Option<CurveKind>,
     /// Δt for every arc, from 0.0001 to 1.

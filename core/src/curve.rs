@@ -5,6 +5,7 @@ use crate::catmull_rom::{self, CatmullRom, CatmullRomArc};
 use crate::coons::{self, CoonsArc};
 use crate::cubic::PowerCubic;
 use crate::hermite::{self, HermiteArc};
+use crate::natural;
 use crate::{bernstein, CurveFamily, CurveKind, Error, Point, Result, Vec2, MAX_POINTS};
 
 /// The largest absolute coordinate accepted (far outside any view, and small
@@ -49,7 +50,12 @@ pub const MAX_CONSTRUCTION_POINTS: usize = 1_000;
 ///   every point `P_0 … P_n`; at the ends a phantom point mirrored through the
 ///   end (`2P_0 − P_1`, `2P_n − P_(n−1)`) stands in for the missing neighbour.
 ///
-/// Hermite, Coons and Catmull-Rom arcs are evaluated by Horner's rule in power form about
+/// - Natural spline arc j: the Hermite arc from `P_j` to `P_(j+1)` with the
+///   tangents `D_j`, `D_(j+1)` that make the whole curve C² with a zero second
+///   derivative at both ends (see the module `natural`): every tangent depends on
+///   every point.
+///
+/// Hermite, Coons, Catmull-Rom and natural spline arcs are evaluated by Horner's rule in power form about
 /// the nearer end: each end is hit exactly, neighbouring arcs meet bit for
 /// bit, and the error stays within 1e-15 of the largest coordinate.
 #[derive(Debug, Clone, PartialEq)]
@@ -65,6 +71,7 @@ enum Shape {
     Bezier(Box<Bezier>),
     Coons(Vec<(CoonsArc, PowerCubic)>),
     CatmullRom(CatmullRom, Vec<(CatmullRomArc, PowerCubic)>),
+    Natural(Vec<(HermiteArc, PowerCubic)>),
 }
 
 /// The value of one arc at one `t`: the point, its derivative and the weights
@@ -84,6 +91,9 @@ enum Shape {
 ///   for α > 0 functions that depend on the distances between the points; a
 ///   phantom end point's weight w is given to the points it is made of
 ///   (`2P_0 − P_1`: 2w to P0, −w to P1).
+/// - Natural spline arc j: `weighted = 0..=n`, every point, with the weights
+///   `F1·[i = j] + F2·[i = j+1] + F3·∂D_j/∂P_i + F4·∂D_(j+1)/∂P_i` (some
+///   negative): each point's natural-spline basis function at `t`.
 /// - Hermite arc j: `weighted = [2j, 2j+1, 2j+2, 2j+3]`, the entries
 ///   `P_j, tip_j, P_(j+1), tip_(j+1)`. The tangents `V = tip − P` carry the
 ///   functions F3 and F4, so the tips weigh `F3` and `F4` and the points weigh
@@ -119,7 +129,8 @@ pub enum Construction {
     },
     /// The arc's two points and their tangent vectors (not the tips). A
     /// Catmull-Rom arc j is shown in this Hermite form too: from `P_j` to
-    /// `P_(j+1)` with the tangents its neighbours make (scaled by `1 − τ`).
+    /// `P_(j+1)` with the tangents its neighbours make (scaled by `1 − τ`); a
+    /// natural spline's arc with the tangents `D_j`, `D_(j+1)` of its system.
     Hermite {
         /// Start point `P_j`.
         p0: Point,
@@ -224,6 +235,7 @@ impl Curve {
                     })
                     .collect(),
             ),
+            CurveFamily::Natural => Shape::Natural(natural::arcs(placed)),
         };
         Ok(Self {
             kind,
@@ -241,7 +253,7 @@ impl Curve {
     pub fn catmull_rom(&self) -> Option<CatmullRom> {
         match &self.shape {
             Shape::CatmullRom(settings, _) => Some(*settings),
-            Shape::Hermite(_) | Shape::Bezier(_) | Shape::Coons(_) => None,
+            Shape::Hermite(_) | Shape::Bezier(_) | Shape::Coons(_) | Shape::Natural(_) => None,
         }
     }
 
@@ -274,6 +286,7 @@ impl Curve {
             Shape::Bezier(_) => 1,
             Shape::Coons(arcs) => arcs.len(),
             Shape::CatmullRom(_, arcs) => arcs.len(),
+            Shape::Natural(arcs) => arcs.len(),
         }
     }
 
@@ -281,7 +294,7 @@ impl Curve {
     pub fn degree(&self) -> usize {
         match &self.shape {
             Shape::Bezier(b) => b.degree(),
-            Shape::Hermite(_) | Shape::Coons(_) | Shape::CatmullRom(..) => 3,
+            Shape::Hermite(_) | Shape::Coons(_) | Shape::CatmullRom(..) | Shape::Natural(_) => 3,
         }
     }
 
@@ -331,6 +344,17 @@ impl Curve {
                     point: c.eval(t),
                     derivative: c.derivative(t),
                     weighted: a.weighted(arc).collect(),
+                    basis: w.clone(),
+                    weights: w,
+                }
+            }
+            Shape::Natural(arcs) => {
+                let (_, c) = &arcs[arc];
+                let w = natural::weights(self.placed.len(), arc, t);
+                ArcEval {
+                    point: c.eval(t),
+                    derivative: c.derivative(t),
+                    weighted: (0..w.len()).collect(),
                     basis: w.clone(),
                     weights: w,
                 }
@@ -394,6 +418,15 @@ impl Curve {
                     v1: h.v1,
                 }
             }
+            Shape::Natural(arcs) => {
+                let h = arcs[arc].0;
+                Construction::Hermite {
+                    p0: h.p0,
+                    p1: h.p1,
+                    v0: h.v0,
+                    v1: h.v1,
+                }
+            }
         })
     }
 
@@ -411,6 +444,7 @@ impl Curve {
             Shape::Hermite(arcs) => Ok(arcs[arc].0.to_bezier()),
             Shape::Coons(arcs) => Ok(arcs[arc].0.to_bezier()),
             Shape::CatmullRom(_, arcs) => Ok(arcs[arc].0.hermite.to_bezier()),
+            Shape::Natural(arcs) => Ok(arcs[arc].0.to_bezier()),
             Shape::Bezier(b) => {
                 let p = |i| b.point(i);
                 let third = 1.0 / 3.0;
@@ -445,7 +479,9 @@ impl Curve {
                 }
                 r
             }
-            Shape::Hermite(_) | Shape::Bezier(_) | Shape::CatmullRom(..) => Vec::new(),
+            Shape::Hermite(_) | Shape::Bezier(_) | Shape::CatmullRom(..) | Shape::Natural(_) => {
+                Vec::new()
+            }
         }
     }
 
@@ -464,6 +500,7 @@ impl Curve {
             Shape::Bezier(b) => b.eval(t),
             Shape::Coons(arcs) => arcs[arc].1.eval(t),
             Shape::CatmullRom(_, arcs) => arcs[arc].1.eval(t),
+            Shape::Natural(arcs) => arcs[arc].1.eval(t),
         }
     }
 
@@ -474,6 +511,7 @@ impl Curve {
             Shape::Bezier(b) => b.eval_many(ts, out),
             Shape::Coons(arcs) => eval_cubic(&arcs[arc].1, ts, out),
             Shape::CatmullRom(_, arcs) => eval_cubic(&arcs[arc].1, ts, out),
+            Shape::Natural(arcs) => eval_cubic(&arcs[arc].1, ts, out),
         }
     }
 }
@@ -497,7 +535,8 @@ pub(crate) fn check_t(t: f64) -> Result<()> {
 ///
 /// - Bézier of degree `degree` (≥ 1): the `degree + 1` Bernstein polynomials
 ///   `b_(n,i)(t) = C(n,i)(1 − t)^(n−i) t^i`.
-/// - Hermite: `[F1, F2, F3, F4]` (see [`ArcEval`]); `degree` is ignored.
+/// - Hermite: `[F1, F2, F3, F4]` (see [`ArcEval`]); `degree` is ignored. The
+///   natural spline too: each arc is a Hermite arc with the tangents `D_j`.
 /// - Coons: `[(1−t)³, 3t³ − 6t² + 4, −3t³ + 3t² + 3t + 1, t³]/6`; `degree` is ignored.
 /// - Catmull-Rom: the uniform (α = 0) Catmull-Rom functions (τ = 0),
 ///   `½·[−t + 2t² − t³, 2 − 5t² + 3t³, t + 4t² − 3t³, −t² + t³]`; `degree` is
@@ -511,7 +550,7 @@ pub(crate) fn check_t(t: f64) -> Result<()> {
 pub fn basis(family: CurveFamily, degree: usize, t: f64) -> Result<Vec<f64>> {
     check_t(t)?;
     Ok(match family {
-        CurveFamily::Hermite => hermite::hermite_basis(t).to_vec(),
+        CurveFamily::Hermite | CurveFamily::Natural => hermite::hermite_basis(t).to_vec(),
         CurveFamily::Coons => coons::coons_basis(t).to_vec(),
         CurveFamily::CatmullRom => {
             catmull_rom::cardinal_basis(catmull_rom::Tension::DEFAULT, t).to_vec()

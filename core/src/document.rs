@@ -52,9 +52,10 @@ impl Project {
         let kind = kind.or(self.curve).ok_or(Error::NoCurveType)?;
         let settings = match kind.family() {
             CurveFamily::CatmullRom => CatmullRom::from_metadata(&self.metadata)?,
-            CurveFamily::Hermite | CurveFamily::Bezier | CurveFamily::Coons => {
-                CatmullRom::default()
-            }
+            CurveFamily::Hermite
+            | CurveFamily::Bezier
+            | CurveFamily::Coons
+            | CurveFamily::Natural => CatmullRom::default(),
         };
         Curve::with_settings(kind, &self.placed(), settings)
     }

@@ -17,8 +17,8 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
-    /// The curve id is not one of the ten known ones.
-    #[error("\"{0}\" is not a curve type; expected one of hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n, catmull-rom-n")]
+    /// The curve id is not one of the known ones.
+    #[error("\"{0}\" is not a curve type; expected one of {ids}", ids = CurveKind::ids())]
     UnknownCurve(Quoted),
     /// Fewer points than the curve type needs.
     #[error("a \"{kind}\" curve needs at least {needed} points, but {got} {} given", if *got == 1 { "was" } else { "were" })]
@@ -242,7 +242,10 @@ impl Error {
     /// numbers the message writes grouped or in exponent form are text as it shows them.
     pub fn args(&self) -> Args {
         match self {
-            Self::UnknownCurve(value) => vec![("value", value.into())],
+            Self::UnknownCurve(value) => vec![
+                ("value", value.into()),
+                ("ids", CurveKind::ids().as_str().into()),
+            ],
             Self::TooFewPoints { kind, needed, got } => vec![
                 ("kind", kind.id().into()),
                 ("needed", (*needed).into()),

@@ -7,7 +7,7 @@ use std::str::FromStr;
 
 use crate::{Error, Quoted};
 
-/// Interpolation (Hermite, Catmull-Rom) or approximation (Bézier, Coons).
+/// Interpolation (Hermite, Catmull-Rom, natural spline) or approximation (Bézier, Coons).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
@@ -22,6 +22,9 @@ pub enum CurveFamily {
     /// consecutive points.
     #[serde(rename = "catmull-rom")]
     CatmullRom,
+    /// The natural cubic spline: C² cubics through every point, one arc per two consecutive
+    /// points, each shaped by all of them.
+    Natural,
 }
 
 /// How many arcs a kind's control points make, once there are enough of them.
@@ -91,12 +94,15 @@ pub enum CurveKind {
     /// n − 1 Catmull-Rom arcs through all n points: n ≥ 2 points.
     #[serde(rename = "catmull-rom-n")]
     CatmullRomN,
+    /// n − 1 arcs of the natural cubic spline through all n points: n ≥ 2 points.
+    #[serde(rename = "natural-n")]
+    NaturalN,
 }
 
 impl CurveKind {
     /// Every kind: the ten of the paper, in the order of its chooser, then the
-    /// families that follow them (Catmull-Rom).
-    pub const ALL: [Self; 11] = [
+    /// families that follow them (Catmull-Rom, the natural spline).
+    pub const ALL: [Self; 12] = [
         Self::Hermite1,
         Self::Hermite2,
         Self::Hermite3,
@@ -108,6 +114,7 @@ impl CurveKind {
         Self::Coons4,
         Self::CoonsN,
         Self::CatmullRomN,
+        Self::NaturalN,
     ];
 
     /// The id used in files and on the command line, e.g. `hermite-n`.
@@ -124,7 +131,13 @@ impl CurveKind {
             Self::Coons4 => "coons-4",
             Self::CoonsN => "coons-n",
             Self::CatmullRomN => "catmull-rom-n",
+            Self::NaturalN => "natural-n",
         }
+    }
+
+    /// Every kind's id, in order, as a list to read: `hermite-1, hermite-2, …`.
+    pub fn ids() -> String {
+        Self::ALL.map(Self::id).join(", ")
     }
 
     /// The English label, as in the paper ("Hermite, first degree").
@@ -141,6 +154,7 @@ impl CurveKind {
             Self::Coons4 => "Coons cubic, 4 points",
             Self::CoonsN => "Coons cubic, n points",
             Self::CatmullRomN => "Catmull-Rom, n points",
+            Self::NaturalN => "Natural spline, n points",
         }
     }
 
@@ -153,15 +167,16 @@ impl CurveKind {
             Self::Bezier1 | Self::Bezier2 | Self::Bezier3 | Self::BezierN => CurveFamily::Bezier,
             Self::Coons4 | Self::CoonsN => CurveFamily::Coons,
             Self::CatmullRomN => CurveFamily::CatmullRom,
+            Self::NaturalN => CurveFamily::Natural,
         }
     }
 
-    /// Whether the curve passes through its control points (Hermite, Catmull-Rom), and so is
-    /// listed under interpolation; else it approximates them (Bézier, Coons).
+    /// Whether the curve passes through its control points (Hermite, Catmull-Rom, the natural
+    /// spline), and so is listed under interpolation; else it approximates them (Bézier, Coons).
     pub const fn interpolates(self) -> bool {
         matches!(
             self.family(),
-            CurveFamily::Hermite | CurveFamily::CatmullRom
+            CurveFamily::Hermite | CurveFamily::CatmullRom | CurveFamily::Natural
         )
     }
 
@@ -173,13 +188,16 @@ impl CurveKind {
             CurveFamily::Bezier => Self::BezierN,
             CurveFamily::Coons => Self::CoonsN,
             CurveFamily::CatmullRom => Self::CatmullRomN,
+            CurveFamily::Natural => Self::NaturalN,
         }
     }
 
     /// How many arcs the control points make (see [`arcs_for`](Self::arcs_for)).
     pub const fn arc_rule(self) -> ArcRule {
         match self.family() {
-            CurveFamily::Hermite | CurveFamily::CatmullRom => ArcRule::PointsLess(1),
+            CurveFamily::Hermite | CurveFamily::CatmullRom | CurveFamily::Natural => {
+                ArcRule::PointsLess(1)
+            }
             CurveFamily::Bezier => ArcRule::One,
             CurveFamily::Coons => ArcRule::PointsLess(3),
         }
@@ -192,7 +210,10 @@ impl CurveKind {
             vector: if self.has_vectors() { Some("V") } else { None },
             joint: match self.family() {
                 CurveFamily::Coons => Some("R"),
-                CurveFamily::Hermite | CurveFamily::Bezier | CurveFamily::CatmullRom => None,
+                CurveFamily::Hermite
+                | CurveFamily::Bezier
+                | CurveFamily::CatmullRom
+                | CurveFamily::Natural => None,
             },
         }
     }
@@ -202,7 +223,10 @@ impl CurveKind {
     pub const fn settings(self) -> &'static [Setting] {
         match self.family() {
             CurveFamily::CatmullRom => &[Setting::Alpha, Setting::Tension],
-            CurveFamily::Hermite | CurveFamily::Bezier | CurveFamily::Coons => &[],
+            CurveFamily::Hermite
+            | CurveFamily::Bezier
+            | CurveFamily::Coons
+            | CurveFamily::Natural => &[],
         }
     }
 
@@ -219,18 +243,23 @@ impl CurveKind {
             Self::Hermite2 | Self::Bezier2 => Some(3),
             Self::Hermite3 | Self::Bezier3 => Some(4),
             Self::Coons4 => Some(4),
-            Self::HermiteN | Self::BezierN | Self::CoonsN | Self::CatmullRomN => None,
+            Self::HermiteN | Self::BezierN | Self::CoonsN | Self::CatmullRomN | Self::NaturalN => {
+                None
+            }
         }
     }
 
-    /// The smallest number of control points (P): 2 for Hermite, Bézier and
-    /// Catmull-Rom, 4 for Coons.
+    /// The smallest number of control points (P): 2 for Hermite, Bézier,
+    /// Catmull-Rom and the natural spline, 4 for Coons.
     pub const fn min_points(self) -> usize {
         match self.fixed_points() {
             Some(n) => n,
             None => match self.family() {
                 CurveFamily::Coons => 4,
-                CurveFamily::Hermite | CurveFamily::Bezier | CurveFamily::CatmullRom => 2,
+                CurveFamily::Hermite
+                | CurveFamily::Bezier
+                | CurveFamily::CatmullRom
+                | CurveFamily::Natural => 2,
             },
         }
     }
@@ -269,19 +298,22 @@ impl CurveKind {
     /// P(j) and P(j+1), a Coons arc j is shaped by P(j) … P(j+3), a Catmull-Rom
     /// arc j (from P(j) to P(j+1)) by P(j−1) … P(j+2) (the phantom end points
     /// `2P0 − P1` and `2Pn − P(n−1)` add no others), and the one Bézier arc by
-    /// all of them. Moving that point changes only these arcs: at most four.
+    /// all of them: moving that point changes only these arcs, at most four. A
+    /// natural spline's tangents depend on every point, so each point shapes
+    /// every arc.
     pub fn arcs_shaped_by(self, point: usize, points: usize) -> Range<usize> {
         let arcs = self.arcs_for(points);
         let (first, last) = match self.family() {
             CurveFamily::Hermite => (point.saturating_sub(1), point),
             CurveFamily::Bezier => (0, 0),
+            CurveFamily::Natural => (0, arcs.saturating_sub(1)),
             CurveFamily::Coons => (point.saturating_sub(3), point),
             CurveFamily::CatmullRom => (point.saturating_sub(2), point + 1),
         };
         first.min(arcs)..(last + 1).min(arcs)
     }
 
-    /// Parses an id; `hermite`, `bezier`, `coons` and `catmull-rom` (any case)
+    /// Parses an id; `hermite`, `bezier`, `coons`, `catmull-rom` and `natural` (any case)
     /// are taken as the n-variants.
     ///
     /// # Errors
@@ -297,6 +329,8 @@ impl CurveKind {
             Self::CoonsN
         } else if is("catmull-rom") {
             Self::CatmullRomN
+        } else if is("natural") {
+            Self::NaturalN
         } else {
             Self::ALL
                 .into_iter()
@@ -344,6 +378,11 @@ mod tests {
             CurveKind::parse("Catmull-Rom"),
             Ok(CurveKind::CatmullRomN),
             "catmull-rom"
+        );
+        assert_eq!(
+            CurveKind::parse("Natural"),
+            Ok(CurveKind::NaturalN),
+            "natural"
         );
         assert!(CurveKind::parse("spline").is_err(), "spline is no curve id");
     }
@@ -408,6 +447,8 @@ mod tests {
             (CatmullRomN, 1, 2, 0..1),
             (CatmullRomN, 2, 3, 0..2),
             (CatmullRomN, 5, 200, 3..7),
+            (NaturalN, 3, 8, 0..7),
+            (NaturalN, 0, 2, 0..1),
         ];
         for (kind, point, points, want) in cases {
             let got = kind.arcs_shaped_by(point, points);

@@ -42,6 +42,7 @@ mod hermite;
 mod key;
 mod kind;
 mod limits;
+mod natural;
 mod point;
 mod project;
 mod quoted;

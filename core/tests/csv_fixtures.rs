@@ -263,7 +263,7 @@ const BAD: &[(&str, usize, Option<usize>, &str)] = &[
     ("too-large-1e400.csv", 3, Some(2), "line 3, column 2: \"1e400\" is too large: numbers must be finite (at most about 1.8e308)"),
     ("too-many-fields.csv", 2, Some(7), "line 2, column 7: unexpected value \"note\": a row has at most 6 fields (kind,index,x,y,arc,t)"),
     ("unclosed-quote.csv", 3, Some(3), "line 3, column 3: the quote that opens this field is not closed on this line; expected a closing \""),
-    ("unknown-curve.csv", 2, Some(1), "line 2, column 1: \"spline\" is not a curve type; expected one of hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n, catmull-rom-n"),
+    ("unknown-curve.csv", 2, Some(1), "line 2, column 1: \"spline\" is not a curve type; expected one of hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n, catmull-rom-n, natural-n"),
     ("unknown-header.csv", 2, None, "line 2: expected the header kind,index,x,y,arc,t (or x,y for a plain list of points) or a first row such as P,0,120,80; found \"Point;X coordinate;Y coordinate\""),
     ("unknown-kind.csv", 3, Some(1), "line 3, column 1: \"Q\" is not a row kind; expected P (point), V (vector) or C (curve sample)"),
     ("v-before-its-p.csv", 6, Some(1), "line 6, column 1: V 1 comes before its point P 1; put each V row after the P row with the same index"),

@@ -101,9 +101,13 @@ impl CurveSettings {
                     tension: Some(settings.tension.get()),
                 }))
             }
-            Some(CurveFamily::Hermite | CurveFamily::Bezier | CurveFamily::Coons) | None => {
-                Ok(None)
-            }
+            Some(
+                CurveFamily::Hermite
+                | CurveFamily::Bezier
+                | CurveFamily::Coons
+                | CurveFamily::Natural,
+            )
+            | None => Ok(None),
         }
     }
 }

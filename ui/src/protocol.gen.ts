@@ -9,12 +9,12 @@
  * "Degree" counts arcs for Hermite (each arc is a cubic) and the polynomial
  * degree for Bézier.
  */
-export type CurveKind = "hermite-1" | "hermite-2" | "hermite-3" | "hermite-n" | "bezier-1" | "bezier-2" | "bezier-3" | "bezier-n" | "coons-4" | "coons-n" | "catmull-rom-n";
+export type CurveKind = "hermite-1" | "hermite-2" | "hermite-3" | "hermite-n" | "bezier-1" | "bezier-2" | "bezier-3" | "bezier-n" | "coons-4" | "coons-n" | "catmull-rom-n" | "natural-n";
 
 /**
- * Interpolation (Hermite, Catmull-Rom) or approximation (Bézier, Coons).
+ * Interpolation (Hermite, Catmull-Rom, natural spline) or approximation (Bézier, Coons).
  */
-export type CurveFamily = "hermite" | "bezier" | "coons" | "catmull-rom";
+export type CurveFamily = "hermite" | "bezier" | "coons" | "catmull-rom" | "natural";
 
 /**
  * How many arcs a kind's control points make, once there are enough of them.
@@ -599,7 +599,7 @@ file: string | null, };
  */
 export type SummaryRow = { file: string, curve: CurveKind | null, 
 /**
- * `None` when the file could not be read.
+ * Null when the file could not be read.
  */
 points: number | null, 
 /**
@@ -621,7 +621,7 @@ export type SummaryRequest = { rows: Array<SummaryRow>, };
  */
 export type OpenFailed = { 
 /**
- * The file's name (empty when no single file was dropped).
+ * The dropped file, as it is shown (empty when no single file was dropped).
  */
 file: string, 
 /**

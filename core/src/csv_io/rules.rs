@@ -90,9 +90,8 @@ impl Builder {
                 ),
             ));
         }
-        let ids: Vec<&str> = CurveKind::ALL.iter().map(|k| k.id()).collect();
         let kind = CurveKind::parse(&value).map_err(|_| {
-            let ids = ids.join(", ");
+            let ids = CurveKind::ids();
             let (code, args, what) = if value.is_empty() {
                 (
                     Code::MissingCurveType,

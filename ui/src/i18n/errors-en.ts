@@ -25,7 +25,7 @@ export const errorsEn = {
   "error.action.read": "read",
   "error.action.save": "save",
   "error.curve.unknown":
-    '"{value}" is not a curve type; expected one of hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n, catmull-rom-n',
+    '"{value}" is not a curve type; expected one of {ids}',
   "error.curve.too-few-points":
     'a "{kind}" curve needs at least {needed} points, but {got, plural, one {# was} other {# were}} given',
   "error.curve.too-many-points":

@@ -25,7 +25,7 @@ export const errorsHu: Record<ErrorKey, string> = {
   "error.action.read": "beolvasni",
   "error.action.save": "menteni",
   "error.curve.unknown":
-    "a(z) „{value}” nem görbetípus; a következők egyike kell: hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n, catmull-rom-n",
+    "a(z) „{value}” nem görbetípus; a következők egyike kell: {ids}",
   "error.curve.too-few-points":
     "a „{kind}” típushoz legalább {needed} pont kell, de csak {got} van megadva",
   "error.curve.too-many-points":

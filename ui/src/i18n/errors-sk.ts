@@ -25,7 +25,7 @@ export const errorsSk: Record<ErrorKey, string> = {
   "error.action.read": "prečítať",
   "error.action.save": "uložiť",
   "error.curve.unknown":
-    "„{value}“ nie je typ krivky; očakáva sa jeden z typov hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n, catmull-rom-n",
+    "„{value}“ nie je typ krivky; očakáva sa jeden z typov {ids}",
   "error.curve.too-few-points":
     "pre typ „{kind}“ musí byť počet bodov aspoň {needed}, ale je {got}",
   "error.curve.too-many-points":
