@@ -111,8 +111,9 @@ pub struct ArcEval {
     pub weighted: Vec<usize>,
     /// The kind's basis functions at `t`, in the order of its formula: the
     /// Bernstein `b_(n,0..=n)`, the Hermite `[F1, F2, F3, F4]`, or the four
-    /// Coons functions, or the arc's Catmull-Rom functions. Equal to `weights`
-    /// except for Hermite.
+    /// Coons functions, or the arc's Catmull-Rom functions; for a natural spline
+    /// the Hermite functions of its form `F1·P_j + F2·P_(j+1) + F3·D_j + F4·D_(j+1)`.
+    /// Equal to `weights` except for Hermite and the natural spline.
     pub basis: Vec<f64>,
 }
 
@@ -355,7 +356,7 @@ impl Curve {
                     point: c.eval(t),
                     derivative: c.derivative(t),
                     weighted: (0..w.len()).collect(),
-                    basis: w.clone(),
+                    basis: hermite::hermite_basis(t).to_vec(),
                     weights: w,
                 }
             }

@@ -49,6 +49,13 @@ export class BasisSampler {
       const pts = Array.from({ length: 5 }, (_, i) => [i, 0] as Xy);
       return this.table(curve, pts, 1, settings);
     }
+    // A natural spline's arc is a Hermite arc with the tangents D_j: the same four functions.
+    if (curve.startsWith("natural"))
+      return this.table("natural-n", [
+        [0, 0],
+        [1, 0],
+        [2, 0],
+      ]);
     if (curve.startsWith("hermite"))
       return this.table("hermite-n", [
         [0, 0],

@@ -149,6 +149,8 @@ export class FormulaPanel {
       );
     else if (f === "catmull-rom")
       setSubscriptedText(this.degreeNote, tr("formula.degreeCatmullRom", { arcs: s.arcTotal }));
+    else if (f === "natural")
+      setSubscriptedText(this.degreeNote, tr("formula.degreeNatural", { arcs: s.arcTotal }));
     else setSubscriptedText(this.degreeNote, tr("formula.degreeCoons", { arcs: s.arcTotal }));
     setSubscriptedText(this.about, tr(`about.${f}` as MessageKey));
     this.plot.setAttribute("aria-label", tr("formula.plotLabel"));

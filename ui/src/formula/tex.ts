@@ -21,10 +21,19 @@ export function familyOf(curve: CurveId): CurveFamily {
 const HERMITE_F = ["2t^3-3t^2+1", "-2t^3+3t^2", "t^3-2t^2+t", "t^3-t^2"] as const;
 const COONS_F = ["(1-t)^3", "3t^3-6t^2+4", "-3t^3+3t^2+3t+1", "t^3"] as const;
 
+/** The letter of the tangents of a Hermite-form arc: placed (V), from the neighbours (T), solved for (D). */
+type TangentName = "V" | "T" | "D";
+
+/** The letter of the tangents of `curve`'s arcs in Hermite form. */
+function tangentName(curve: CurveId): TangentName {
+  const f = familyOf(curve);
+  return f === "hermite" ? "V" : f === "natural" ? "D" : "T";
+}
+
 /** The names of the basis functions in formula order, as TeX. */
 export function basisNames(curve: CurveId, degree: number): string[] {
   const f = familyOf(curve);
-  if (f === "hermite") return ["F_1(t)", "F_2(t)", "F_3(t)", "F_4(t)"];
+  if (f === "hermite" || f === "natural") return ["F_1(t)", "F_2(t)", "F_3(t)", "F_4(t)"];
   if (f === "coons") return ["c_0(t)", "c_1(t)", "c_2(t)", "c_3(t)"];
   // The weights of P_{j-1} … P_{j+2} in arc j (the cardinal functions).
   if (f === "catmull-rom") return ["w_{-1}(t)", "w_0(t)", "w_1(t)", "w_2(t)"];
@@ -109,14 +118,27 @@ export function generalTerms(curve: CurveId): {
           "\\qquad-\\tfrac{P_{j+1}-P_{j-1}}{h_{j-1}+h_j}",
         ],
       };
+    case "natural-n":
+      // Arc j in Hermite form; the tangents D are the solution of one system (core/src/natural.rs).
+      return {
+        head: "S_j(t)",
+        terms: hermiteTerms("j", "{j+1}", "D"),
+        sixth: false,
+        where: [
+          "2D_0+D_1=3(P_1-P_0)",
+          "D_{i-1}+4D_i+D_{i+1}=3(P_{i+1}-P_{i-1})",
+          "D_{n-1}+2D_n=3(P_n-P_{n-1})",
+        ],
+      };
   }
 }
 
 /**
  * The four terms of a Hermite-form arc from P_a to P_b with the tangents `v`_a and `v`_b (V: the
- * placed vectors of Hermite; T: the tangents Catmull-Rom makes of the neighbours).
+ * placed vectors of Hermite; T: the tangents Catmull-Rom makes of the neighbours; D: the
+ * tangents of a natural spline's system).
  */
-function hermiteTerms(a: string, b: string, v: "V" | "T"): string[] {
+function hermiteTerms(a: string, b: string, v: TangentName): string[] {
   const names = [`P_${a}`, `P_${b}`, `${v}_${a}`, `${v}_${b}`];
   return names.map((name, i) => `(${HERMITE_F[i]})\\,${name}`);
 }
@@ -177,9 +199,10 @@ export function terms(curve: CurveId, arc: number, ev: Evaluation): Term[] {
   if (c.type === "hermite") {
     const j = curve === "hermite-1" ? 0 : arc;
     const vector = (tip: Xy, from: number) => ({ xy: tip, from: `P_{${from}}` });
-    // A Hermite V_j is placed (its tip); a Catmull-Rom tangent T_j is made of the neighbours.
-    const placed = familyOf(curve) === "hermite";
-    const v = placed ? "V" : "T";
+    // A Hermite V_j is placed (its tip); a Catmull-Rom T_j is made of the neighbours, a natural
+    // spline's D_j solved for.
+    const v = tangentName(curve);
+    const placed = v === "V";
     const entries: [string, Xy, "P" | "V", Term["tip"]][] = [
       [`P_{${j}}`, c.p0, "P", undefined],
       [`P_{${j + 1}}`, c.p1, "P", undefined],
@@ -248,7 +271,7 @@ export const ROLE_TEX_COLOR = { P: ROLE.point, V: ROLE.vector } as const;
 export function headTex(curve: CurveId, arc: number): string {
   const f = familyOf(curve);
   if (f === "bezier") return "B";
-  const letter = f === "hermite" ? "H" : "C";
+  const letter = f === "hermite" ? "H" : f === "natural" ? "S" : "C";
   return hasArcIndex(curve) ? `${letter}_{${arc}}` : letter;
 }
 

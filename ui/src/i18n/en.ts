@@ -55,6 +55,7 @@ export const en = {
   "kind.coons-4": "Coons cubic, 4 points",
   "kind.coons-n": "Coons cubic, n points",
   "kind.catmull-rom-n": "Catmull-Rom",
+  "kind.natural-n": "Natural spline",
   "hint.placeP": "Place P{i} with a left click ({k} of {n})",
   "hint.placeV": "Now place the vector of P{i} with a right click",
   "hint.placePFirst": "Place P{i} with a left click first",
@@ -201,6 +202,7 @@ export const en = {
   "family.bezier": "A Bézier curve",
   "family.coons": "A Coons curve",
   "family.catmull-rom": "A Catmull-Rom curve",
+  "family.natural": "A natural spline",
   "formula.general": "General form",
   "formula.at": "At t = {t}, arc j = {j}:",
   "formula.atOne": "At t = {t}:",
@@ -210,6 +212,8 @@ export const en = {
   "formula.degreeCoons": "{arcs} arcs; arc j uses P_j … P_{j+3}.",
   "formula.degreeCatmullRom":
     "{arcs} arcs, each a cubic through two points; arc j uses P_{j-1} … P_{j+2}.",
+  "formula.degreeNatural":
+    "{arcs} arcs, each a cubic through two points; every D_j depends on every point.",
   "formula.basis": "Basis functions over t ∈ [0, 1]",
   "formula.plotLabel": "Plot of the basis functions; the vertical line marks the current t.",
   "about.hermite":
@@ -220,6 +224,8 @@ export const en = {
     "Coons cubics (uniform cubic B-splines) approximate: in general, the curve passes through none of the control points. Arc j starts at R(j) = (P_j + 4P_{j+1} + P_{j+2})/6 and ends at R(j+1) = (P_{j+1} + 4P_{j+2} + P_{j+3})/6 (on the canvas, the points R0, R1, …). R(j) lies on the median of the triangle P_j P_{j+1} P_{j+2} from P_{j+1}, halfway between P_{j+1} and the triangle's centroid (one third of the way from P_{j+1} to the midpoint of P_j P_{j+2}); R(j+1) is found the same way from P_{j+1} P_{j+2} P_{j+3}. Each arc depends on four points only, and neighbouring arcs join with C² continuity.",
   "about.catmull-rom":
     "Catmull-Rom curves interpolate: the curve passes through every placed point, and arc j runs from P_j to P_{j+1}. Nobody places the tangents: the tangent T_j at P_j is made of its neighbours P_{j-1} and P_{j+1}, so moving one point reshapes at most four arcs. At the two ends a mirrored point (2P_0 − P_1, 2P_n − P_{n-1}) stands in for the missing neighbour. α says how the distances between the points count: 0 uniform, ½ centripetal (never a cusp or a loop inside an arc), 1 chordal. The tension τ shortens the tangents (τ = 1 gives straight segments) or lengthens them (τ < 0).",
+  "about.natural":
+    "A natural spline interpolates: the curve passes through every placed point, and arc j runs from P_j to P_{j+1}, in Hermite form with the tangents D_j. Nobody places the tangents, and no neighbour alone makes them: they are the one set that makes the curve C² (its second derivative, how fast it bends, is the same on both sides of every point) with no bend at the two ends, the shape a thin elastic strip takes when held only at the points. The system under the formula links every D_j to all the points, so moving one point moves every arc: drag a point and watch the whole curve light up, then try the same points as a Catmull-Rom curve.",
   "setting.alpha": "α",
   "setting.alpha.title":
     "The parametrisation α: how the distances between the points count (0 uniform, ½ centripetal, 1 chordal)",

@@ -24,8 +24,7 @@ export const errorsEn = {
   "error.action.open": "open",
   "error.action.read": "read",
   "error.action.save": "save",
-  "error.curve.unknown":
-    '"{value}" is not a curve type; expected one of {ids}',
+  "error.curve.unknown": '"{value}" is not a curve type; expected one of {ids}',
   "error.curve.too-few-points":
     'a "{kind}" curve needs at least {needed} points, but {got, plural, one {# was} other {# were}} given',
   "error.curve.too-many-points":

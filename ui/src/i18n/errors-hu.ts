@@ -24,8 +24,7 @@ export const errorsHu: Record<ErrorKey, string> = {
   "error.action.open": "megnyitni",
   "error.action.read": "beolvasni",
   "error.action.save": "menteni",
-  "error.curve.unknown":
-    "a(z) „{value}” nem görbetípus; a következők egyike kell: {ids}",
+  "error.curve.unknown": "a(z) „{value}” nem görbetípus; a következők egyike kell: {ids}",
   "error.curve.too-few-points":
     "a „{kind}” típushoz legalább {needed} pont kell, de csak {got} van megadva",
   "error.curve.too-many-points":

@@ -24,8 +24,7 @@ export const errorsSk: Record<ErrorKey, string> = {
   "error.action.open": "otvoriť",
   "error.action.read": "prečítať",
   "error.action.save": "uložiť",
-  "error.curve.unknown":
-    "„{value}“ nie je typ krivky; očakáva sa jeden z typov {ids}",
+  "error.curve.unknown": "„{value}“ nie je typ krivky; očakáva sa jeden z typov {ids}",
   "error.curve.too-few-points":
     "pre typ „{kind}“ musí byť počet bodov aspoň {needed}, ale je {got}",
   "error.curve.too-many-points":

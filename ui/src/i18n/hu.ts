@@ -56,6 +56,7 @@ export const hu: Catalog = {
   "kind.coons-4": "Coons, 4 pont",
   "kind.coons-n": "Coons, n pont",
   "kind.catmull-rom-n": "Catmull-Rom-görbe",
+  "kind.natural-n": "Természetes spline",
   "hint.placeP": "Helyezze el a P{i} pontot bal kattintással ({k} / {n})",
   "hint.placeV": "Most helyezze el a P{i} pont vektorát jobb kattintással",
   "hint.placePFirst": "Előbb helyezze el a P{i} pontot bal kattintással",
@@ -213,6 +214,7 @@ export const hu: Catalog = {
   "family.bezier": "A Bézier-görbe",
   "family.coons": "A Coons-görbe",
   "family.catmull-rom": "A Catmull-Rom-görbe",
+  "family.natural": "A természetes spline",
   "formula.general": "Általános alak",
   "formula.at": "t = {t} esetén, a j = {j} indexű íven:",
   "formula.atOne": "t = {t} esetén:",
@@ -224,6 +226,8 @@ export const hu: Catalog = {
   "formula.degreeCoons": "{arcs} ív; a j. ív a P_j … P_{j+3} pontokat használja.",
   "formula.degreeCatmullRom":
     "{arcs} ív, mindegyik harmadfokú két pont között; a j. ív a P_{j-1} … P_{j+2} pontokat használja.",
+  "formula.degreeNatural":
+    "{arcs} ív, mindegyik harmadfokú két pont között; minden D_j az összes ponttól függ.",
   "formula.basis": "Bázisfüggvények a t ∈ [0, 1] intervallumon",
   "formula.plotLabel": "A bázisfüggvények grafikonja; a függőleges vonal az aktuális t-t jelöli.",
   "about.hermite":
@@ -234,6 +238,8 @@ export const hu: Catalog = {
     "A Coons-féle harmadfokú görbék (egyenletes harmadfokú B-spline-ok) approximálnak: a görbe általában egyik kontrollponton sem halad át. A j. ív kezdőpontja R(j) = (P_j + 4P_{j+1} + P_{j+2})/6, végpontja R(j+1) = (P_{j+1} + 4P_{j+2} + P_{j+3})/6 (a vásznon ezek az R0, R1, … pontok). R(j) a P_j P_{j+1} P_{j+2} háromszög P_{j+1}-ből induló súlyvonalán fekszik, félúton P_{j+1} és a háromszög súlypontja között (a P_{j+1}-től a P_j P_{j+2} szakasz felezőpontjáig vezető út harmadánál); R(j+1) ugyanígy adódik a P_{j+1} P_{j+2} P_{j+3} háromszögből. Minden ív csak négy ponttól függ, a szomszédos ívek C² folytonossággal csatlakoznak.",
   "about.catmull-rom":
     "A Catmull-Rom-görbék interpolálnak: a görbe minden lerakott ponton átmegy, a j. ív P_j-től P_{j+1}-ig tart. Az érintőket senki sem rakja le: a P_j-beli T_j érintő a P_{j-1} és P_{j+1} szomszédokból adódik, így egy pont mozgatása legfeljebb négy ívet változtat meg. A két végen a hiányzó szomszédot egy tükrözött pont (2P_0 − P_1, 2P_n − P_{n-1}) helyettesíti. α azt adja meg, hogyan számítanak a pontok közti távolságok: 0 egyenletes, ½ centripetális (íven belül soha nincs csúcs vagy hurok), 1 húr szerinti. A τ feszítés rövidíti (τ = 1 egyenes szakaszokat ad) vagy nyújtja (τ < 0) az érintőket.",
+  "about.natural":
+    "A természetes spline interpolál: a görbe minden lerakott ponton átmegy, a j. ív P_j-től P_{j+1}-ig tart, Hermite-alakban, a D_j érintőkkel. Az érintőket senki sem rakja le, és nem is a szomszédokból adódnak: ez az egyetlen érintőrendszer, amellyel a görbe C² folytonos (a második derivált, vagyis az, hogy milyen gyorsan hajlik, minden pont két oldalán ugyanaz), és a két végén nem hajlik, mint egy vékony rugalmas léc, amelyet csak a pontokban tartanak. A képlet alatti egyenletrendszer minden D_j-t az összes ponthoz köt, ezért egy pont mozgatása minden ívet elmozdít: húzzon el egy pontot, és nézze, ahogy az egész görbe kiemelődik, majd próbálja ki ugyanezeket a pontokat Catmull-Rom-görbeként.",
   "setting.alpha": "α",
   "setting.alpha.title":
     "Az α paraméterezés: hogyan számítanak a pontok közti távolságok (0 egyenletes, ½ centripetális, 1 húr szerinti)",

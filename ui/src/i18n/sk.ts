@@ -56,6 +56,7 @@ export const sk: Catalog = {
   "kind.coons-4": "Coonsova, 4 body",
   "kind.coons-n": "Coonsova, n bodov",
   "kind.catmull-rom-n": "Catmull-Romova",
+  "kind.natural-n": "Prirodzený splajn",
   "hint.placeP": "Umiestnite P{i} ľavým kliknutím ({k} z {n})",
   "hint.placeV": "Teraz umiestnite vektor bodu P{i} pravým kliknutím",
   "hint.placePFirst": "Najprv umiestnite P{i} ľavým kliknutím",
@@ -210,6 +211,7 @@ export const sk: Catalog = {
   "family.bezier": "Bézierova krivka",
   "family.coons": "Coonsova krivka",
   "family.catmull-rom": "Catmull-Romova krivka",
+  "family.natural": "Prirodzený splajn",
   "formula.general": "Všeobecný tvar",
   "formula.at": "Pre t = {t}, oblúk j = {j}:",
   "formula.atOne": "Pre t = {t}:",
@@ -220,6 +222,8 @@ export const sk: Catalog = {
   "formula.degreeCoons": "Oblúkov: {arcs}; oblúk j používa P_j … P_{j+3}.",
   "formula.degreeCatmullRom":
     "Oblúkov: {arcs}, každý je kubika medzi dvoma bodmi; oblúk j používa P_{j-1} … P_{j+2}.",
+  "formula.degreeNatural":
+    "Oblúkov: {arcs}, každý je kubika medzi dvoma bodmi; každé D_j závisí od všetkých bodov.",
   "formula.basis": "Bázové funkcie pre t ∈ [0, 1]",
   "formula.plotLabel": "Graf bázových funkcií; zvislá čiara označuje aktuálne t.",
   "about.hermite":
@@ -230,6 +234,8 @@ export const sk: Catalog = {
     "Coonsove kubiky (uniformné kubické B-spline krivky) aproximujú: krivka vo všeobecnosti neprechádza žiadnym riadiacim bodom. Oblúk j začína v R(j) = (P_j + 4P_{j+1} + P_{j+2})/6 a končí v R(j+1) = (P_{j+1} + 4P_{j+2} + P_{j+3})/6 (na plátne sú to body R0, R1, …). R(j) leží na ťažnici trojuholníka P_j P_{j+1} P_{j+2} z vrcholu P_{j+1}, v polovici medzi P_{j+1} a ťažiskom trojuholníka (v tretine cesty od P_{j+1} k stredu úsečky P_j P_{j+2}); R(j+1) sa nájde rovnako z P_{j+1} P_{j+2} P_{j+3}. Každý oblúk závisí len od štyroch bodov a susedné oblúky sa napájajú so spojitosťou C².",
   "about.catmull-rom":
     "Catmull-Romove krivky interpolujú: krivka prechádza každým umiestneným bodom a oblúk j vedie z P_j do P_{j+1}. Dotyčnice nikto neumiestňuje: dotyčnica T_j v bode P_j vzniká zo susedov P_{j-1} a P_{j+1}, preto posunutie jedného bodu zmení najviac štyri oblúky. Na oboch koncoch zastúpi chýbajúceho suseda zrkadlený bod (2P_0 − P_1, 2P_n − P_{n-1}). α určuje, ako sa počítajú vzdialenosti medzi bodmi: 0 rovnomerná, ½ centripetálna (vnútri oblúka nikdy bod vratu ani slučka), 1 tetivová. Napätie τ dotyčnice skracuje (τ = 1 dá úsečky) alebo predlžuje (τ < 0).",
+  "about.natural":
+    "Prirodzený splajn interpoluje: krivka prechádza každým umiestneným bodom a oblúk j vedie z P_j do P_{j+1}, v Hermitovom tvare s dotyčnicami D_j. Dotyčnice nikto neumiestňuje a nevznikajú ani zo samotných susedov: sú to jediné dotyčnice, pri ktorých má krivka spojitú druhú deriváciu, C² (to, ako rýchlo sa krivka ohýba, je na oboch stranách každého bodu rovnaké), a na oboch koncoch sa neohýba, ako tenká pružná lišta pridržaná len v bodoch. Sústava pod vzorcom spája každé D_j so všetkými bodmi, preto posunutie jedného bodu pohne každým oblúkom: potiahnite bod a sledujte, ako sa zvýrazní celá krivka, potom skúste tie isté body ako Catmull-Romovu krivku.",
   "setting.alpha": "α",
   "setting.alpha.title":
     "Parametrizácia α: ako sa počítajú vzdialenosti medzi bodmi (0 rovnomerná, ½ centripetálna, 1 tetivová)",

@@ -28,7 +28,7 @@ describe("curve chooser", () => {
     expect(groups).toEqual([
       {
         title: "Interpolation",
-        ids: ["hermite-1", "hermite-2", "hermite-3", "hermite-n", "catmull-rom-n"],
+        ids: ["hermite-1", "hermite-2", "hermite-3", "hermite-n", "catmull-rom-n", "natural-n"],
       },
       {
         title: "Approximation",
