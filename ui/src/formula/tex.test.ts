@@ -8,6 +8,7 @@ import {
   familyOf,
   generalLinesTex,
   generalTex,
+  headTex,
   type NumberStyle,
   substitutedTex,
   sumOfTerms,
@@ -172,5 +173,29 @@ describe("families", () => {
     // A tangent made of the neighbours has no tip the student placed.
     expect(ts.every((x) => x.tip === undefined)).toBe(true);
     expect(basisNames("catmull-rom-n", 3)).toHaveLength(4);
+  });
+
+  it("writes a natural spline's arc in Hermite form with the tangents D of its system", () => {
+    const tex = generalLinesTex("natural-n");
+    expect(tex).toContain("S_j(t)");
+    expect(tex).toContain("D_{j+1}");
+    expect(tex).toContain("2D_0+D_1=3(P_1-P_0)");
+    expect(headTex("natural-n", 4)).toBe("S_{4}");
+    const ev: Evaluation = {
+      point: [1, 2],
+      derivative: [0, 0],
+      weights: [0.1, 0.9],
+      weighted: [0, 1],
+      basis: [0.5, 0.5, 0.125, -0.125],
+      construction: { type: "hermite", p0: [0, 0], p1: [2, 4], v0: [1, 1], v1: [3, 3] },
+      rPoints: [],
+    };
+    const ts = terms("natural-n", 0, ev);
+    expect(ts.map((x) => x.name)).toEqual(["P_{0}", "P_{1}", "D_{0}", "D_{1}"]);
+    expect(
+      ts.every((x) => x.tip === undefined),
+      "D is solved for, not placed",
+    ).toBe(true);
+    expect(basisNames("natural-n", 6)).toEqual(["F_1(t)", "F_2(t)", "F_3(t)", "F_4(t)"]);
   });
 });

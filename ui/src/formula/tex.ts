@@ -126,7 +126,8 @@ export function generalTerms(curve: CurveId): {
         sixth: false,
         where: [
           "2D_0+D_1=3(P_1-P_0)",
-          "D_{i-1}+4D_i+D_{i+1}=3(P_{i+1}-P_{i-1})",
+          "D_{i-1}+4D_i+D_{i+1}",
+          "\\qquad=3(P_{i+1}-P_{i-1})",
           "D_{n-1}+2D_n=3(P_n-P_{n-1})",
         ],
       };

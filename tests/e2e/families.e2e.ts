@@ -1,5 +1,6 @@
-// The first family after the paper's ten, in the real app: a Catmull-Rom curve placed with the
-// mouse, its α and τ set on the sliders the core's kind table asks for, and kept in the file.
+// The families after the paper's ten, in the real app: a Catmull-Rom curve placed with the mouse,
+// its α and τ set on the sliders the core's kind table asks for, and kept in the file; which arcs
+// a dragged point moves; a natural spline, whose every arc moves.
 import { existsSync, mkdirSync, mkdtempSync, readFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
@@ -41,7 +42,7 @@ async function setting(b: Browser, key: string): Promise<{ value: string; text: 
   };
 }
 
-describe("a Catmull-Rom curve", () => {
+describe("the families after the ten", () => {
   const b = useApp();
   beforeEach(async () => {
     await b().$("#reset").click();
@@ -158,5 +159,36 @@ describe("a Catmull-Rom curve", () => {
     expect(text).toMatch(/^# curve: catmull-rom-n$/m);
     expect(text).toMatch(/^# alpha: 0$/m);
     expect(text).toMatch(/^# tension: 0\.5$/m);
+  });
+  it("opens its example, writes its formula with D_j, and a drag moves every arc", async () => {
+    await setInput(b(), "speed", "100");
+    await clickTool(b(), "#examples");
+    await b().$("#example-natural-wave").click();
+    await b().waitUntil(async () => (await textOf(b(), "#message")).includes("natural-wave.csv"), {
+      timeout: 10_000,
+      timeoutMsg: "the example was not opened",
+    });
+    await waitForSim(b(), "done");
+    expect(await b().$(`#curve-chooser input[value="natural-n"]`).isSelected()).toBe(true);
+    // Seven points, six arcs of 101 samples each.
+    expect(await listCounts(b())).toEqual({ rows: 7 + 6 * 101, samples: 6 * 101 });
+    expect(await textOf(b(), "#formula-degree")).toMatch(/6 arcs.*every D/);
+    expect(await b().$("#formula-general").getText()).toMatch(/D/);
+    await shot(b(), "natural");
+    // P3, in the middle: a Catmull-Rom point would move four arcs, this one moves all six.
+    const [x, y] = await planeToScreen(b(), 470, 520);
+    xdo("mousemove", String(x), String(y));
+    await b().pause(100);
+    xdo("mousedown", "1");
+    for (let i = 1; i <= 6; i++) {
+      xdo("mousemove", String(x), String(y + 8 * i));
+      await b().pause(30);
+    }
+    await b().pause(300);
+    expect(await b().$("#canvas").getAttribute("data-lit")).toBe("0-5");
+    expect(await textOf(b(), "#hint")).toBe("Moving P3 changes the whole curve");
+    await shot(b(), "natural-drag");
+    xdo("mouseup", "1");
+    await waitForSim(b(), "done");
   });
 });
