@@ -5,8 +5,8 @@ use crate::catmull_rom::{self, CatmullRom, CatmullRomArc};
 use crate::coons::{self, CoonsArc};
 use crate::cubic::PowerCubic;
 use crate::hermite::{self, HermiteArc};
-use crate::natural;
 use crate::{bernstein, CurveFamily, CurveKind, Error, Point, Result, Vec2, MAX_POINTS};
+use crate::{length, natural};
 
 /// The largest absolute coordinate accepted (far outside any view, and small
 /// enough that differences and derivatives stay finite and accurate).
@@ -492,6 +492,35 @@ impl Curve {
             return Err(Error::NoSuchArc { arc, arcs });
         }
         check_t(t)
+    }
+
+    /// The length of the curve from its start (arc 0 at t = 0) to `arc` at `t`: the arcs before
+    /// it whole, and this one up to `t` (see the module `length`).
+    ///
+    /// # Errors
+    /// As [`Curve::eval`].
+    pub fn length_to(&self, arc: usize, t: f64) -> Result<f64> {
+        self.check(arc, t)?;
+        let before: f64 = (0..arc).map(|a| length::arc_length(self, a, 1.0)).sum();
+        Ok(before + length::arc_length(self, arc, t))
+    }
+
+    /// The length of the whole curve, every arc from t = 0 to 1.
+    pub fn length(&self) -> f64 {
+        (0..self.arc_count())
+            .map(|a| length::arc_length(self, a, 1.0))
+            .sum()
+    }
+
+    /// The derivative of a valid `arc` at a `t` in [0, 1].
+    pub(crate) fn derivative_unchecked(&self, arc: usize, t: f64) -> Vec2 {
+        match &self.shape {
+            Shape::Hermite(arcs) => arcs[arc].1.derivative(t),
+            Shape::Bezier(b) => b.derivative(t),
+            Shape::Coons(arcs) => arcs[arc].1.derivative(t),
+            Shape::CatmullRom(_, arcs) => arcs[arc].1.derivative(t),
+            Shape::Natural(arcs) => arcs[arc].1.derivative(t),
+        }
     }
 
     /// The point of a valid `arc` at a `t` in [0, 1].

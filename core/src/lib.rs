@@ -41,6 +41,7 @@ mod exercise;
 mod hermite;
 mod key;
 mod kind;
+mod length;
 mod limits;
 mod natural;
 mod point;

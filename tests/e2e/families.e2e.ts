@@ -174,6 +174,11 @@ describe("the families after the ten", () => {
     expect(await listCounts(b())).toEqual({ rows: 7 + 6 * 101, samples: 6 * 101 });
     expect(await textOf(b(), "#formula-degree")).toMatch(/6 arcs.*every D/);
     expect(await b().$("#formula-general").getText()).toMatch(/D/);
+    // At the end of the last arc, the length so far is the whole length.
+    const length = await textOf(b(), "#formula-length");
+    const [, so, all] = /: ([\d.]+) of ([\d.]+)$/.exec(length) ?? [];
+    expect(Number(so), length).toBeGreaterThan(1000);
+    expect(so, length).toBe(all);
     await shot(b(), "natural");
     // P3, in the middle: a Catmull-Rom point would move four arcs, this one moves all six.
     const [x, y] = await planeToScreen(b(), 470, 520);

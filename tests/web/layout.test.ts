@@ -94,11 +94,16 @@ afterAll(async () => {
 // ---- strings left in English ---------------------------------------------------------------------
 
 const WORD = /\p{L}[\p{L}\p{M}'’-]*\p{L}|\p{L}/gu;
+// Not words of ours: file names, curve type ids (`coons-4`, `natural-n`: data, the same in every
+// language), and what a Slovak or Hungarian message quotes („…“, „…”: the user's own text, or a
+// label the chooser shows unquoted, where it is checked).
 const words = (text: string) =>
   (
     text
       .replace(/\{\w+\}/g, " ")
       .replace(/[\w.-]+\.(csv|png|txt)\b/gi, " ")
+      .replace(/\b[a-z]+(?:-[a-z]+)*-(?:\d+|n)\b/g, " ")
+      .replace(/„[^“”]*[“”]/g, " ")
       .match(WORD) ?? []
   )
     .filter((w) => w.length >= 3)

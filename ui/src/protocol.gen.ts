@@ -324,7 +324,15 @@ settings?: CurveSettings, };
 /**
  * Everything about one point of the curve: where, which way, who pulls how much, how it is built.
  */
-export type Evaluation = { point: [number, number], derivative: [number, number], weights: Array<number>, weighted: Array<number>, basis: Array<number>, construction: Construction, rPoints: Array<[number, number]>, };
+export type Evaluation = { point: [number, number], derivative: [number, number], weights: Array<number>, weighted: Array<number>, basis: Array<number>, construction: Construction, rPoints: Array<[number, number]>, 
+/**
+ * The length of the curve from its start (arc 0, t = 0) to this point, in canvas units.
+ */
+length: number, 
+/**
+ * The length of the whole curve.
+ */
+totalLength: number, };
 
 /**
  * [`Construction`] with every point and vector as `[x, y]`, as the UI draws it.

@@ -155,6 +155,10 @@ pub struct Evaluation {
     basis: Vec<f64>,
     construction: ConstructionDto,
     r_points: Vec<Xy>,
+    /// The length of the curve from its start (arc 0, t = 0) to this point, in canvas units.
+    length: f64,
+    /// The length of the whole curve.
+    total_length: f64,
 }
 
 /// The point, derivative, basis weights and construction of one arc at t.
@@ -184,6 +188,8 @@ pub fn eval_curve(request: EvalRequest) -> CmdResult<Evaluation> {
             }
         },
         r_points: curve.r_points().into_iter().map(xy).collect(),
+        length: curve.length_to(request.arc, request.t)?,
+        total_length: curve.length(),
     })
 }
 

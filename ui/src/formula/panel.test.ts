@@ -9,7 +9,7 @@ function page(): Document {
   const doc = document.implementation.createHTMLDocument("t");
   doc.body.innerHTML = `
     <div id="formula-general"></div><p id="formula-degree"></p><p id="formula-live-label"></p>
-    <div id="formula-live"></div><p id="basis-caption"></p><canvas id="basis-plot"></canvas>
+    <div id="formula-live"></div><p id="formula-length"></p><p id="basis-caption"></p><canvas id="basis-plot"></canvas>
     <p id="formula-about"></p>`;
   return doc;
 }
@@ -28,6 +28,9 @@ function fakeCore(calls: { n: number; points?: number[] }) {
       basis,
       construction: { type: "bezier", levels: [points] },
       rPoints: [],
+      // The core's lengths (here made up): from the start to the point, and in all.
+      length: 1234.56 * t,
+      totalLength: 1234.56,
     };
   };
 }
@@ -63,6 +66,9 @@ describe("FormulaPanel", () => {
     expect(text).toContain("0.0625"); // 0.25²
     expect(text).toContain("123.25");
     expect(doc.getElementById("formula-live-label")?.textContent).toBe("At t = 0.25:");
+    expect(doc.getElementById("formula-length")?.textContent).toBe(
+      "Length of the curve from its start to here: 308.6 of 1234.6",
+    );
     expect(doc.querySelector("[style]")).toBeNull();
     expect(doc.getElementById("formula-general")?.querySelector("math")).not.toBeNull();
   });
@@ -88,6 +94,7 @@ describe("FormulaPanel", () => {
     setLanguage("en");
     expect(doc.getElementById("formula-live")?.textContent).toContain("123,25");
     expect(doc.getElementById("formula-live-label")?.textContent).toBe("Pre t = 0,25:");
+    expect(doc.getElementById("formula-length")?.textContent).toMatch(/: 308,6 z 1\s?234,6$/);
   });
 
   it("says what to do while there is no curve", () => {
@@ -145,6 +152,8 @@ describe("FormulaPanel, what it teaches", () => {
       basis: [0.5, 0.5, 0.125, -0.125],
       construction: { type: "hermite", p0: [120, 80], p1: [400, 300], v0: [60, 80], v1: [0, 0] },
       rPoints: [],
+      length: 0,
+      totalLength: 0,
     });
     const expected = {
       en: "At t = 0.5, arc j = 1:",

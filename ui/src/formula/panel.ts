@@ -47,6 +47,8 @@ export class FormulaPanel {
   private readonly degreeNote: HTMLElement;
   private readonly liveLabel: HTMLElement;
   private readonly live: HTMLElement;
+  /** How long the curve is up to the current point, and in all. */
+  private readonly lengthNote: HTMLElement;
   private readonly plot: HTMLCanvasElement;
   private readonly about: HTMLElement;
   private readonly sampler: BasisSampler;
@@ -74,6 +76,7 @@ export class FormulaPanel {
     this.degreeNote = get("formula-degree");
     this.liveLabel = get("formula-live-label");
     this.live = get("formula-live");
+    this.lengthNote = get("formula-length");
     this.plot = get("basis-plot") as HTMLCanvasElement;
     this.about = get("formula-about");
     this.sampler = new BasisSampler(evaluate);
@@ -119,6 +122,7 @@ export class FormulaPanel {
       delete this.live.dataset.x;
       delete this.live.dataset.y;
       this.liveLabel.textContent = tr("formula.none");
+      this.lengthNote.textContent = "";
       this.fetchTable();
       this.drawPlot(null);
       return;
@@ -177,6 +181,7 @@ export class FormulaPanel {
         this.evaluation = null;
         this.live.replaceChildren();
         this.liveLabel.textContent = "";
+        this.lengthNote.textContent = "";
       })
       .finally(() => {
         this.busy = false;
@@ -226,6 +231,11 @@ export class FormulaPanel {
     this.live.dataset.x = String(e.ev.point[0]);
     this.live.dataset.y = String(e.ev.point[1]);
     this.live.dataset.t = String(e.t);
+    this.lengthNote.textContent = tr("formula.length", {
+      s: fmtNumber(e.ev.length, 1),
+      total: fmtNumber(e.ev.totalLength, 1),
+    });
+    this.lengthNote.dataset.length = String(e.ev.length);
     this.drawPlot(e.t);
   }
 

@@ -66,6 +66,8 @@ const hermiteHalf: Evaluation = {
   basis: [0.5, 0.5, 0.125, -0.125],
   construction: { type: "hermite", p0: [0, 0], p1: [100, 0], v0: [100, 100], v1: [100, -100] },
   rPoints: [],
+  length: 0,
+  totalLength: 0,
 };
 
 describe("the formula with numbers", () => {
@@ -137,6 +139,8 @@ describe("the formula with numbers", () => {
       basis,
       construction: { type: "bezier", levels: [ctrl] },
       rPoints: [],
+      length: 0,
+      totalLength: 0,
     };
     const tex = substitutedTex("bezier-n", 0, 0.5, ev, dot);
     expect(tex.match(/0\.0833\\cdot/g)?.length).toBe(6);
@@ -167,6 +171,8 @@ describe("families", () => {
       basis: [0.5, 0.5, 0.125, -0.125],
       construction: { type: "hermite", p0: [0, 0], p1: [2, 4], v0: [1, 1], v1: [3, 3] },
       rPoints: [],
+      length: 0,
+      totalLength: 0,
     };
     const ts = terms("catmull-rom-n", 2, ev);
     expect(ts.map((x) => x.name)).toEqual(["P_{2}", "P_{3}", "T_{2}", "T_{3}"]);
@@ -189,6 +195,8 @@ describe("families", () => {
       basis: [0.5, 0.5, 0.125, -0.125],
       construction: { type: "hermite", p0: [0, 0], p1: [2, 4], v0: [1, 1], v1: [3, 3] },
       rPoints: [],
+      length: 0,
+      totalLength: 0,
     };
     const ts = terms("natural-n", 0, ev);
     expect(ts.map((x) => x.name)).toEqual(["P_{0}", "P_{1}", "D_{0}", "D_{1}"]);

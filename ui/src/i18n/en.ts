@@ -214,6 +214,7 @@ export const en = {
     "{arcs} arcs, each a cubic through two points; arc j uses P_{j-1} … P_{j+2}.",
   "formula.degreeNatural":
     "{arcs} arcs, each a cubic through two points; every D_j depends on every point.",
+  "formula.length": "Length of the curve from its start to here: {s} of {total}",
   "formula.basis": "Basis functions over t ∈ [0, 1]",
   "formula.plotLabel": "Plot of the basis functions; the vertical line marks the current t.",
   "about.hermite":

@@ -228,6 +228,7 @@ export const hu: Catalog = {
     "{arcs} ív, mindegyik harmadfokú két pont között; a j. ív a P_{j-1} … P_{j+2} pontokat használja.",
   "formula.degreeNatural":
     "{arcs} ív, mindegyik harmadfokú két pont között; minden D_j az összes ponttól függ.",
+  "formula.length": "A görbe hossza az elejétől idáig: {s}, összesen {total}",
   "formula.basis": "Bázisfüggvények a t ∈ [0, 1] intervallumon",
   "formula.plotLabel": "A bázisfüggvények grafikonja; a függőleges vonal az aktuális t-t jelöli.",
   "about.hermite":

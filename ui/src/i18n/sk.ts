@@ -224,6 +224,7 @@ export const sk: Catalog = {
     "Oblúkov: {arcs}, každý je kubika medzi dvoma bodmi; oblúk j používa P_{j-1} … P_{j+2}.",
   "formula.degreeNatural":
     "Oblúkov: {arcs}, každý je kubika medzi dvoma bodmi; každé D_j závisí od všetkých bodov.",
+  "formula.length": "Dĺžka krivky od jej začiatku po tento bod: {s} z {total}",
   "formula.basis": "Bázové funkcie pre t ∈ [0, 1]",
   "formula.plotLabel": "Graf bázových funkcií; zvislá čiara označuje aktuálne t.",
   "about.hermite":

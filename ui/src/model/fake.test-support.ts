@@ -101,6 +101,8 @@ export class FakeBackend implements Backend {
       weighted: [0, 1],
       construction: { type: "bezier", levels: [points] },
       rPoints: [],
+      length: 0,
+      totalLength: 0,
     };
   }
 }

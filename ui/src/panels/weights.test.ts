@@ -13,6 +13,8 @@ describe("weights readout", () => {
       basis: [0.648, 0.352, 0.144, -0.096],
       construction: { type: "bezier" as const, levels: [] },
       rPoints: [],
+      length: 0,
+      totalLength: 0,
     };
     const label = (i: number) => `${i % 2 === 0 ? "P" : "V"}${Math.floor(i / 2)}`;
     showWeights(el, ev, { t: "0.4", arc: 1 }, label);
@@ -52,6 +54,8 @@ describe("weights readout", () => {
         v1: [20.5, 80],
       },
       rPoints: [],
+      length: 0,
+      totalLength: 0,
     } as Parameters<typeof showWeights>[1];
     const label = (i: number) => `${i % 2 === 0 ? "P" : "V"}${Math.floor(i / 2)}`;
     showWeights(el, ev, { t: "0.5", arc: 0 }, label);

@@ -52,6 +52,8 @@ describe("the construction overlay", () => {
       basis: [1, 0, 0, 0],
       construction: { type: "hermite", p0: [120, 80], p1: [400, 300], v0: [60, 80], v1: [20, 80] },
       rPoints: [],
+      length: 0,
+      totalLength: 0,
     };
     const { ctx, calls } = recorder();
     drawOverlay(ctx, v, { current: null, construction: ev }, THEME);
