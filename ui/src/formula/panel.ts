@@ -144,18 +144,13 @@ export class FormulaPanel {
     const f = familyOf(s.curve);
     if (s.curve === "hermite-1" || s.curve === "coons-4" || (f === "bezier" && this.degree() < 1))
       this.degreeNote.replaceChildren();
-    else if (f === "hermite")
-      setSubscriptedText(this.degreeNote, tr("formula.degreeHermite", { n: s.arcTotal }));
-    else if (f === "bezier")
-      setSubscriptedText(
-        this.degreeNote,
-        tr("formula.degreeBezier", { n: Math.max(this.degree(), 1), count: this.degree() + 1 }),
-      );
-    else if (f === "catmull-rom")
-      setSubscriptedText(this.degreeNote, tr("formula.degreeCatmullRom", { arcs: s.arcTotal }));
-    else if (f === "natural")
-      setSubscriptedText(this.degreeNote, tr("formula.degreeNatural", { arcs: s.arcTotal }));
-    else setSubscriptedText(this.degreeNote, tr("formula.degreeCoons", { arcs: s.arcTotal }));
+    else {
+      // Each family's note is its own catalog text (formula.degree.<family>), with the numbers
+      // any of them may name.
+      const degree = Math.max(this.degree(), 1);
+      const args = { arcs: s.arcTotal, degree, count: this.degree() + 1 };
+      setSubscriptedText(this.degreeNote, tr(`formula.degree.${f}` as MessageKey, args));
+    }
     setSubscriptedText(this.about, tr(`about.${f}` as MessageKey));
     this.plot.setAttribute("aria-label", tr("formula.plotLabel"));
     const cap = this.doc.getElementById("basis-caption");

@@ -207,12 +207,12 @@ export const en = {
   "formula.at": "At t = {t}, arc j = {j}:",
   "formula.atOne": "At t = {t}:",
   "formula.none": "Place all the points and start the simulation to see the numbers.",
-  "formula.degreeHermite": "n = {n} arcs, each a cubic; arc j uses P_j, P_{j+1}, V_j, V_{j+1}.",
-  "formula.degreeBezier": "Degree n = {n}: {count} control points.",
-  "formula.degreeCoons": "{arcs} arcs; arc j uses P_j … P_{j+3}.",
-  "formula.degreeCatmullRom":
+  "formula.degree.hermite": "n = {arcs} arcs, each a cubic; arc j uses P_j, P_{j+1}, V_j, V_{j+1}.",
+  "formula.degree.bezier": "Degree n = {degree}: {count} control points.",
+  "formula.degree.coons": "{arcs} arcs; arc j uses P_j … P_{j+3}.",
+  "formula.degree.catmull-rom":
     "{arcs} arcs, each a cubic through two points; arc j uses P_{j-1} … P_{j+2}.",
-  "formula.degreeNatural":
+  "formula.degree.natural":
     "{arcs} arcs, each a cubic through two points; every D_j depends on every point.",
   "formula.length": "Length of the curve from its start to here: {s} of {total}",
   "formula.basis": "Basis functions over t ∈ [0, 1]",

@@ -220,13 +220,13 @@ export const hu: Catalog = {
   "formula.atOne": "t = {t} esetén:",
   "formula.none":
     "Helyezze el az összes pontot, és indítsa el a szimulációt, hogy itt lássa a számokat.",
-  "formula.degreeHermite":
-    "n = {n} ív, mindegyik harmadfokú; a j. ív a P_j, P_{j+1}, V_j, V_{j+1} adatokat használja.",
-  "formula.degreeBezier": "Fokszám n = {n}: {count} kontrollpont.",
-  "formula.degreeCoons": "{arcs} ív; a j. ív a P_j … P_{j+3} pontokat használja.",
-  "formula.degreeCatmullRom":
+  "formula.degree.hermite":
+    "n = {arcs} ív, mindegyik harmadfokú; a j. ív a P_j, P_{j+1}, V_j, V_{j+1} adatokat használja.",
+  "formula.degree.bezier": "Fokszám n = {degree}: {count} kontrollpont.",
+  "formula.degree.coons": "{arcs} ív; a j. ív a P_j … P_{j+3} pontokat használja.",
+  "formula.degree.catmull-rom":
     "{arcs} ív, mindegyik harmadfokú két pont között; a j. ív a P_{j-1} … P_{j+2} pontokat használja.",
-  "formula.degreeNatural":
+  "formula.degree.natural":
     "{arcs} ív, mindegyik harmadfokú két pont között; minden D_j az összes ponttól függ.",
   "formula.length": "A görbe hossza az elejétől idáig: {s}, összesen {total}",
   "formula.basis": "Bázisfüggvények a t ∈ [0, 1] intervallumon",

@@ -216,13 +216,13 @@ export const sk: Catalog = {
   "formula.at": "Pre t = {t}, oblúk j = {j}:",
   "formula.atOne": "Pre t = {t}:",
   "formula.none": "Umiestnite všetky body a spustite simuláciu, potom tu uvidíte čísla.",
-  "formula.degreeHermite":
-    "Počet oblúkov n = {n}, každý oblúk je kubika; oblúk j používa P_j, P_{j+1}, V_j, V_{j+1}.",
-  "formula.degreeBezier": "Stupeň n = {n}: počet riadiacich bodov je {count}.",
-  "formula.degreeCoons": "Oblúkov: {arcs}; oblúk j používa P_j … P_{j+3}.",
-  "formula.degreeCatmullRom":
+  "formula.degree.hermite":
+    "Počet oblúkov n = {arcs}, každý oblúk je kubika; oblúk j používa P_j, P_{j+1}, V_j, V_{j+1}.",
+  "formula.degree.bezier": "Stupeň n = {degree}: počet riadiacich bodov je {count}.",
+  "formula.degree.coons": "Oblúkov: {arcs}; oblúk j používa P_j … P_{j+3}.",
+  "formula.degree.catmull-rom":
     "Oblúkov: {arcs}, každý je kubika medzi dvoma bodmi; oblúk j používa P_{j-1} … P_{j+2}.",
-  "formula.degreeNatural":
+  "formula.degree.natural":
     "Oblúkov: {arcs}, každý je kubika medzi dvoma bodmi; každé D_j závisí od všetkých bodov.",
   "formula.length": "Dĺžka krivky od jej začiatku po tento bod: {s} z {total}",
   "formula.basis": "Bázové funkcie pre t ∈ [0, 1]",
