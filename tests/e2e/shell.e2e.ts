@@ -1,4 +1,5 @@
 // The shell: the app starts, shows its main screen, talks to Rust, and refuses what it was not granted.
+import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
 import { invokeInPage, useApp } from "./app";
 import { windowTitle } from "./ui";
@@ -16,7 +17,15 @@ describe("the CurveLab window", () => {
     const outcome = await invokeInPage(b(), "curve_kinds");
     expect(outcome.ok, JSON.stringify(outcome)).toBe(true);
     const kinds = (outcome as { value: { id: string; minPoints: number }[] }).value;
-    expect(kinds.map((k) => k.id)).toEqual([
+    // The core's kind table as the protocol's test checks it in: the app answers with the same.
+    const table = JSON.parse(
+      readFileSync(new URL("../../ui/src/model/curve-kinds.json", import.meta.url), "utf8"),
+    ) as { id: string }[];
+    expect(kinds.map((k) => k.id)).toEqual(table.map((k) => k.id));
+    expect(
+      kinds.slice(0, 10).map((k) => k.id),
+      "the paper's ten first, in its order",
+    ).toEqual([
       "hermite-1",
       "hermite-2",
       "hermite-3",
@@ -27,7 +36,6 @@ describe("the CurveLab window", () => {
       "bezier-n",
       "coons-4",
       "coons-n",
-      "catmull-rom-n",
     ]);
     expect(kinds.find((k) => k.id === "coons-n")?.minPoints).toBe(4);
   });
