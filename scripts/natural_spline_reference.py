@@ -7,7 +7,8 @@ arc j is the piece from t = j to t = j + 1, in its own parameter u = t - j) and 
 (second derivative zero at t = 0 and t = n): SciPy's CubicSpline with bc_type="natural", which
 solves its own system for the second derivatives, not the tangents the core solves for.
 
-Each sample gives the arc j (from Pj to P(j+1)), u in [0, 1], the point and the derivative.
+Each sample gives the arc j (from Pj to P(j+1)), u in [0, 1], the point, the derivative and the
+signed curvature (x'y'' - y'x'') / |C'|^3 from SciPy's first and second derivatives.
 
 Run: pip install scipy; python3 scripts/natural_spline_reference.py
 """
@@ -41,13 +42,18 @@ def case(name, points):
     t = np.arange(len(p), dtype=float)
     spline = CubicSpline(t, p, bc_type="natural", axis=0)
     derivative = spline.derivative()
+    second = spline.derivative(2)
     samples = []
     for j in range(len(p) - 1):
         for u in US:
             s = j + 1.0 if u == 1.0 else j + u
             q = spline(s)
             dq = derivative(s)
-            samples.append([j, u, float(q[0]), float(q[1]), float(dq[0]), float(dq[1])])
+            ddq = second(s)
+            kappa = (dq[0] * ddq[1] - dq[1] * ddq[0]) / np.hypot(dq[0], dq[1]) ** 3
+            samples.append(
+                [j, u, float(q[0]), float(q[1]), float(dq[0]), float(dq[1]), float(kappa)]
+            )
     return {"name": name, "points": p.tolist(), "samples": samples}
 
 

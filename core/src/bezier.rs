@@ -154,6 +154,28 @@ impl Bezier {
         Vec2::new(d.x * n as f64, d.y * n as f64)
     }
 
+    /// The second derivative `B''(t) = n(n − 1) Σ_{i<n−1} b_(n−2,i)(t) (P_(i+2) − 2P_(i+1) + P_i)`,
+    /// zero for a line.
+    pub(crate) fn second_derivative(&self, t: f64) -> Vec2 {
+        let n = self.degree();
+        if n < 2 {
+            return Vec2::new(0.0, 0.0);
+        }
+        let diffs: Vec<Point> = (0..n - 1)
+            .map(|i| {
+                let (a, b, c) = (self.point(i), self.point(i + 1), self.point(i + 2));
+                Point::new(c.x - 2.0 * b.x + a.x, c.y - 2.0 * b.y + a.y)
+            })
+            .collect();
+        let d = if n == 2 {
+            diffs[0]
+        } else {
+            Self::new(&diffs).eval(t)
+        };
+        let k = (n * (n - 1)) as f64;
+        Vec2::new(d.x * k, d.y * k)
+    }
+
     /// The Bernstein weights `b_(n,i)(t)` of each control point.
     pub(crate) fn weights(&self, t: f64) -> Vec<f64> {
         bernstein::bernstein_weights(self.degree(), t)

@@ -47,6 +47,16 @@ impl PowerCubic {
             -(b + (c * 2.0 + d * (3.0 * w)) * w)
         }
     }
+
+    /// The second derivative `d²C/dt²` at `t` (about `t = 1`, `d²/dt² = d²/dw²`).
+    pub(crate) fn second_derivative(&self, t: f64) -> Vec2 {
+        let ((_, [_, c, d]), w) = if t <= 0.5 {
+            (self.start, t)
+        } else {
+            (self.end, 1.0 - t)
+        };
+        c * 2.0 + d * (6.0 * w)
+    }
 }
 
 #[cfg(test)]
@@ -81,6 +91,12 @@ mod tests {
             let d = c.derivative(t);
             let dwant = Vec2::new(3.0 * t * t, 2.0 * t);
             assert!((d - dwant).length() < 1e-14, "t = {t}: {d:?} vs {dwant:?}");
+            let dd = c.second_derivative(t);
+            let ddwant = Vec2::new(6.0 * t, 2.0);
+            assert!(
+                (dd - ddwant).length() < 1e-14,
+                "t = {t}: {dd:?} vs {ddwant:?}"
+            );
         }
     }
 }

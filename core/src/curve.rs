@@ -4,6 +4,7 @@ use crate::bezier::Bezier;
 use crate::catmull_rom::{self, CatmullRom, CatmullRomArc};
 use crate::coons::{self, CoonsArc};
 use crate::cubic::PowerCubic;
+use crate::frame::{self, Frame};
 use crate::hermite::{self, HermiteArc};
 use crate::{bernstein, CurveFamily, CurveKind, Error, Point, Result, Vec2, MAX_POINTS};
 use crate::{length, natural};
@@ -512,6 +513,33 @@ impl Curve {
             .sum()
     }
 
+    /// The tangent, normal, signed curvature and osculating circle of `arc` at `t` (see the
+    /// module `frame`); `None` where the curve stops (`C′(t) = 0`).
+    ///
+    /// # Errors
+    /// As [`Curve::eval`].
+    pub fn frame(&self, arc: usize, t: f64) -> Result<Option<Frame>> {
+        self.check(arc, t)?;
+        let size = extent(&self.placed);
+        Ok(frame::frame(
+            self.point_unchecked(arc, t),
+            self.derivative_unchecked(arc, t),
+            self.second_derivative_unchecked(arc, t),
+            size,
+        ))
+    }
+
+    /// The second derivative of a valid `arc` at a `t` in [0, 1].
+    pub(crate) fn second_derivative_unchecked(&self, arc: usize, t: f64) -> Vec2 {
+        match &self.shape {
+            Shape::Hermite(arcs) => arcs[arc].1.second_derivative(t),
+            Shape::Bezier(b) => b.second_derivative(t),
+            Shape::Coons(arcs) => arcs[arc].1.second_derivative(t),
+            Shape::CatmullRom(_, arcs) => arcs[arc].1.second_derivative(t),
+            Shape::Natural(arcs) => arcs[arc].1.second_derivative(t),
+        }
+    }
+
     /// The derivative of a valid `arc` at a `t` in [0, 1].
     pub(crate) fn derivative_unchecked(&self, arc: usize, t: f64) -> Vec2 {
         match &self.shape {
@@ -544,6 +572,24 @@ impl Curve {
             Shape::Natural(arcs) => eval_cubic(&arcs[arc].1, ts, out),
         }
     }
+}
+
+/// The larger side of the box around `points`: how large a curve is, for telling a stop or a
+/// straight line from rounding.
+fn extent(points: &[Point]) -> f64 {
+    let (mut x0, mut y0, mut x1, mut y1) = (
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for p in points {
+        x0 = x0.min(p.x);
+        y0 = y0.min(p.y);
+        x1 = x1.max(p.x);
+        y1 = y1.max(p.y);
+    }
+    (x1 - x0).max(y1 - y0)
 }
 
 fn eval_cubic(c: &PowerCubic, ts: &[f64], out: &mut [Point]) {

@@ -38,6 +38,7 @@ mod document;
 mod error;
 mod error_code;
 mod exercise;
+mod frame;
 mod hermite;
 mod key;
 mod kind;
@@ -63,6 +64,7 @@ pub use exercise::{
     generate, is_exercise, read_exercise, score, write_exercise, Exercise, Task, Verdict,
     SKETCH_TOLERANCE,
 };
+pub use frame::{Frame, Osculating};
 pub use key::{read_key, Key, KeyError};
 pub use kind::{ArcRule, CurveFamily, CurveKind, PartNames, Setting};
 pub use limits::{MAX_CSV_BYTES, MAX_CSV_ENTRIES, MAX_CSV_LINES, MAX_POINTS, MAX_SAMPLES};

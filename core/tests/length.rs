@@ -1,6 +1,7 @@
-//! Arc length against the `bezier` package (`core/tests/data/arc_length_reference.json`, written
-//! by `scripts/arc_length_reference.py`, which turns every example into Bézier arcs by the
-//! textbook conversions and measures them with QUADPACK).
+//! Arc length and curvature against independent references (`core/tests/data/arc_length_reference.json`,
+//! written by `scripts/arc_length_reference.py`, which turns every example into Bézier arcs by the
+//! textbook conversions, measures them with a 50-digit quadrature and takes the curvature from the
+//! `bezier` package).
 
 use std::path::Path;
 
@@ -13,7 +14,7 @@ fn repository(path: &str) -> String {
 }
 
 #[test]
-fn every_example_is_as_long_as_the_bezier_package_measures_it() {
+fn every_example_is_as_long_and_as_bent_as_the_references_say() {
     let data: Value =
         serde_json::from_str(&repository("core/tests/data/arc_length_reference.json"))
             .expect("the reference JSON");
@@ -24,8 +25,8 @@ fn every_example_is_as_long_as_the_bezier_package_measures_it() {
         let curve = read_csv(repository(&format!("examples/{name}")).as_bytes())
             .and_then(|p| p.to_curve(None))
             .unwrap_or_else(|e| panic!("{name}: {e}"));
-        // QUADPACK's default tolerance is about 1.5e-8; the core's own is far finer.
-        let close = |a: f64, b: f64| (a - b).abs() <= 1e-7 * b.abs().max(1.0);
+        // The reference is exact to 50 digits; the core's quadrature stops at 1e-12 per interval.
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-10 * b.abs().max(1.0);
         let total = case["total"].as_f64().expect("a total");
         assert!(
             close(curve.length(), total),
@@ -41,6 +42,17 @@ fn every_example_is_as_long_as_the_bezier_package_measures_it() {
                 close(got, want),
                 "{name}: arc {arc}, t = {t}: {got} vs {want}"
             );
+            // The signed curvature, or none where the curve stops.
+            let frame = curve.frame(arc, t).expect("a valid arc and t");
+            match (row[3].as_f64(), frame) {
+                (Some(k), Some(f)) => assert!(
+                    (f.curvature - k).abs() <= 1e-12 * k.abs().max(1e-3),
+                    "{name}: arc {arc}, t = {t}: curvature {} vs {k}",
+                    f.curvature
+                ),
+                (None, None) => {}
+                (k, f) => panic!("{name}: arc {arc}, t = {t}: curvature {f:?} vs {k:?}"),
+            }
         }
     }
 }

@@ -1,6 +1,6 @@
 //! Natural cubic splines: against SciPy's `CubicSpline` with natural ends
 //! (`core/tests/data/natural_spline_reference.json`, written by
-//! `scripts/natural_spline_reference.py`), and their properties: through every point, C² at the
+//! `scripts/natural_spline_reference.py`, curvature included), and their properties: through every point, C² at the
 //! joins, a point that moves every arc, and the file.
 
 use std::path::Path;
@@ -65,6 +65,17 @@ fn arcs_agree_with_scipy() {
                 dd.x.abs() <= tolerance && dd.y.abs() <= tolerance,
                 "{name}: arc {arc}, u = {u}: derivative {:?}, SciPy {dwant:?}",
                 e.derivative
+            );
+            // The curvature from SciPy's first and second derivatives: the core's frame.
+            let kwant = number(&s[6]);
+            let k = c
+                .frame(arc, u)
+                .expect("a valid arc and u")
+                .expect("a moving point")
+                .curvature;
+            assert!(
+                (k - kwant).abs() <= 1e-9 * kwant.abs().max(1e-6),
+                "{name}: arc {arc}, u = {u}: curvature {k}, SciPy {kwant}"
             );
             // The weights of every point make the same point.
             let (x, y) = e
