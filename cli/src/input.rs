@@ -3,7 +3,7 @@
 use std::fmt;
 use std::path::Path;
 
-use curvelab_core::{ArcSampling, Curve, CurveKind, Step, MAX_CSV_BYTES};
+use curvelab_core::{ArcSampling, Curve, CurveKind, Spacing, Step, MAX_CSV_BYTES};
 
 /// What a command needs from its arguments to turn a file into a curve.
 #[derive(Debug, Clone, Copy, Default)]
@@ -147,4 +147,13 @@ pub(crate) fn parse_step(text: &str) -> Result<Step, String> {
         .parse()
         .map_err(|_| format!("\"{text}\" is not a number"))?;
     Step::new(dt).map_err(|e| e.to_string())
+}
+
+/// Reads `--by-length`'s spacing: a positive number of canvas units.
+pub(crate) fn parse_spacing(text: &str) -> Result<Spacing, String> {
+    let ds: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("\"{text}\" is not a number"))?;
+    Spacing::new(ds).map_err(|e| e.to_string())
 }

@@ -176,3 +176,52 @@ fn a_catmull_rom_file_is_sampled_with_its_own_alpha() {
         "α = 0 and α = ½ make different curves"
     );
 }
+
+#[test]
+fn by_length_places_the_samples_one_spacing_apart_along_the_curve() {
+    let path = "../../examples/fig4-bezier-1.csv";
+    let out = curvelab(&["sample", path, "--by-length", "50"]);
+    assert!(out.status.success(), "stderr {}", text(&out.stderr));
+    let rows: Vec<Vec<f64>> = text(&out.stdout)
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().expect("number")).collect())
+        .collect();
+    // A line 781 units long: a sample every 50 units and one at its end.
+    let (first, last) = (&rows[0], &rows[rows.len() - 1]);
+    let length = ((last[2] - first[2]).powi(2) + (last[3] - first[3]).powi(2)).sqrt();
+    assert_eq!(rows.len(), (length / 50.0).ceil() as usize + 1, "{length}");
+    for pair in rows.windows(2).take(rows.len() - 2) {
+        let gap = ((pair[1][2] - pair[0][2]).powi(2) + (pair[1][3] - pair[0][3]).powi(2)).sqrt();
+        assert!((gap - 50.0).abs() < 1e-9, "{pair:?}: {gap}");
+    }
+    assert_eq!(last[1], 1.0);
+}
+
+#[test]
+fn by_length_refuses_a_spacing_that_is_no_length_and_a_step_beside_it() {
+    let out = curvelab(&["sample", "figure8-hermite-n.csv", "--by-length=0"]);
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("not a positive length"),
+        "{}",
+        text(&out.stderr)
+    );
+    let out = curvelab(&[
+        "sample",
+        "figure8-hermite-n.csv",
+        "--by-length",
+        "5",
+        "--step",
+        "0.1",
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+    // Too fine for the sample limit: said before anything is computed.
+    let out = curvelab(&["sample", "figure8-hermite-n.csv", "--by-length", "1e-6"]);
+    assert!(!out.status.success());
+    assert!(
+        text(&out.stderr).contains("at most"),
+        "{}",
+        text(&out.stderr)
+    );
+}

@@ -506,6 +506,16 @@ impl Curve {
         Ok(before + length::arc_length(self, arc, t))
     }
 
+    /// The `count` values of t (at least 2: 0 and 1) at which `arc` is cut into pieces of equal
+    /// length: where evenly spaced samples lie (see the module `length`).
+    ///
+    /// # Errors
+    /// [`Error::NoSuchArc`] for an arc past the last.
+    pub fn even_ts(&self, arc: usize, count: usize) -> Result<Vec<f64>> {
+        self.check(arc, 0.0)?;
+        Ok(length::even_ts(self, arc, count))
+    }
+
     /// The length of the whole curve, every arc from t = 0 to 1.
     pub fn length(&self) -> f64 {
         (0..self.arc_count())

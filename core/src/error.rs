@@ -49,6 +49,9 @@ pub enum Error {
     /// A sampling step outside the allowed range.
     #[error("the step Δt = {0} is outside the allowed range 0.0001 … 1")]
     BadStep(f64),
+    /// A spacing along the curve that is not a positive length.
+    #[error("the spacing Δs = {0} is not a positive length")]
+    BadSpacing(f64),
     /// A request that would produce more samples than one call may.
     #[error("that would make {requested} curve samples; at most {limit} are allowed in one go")]
     TooManySamples {
@@ -212,6 +215,7 @@ impl Error {
             Self::TooManyPoints { .. } => Code::TooManyPoints,
             Self::NonFinite { .. } => Code::NonFinite,
             Self::BadStep(_) => Code::BadStep,
+            Self::BadSpacing(_) => Code::BadSpacing,
             Self::TooManySamples { .. } => Code::TooManySamples,
             Self::NoCurveType => Code::NoCurveType,
             Self::MissingVector { .. } => Code::MissingVector,
@@ -258,6 +262,7 @@ impl Error {
             ],
             Self::NonFinite { index } => vec![("index", (*index).into())],
             Self::BadStep(dt) => vec![("dt", (*dt).into())],
+            Self::BadSpacing(ds) => vec![("ds", (*ds).into())],
             Self::TooManySamples { requested, limit } => {
                 vec![
                     ("requested", (*requested).into()),

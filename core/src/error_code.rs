@@ -116,6 +116,8 @@ codes! {
     ConstructionTooLarge = "curve.construction-too-large",
     /// A Δt outside its range.
     BadStep = "sample.bad-step",
+    /// A Δs that is not a positive length.
+    BadSpacing = "sample.bad-spacing",
     /// Too many samples in one call.
     TooManySamples = "sample.too-many",
     /// A file without a `# curve:` line, read without a chosen type.

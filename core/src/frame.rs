@@ -49,7 +49,7 @@ pub(crate) fn frame(point: Point, d1: Vec2, d2: Vec2, size: f64) -> Option<Frame
     } else {
         1.0
     };
-    if !(speed > 1e-12 * size) || !d2.x.is_finite() || !d2.y.is_finite() {
+    if speed.is_nan() || speed <= 1e-12 * size || !d2.x.is_finite() || !d2.y.is_finite() {
         return None;
     }
     let tangent = Vec2::new(d1.x / speed, d1.y / speed);

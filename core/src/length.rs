@@ -50,6 +50,139 @@ pub(crate) fn arc_length(curve: &Curve, arc: usize, t: f64) -> f64 {
     adaptive(&speed, 0.0, t, gauss(&speed, 0.0, t), 0)
 }
 
+/// The `count` values of t (≥ 2) that cut a valid `arc` into `count − 1` pieces of equal length,
+/// from exactly 0 to exactly 1, in order: where samples spaced evenly along the curve lie. An arc
+/// of no length (all its points in one place) gets equal steps in t.
+pub(crate) fn even_ts(curve: &Curve, arc: usize, count: usize) -> Vec<f64> {
+    let m = count.max(2) - 1;
+    let table = Table::new(curve, arc, m);
+    if table.total().is_nan() || table.total() <= 0.0 || !table.total().is_finite() {
+        return (0..=m).map(|i| table.grid(i)).collect();
+    }
+    let total = table.total();
+    let mut out = table.ts_at((1..m).map(|k| total * (k as f64 / m as f64)));
+    out.insert(0, 0.0);
+    out.push(1.0);
+    out
+}
+
+/// The values of t of a valid `arc` at the lengths `0, Δs, 2Δs, …` along it, and 1 at its end
+/// (the last piece is shorter, as the last step of [`step_ts`](crate::step_ts) is): samples `ds`
+/// apart along the curve. `grid` steps of t bracket the search (see [`Table`]).
+pub(crate) fn length_step_ts(curve: &Curve, arc: usize, ds: f64, grid: usize) -> Vec<f64> {
+    let table = Table::new(curve, arc, grid.max(1));
+    let total = table.total();
+    // The last multiple of Δs that is not the end itself (within rounding).
+    let steps = if total > 0.0 && total.is_finite() {
+        ((total / ds) * (1.0 - 1e-12)).ceil() as usize
+    } else {
+        1
+    };
+    let mut out = table.ts_at((1..steps).map(|k| k as f64 * ds));
+    out.insert(0, 0.0);
+    out.push(1.0);
+    out
+}
+
+/// An arc's length measured on a grid of equal steps in t, for finding the t at a length.
+struct Table<'a> {
+    curve: &'a Curve,
+    arc: usize,
+    /// How many equal steps in t the grid has.
+    steps: usize,
+    /// `cum[i]` = `s(t_i)`, the length up to the grid's i-th t.
+    cum: Vec<f64>,
+}
+
+impl<'a> Table<'a> {
+    fn new(curve: &'a Curve, arc: usize, steps: usize) -> Self {
+        let mut t = Table {
+            curve,
+            arc,
+            steps,
+            cum: Vec::with_capacity(steps + 1),
+        };
+        t.cum.push(0.0);
+        for i in 0..steps {
+            let piece = t.integral(t.grid(i), t.grid(i + 1));
+            t.cum.push(t.cum[i] + piece);
+        }
+        t
+    }
+
+    fn steps(&self) -> usize {
+        self.steps
+    }
+
+    fn grid(&self, i: usize) -> f64 {
+        if i >= self.steps() {
+            1.0
+        } else {
+            i as f64 / self.steps() as f64
+        }
+    }
+
+    fn total(&self) -> f64 {
+        self.cum[self.steps()]
+    }
+
+    fn speed(&self, u: f64) -> f64 {
+        self.curve.derivative_unchecked(self.arc, u).length()
+    }
+
+    fn integral(&self, a: f64, b: f64) -> f64 {
+        let f = |u: f64| self.speed(u);
+        adaptive(&f, a, b, gauss(&f, a, b), 0)
+    }
+
+    /// The t at each of the increasing `targets` (lengths in (0, total)): in the grid step that
+    /// holds it, Newton's method on `s(t) − target` (its derivative is the speed), bracketed by
+    /// the step and bisecting where the speed vanishes, to a relative 1e-12 of the arc's length.
+    fn ts_at(&self, targets: impl Iterator<Item = f64>) -> Vec<f64> {
+        let tolerance = 1e-12 * self.total();
+        let mut out = Vec::new();
+        let mut i = 0;
+        for target in targets {
+            while i + 1 < self.steps() && self.cum[i + 1] < target {
+                i += 1;
+            }
+            let a = self.grid(i);
+            let (mut lo, mut hi) = (a, self.grid(i + 1));
+            let (base, span) = (self.cum[i], self.cum[i + 1] - self.cum[i]);
+            // Start where the length would be if the speed were constant over the step.
+            let mut t = if span > 0.0 {
+                lo + (hi - lo) * ((target - base) / span).clamp(0.0, 1.0)
+            } else {
+                lo
+            };
+            for step in 0..MAX_SEARCH {
+                let miss = base + if t > a { self.integral(a, t) } else { 0.0 } - target;
+                if miss.abs() <= tolerance || hi - lo <= 4.0 * f64::EPSILON {
+                    break;
+                }
+                if miss > 0.0 {
+                    hi = t;
+                } else {
+                    lo = t;
+                }
+                let v = self.speed(t);
+                let newton = t - miss / v;
+                t = if step < NEWTON_STEPS && v > 0.0 && newton > lo && newton < hi {
+                    newton
+                } else {
+                    0.5 * (lo + hi)
+                };
+            }
+            out.push(t);
+        }
+        out
+    }
+}
+
+/// How many Newton steps find one t before bisection takes over, and how many steps in all.
+const NEWTON_STEPS: u32 = 8;
+const MAX_SEARCH: u32 = 200;
+
 #[cfg(test)]
 mod tests {
     use crate::{Curve, CurveKind, Point};
@@ -102,6 +235,46 @@ mod tests {
             (c.length() - chords).abs() < 1e-6 * chords,
             "{} vs {chords}",
             c.length()
+        );
+    }
+
+    #[test]
+    fn even_ts_cut_an_arc_into_pieces_of_one_length() {
+        // A cubic Bézier that runs slowly at its start and fast at its end: uneven in t.
+        let c = curve(
+            CurveKind::Bezier3,
+            &[(0.0, 0.0), (10.0, 5.0), (20.0, 300.0), (600.0, 400.0)],
+        );
+        for count in [2, 3, 11, 101] {
+            let ts = super::even_ts(&c, 0, count);
+            assert_eq!(ts.len(), count);
+            assert_eq!((ts[0], ts[count - 1]), (0.0, 1.0));
+            let total = c.length();
+            for (k, &t) in ts.iter().enumerate() {
+                let want = total * k as f64 / (count - 1) as f64;
+                let got = c.length_to(0, t).unwrap();
+                assert!(
+                    (got - want).abs() <= 1e-11 * total,
+                    "{count}: k = {k}, t = {t}: {got} vs {want}"
+                );
+            }
+            assert!(ts.windows(2).all(|w| w[0] < w[1]), "{ts:?}");
+        }
+    }
+
+    #[test]
+    fn even_ts_pass_a_cusp_and_a_point_that_does_not_move() {
+        let cusp = curve(
+            CurveKind::Bezier3,
+            &[(0.0, 0.0), (300.0, 300.0), (0.0, 300.0), (300.0, 0.0)],
+        );
+        let ts = super::even_ts(&cusp, 0, 5);
+        // Symmetric: the middle one is the cusp at ½.
+        assert!((ts[2] - 0.5).abs() < 1e-9, "{ts:?}");
+        let still = curve(CurveKind::Bezier2, &[(5.0, 5.0), (5.0, 5.0), (5.0, 5.0)]);
+        assert_eq!(
+            super::even_ts(&still, 0, 5),
+            vec![0.0, 0.25, 0.5, 0.75, 1.0]
         );
     }
 }

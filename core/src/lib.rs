@@ -78,6 +78,7 @@ pub use render::{
 };
 pub use render::{UiRole, UI_ROLES};
 pub use sample::{
-    sample, sample_arcs_into, sample_into, step_ts, step_ts_from, ArcSampling, Sample, Step,
+    sample, sample_arcs_into, sample_by_length, sample_into, step_ts, step_ts_from, ArcSampling,
+    Sample, Spacing, Step,
 };
 pub use summary::{summary_csv, SummaryLine, SUMMARY_HEADER};

@@ -1,10 +1,11 @@
-//! Sampling arcs at `t_k = k·Δt`, ending at exactly t = 1.
+//! Sampling arcs at `t_k = k·Δt`, ending at exactly t = 1, or as many samples spaced evenly
+//! along the arc's length.
 
 use std::ops::Range;
 
 use crate::checked::checked_number;
 use crate::curve::check_t;
-use crate::{Curve, Error, Point, Result, MAX_SAMPLES};
+use crate::{length, Curve, Error, Point, Result, MAX_SAMPLES};
 
 /// One computed point of the curve: which arc, at which t, and where.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -78,6 +79,67 @@ impl Step {
 
 checked_number!(Step(f64), default Step::DEFAULT);
 
+/// A validated spacing Δs along the curve, in canvas units: a positive finite length.
+#[derive(Debug, Clone, Copy, PartialEq, PartialOrd, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "f64", into = "f64")]
+pub struct Spacing(f64);
+
+impl Spacing {
+    /// The spacing `ds`.
+    ///
+    /// # Errors
+    /// [`Error::BadSpacing`] unless `ds` is a finite number above 0.
+    pub fn new(ds: f64) -> Result<Self> {
+        if ds.is_finite() && ds > 0.0 {
+            Ok(Self(ds))
+        } else {
+            Err(Error::BadSpacing(ds))
+        }
+    }
+
+    /// The spacing as a number.
+    pub fn get(self) -> f64 {
+        self.0
+    }
+}
+
+checked_number!(Spacing(f64), default Spacing(10.0));
+
+/// Samples every arc of `curve` at equal steps in length: at the lengths `0, Δs, 2Δs, …` along
+/// each arc and at its end (the last piece of an arc is shorter, as the last step of
+/// [`step_ts`] is), each sample with its arc and t. The dots lie `Δs` apart along the curve
+/// where sampling at equal steps in t bunches them up and spreads them out.
+///
+/// # Errors
+/// [`Error::TooManySamples`] when the arcs are so long for `ds` that the samples would exceed
+/// [`MAX_SAMPLES`] (checked from the arcs' lengths before any sample is placed).
+pub fn sample_by_length(curve: &Curve, ds: Spacing) -> Result<Vec<Sample>> {
+    let counts: Vec<f64> = (0..curve.arc_count())
+        .map(|arc| (length::arc_length(curve, arc, 1.0) / ds.0).ceil() + 1.0)
+        .collect();
+    let total: f64 = counts.iter().sum();
+    if total.is_nan() || total > MAX_SAMPLES as f64 {
+        return Err(Error::TooManySamples {
+            requested: if total.is_finite() {
+                total as usize
+            } else {
+                usize::MAX
+            },
+            limit: MAX_SAMPLES,
+        });
+    }
+    let sampling: Vec<ArcSampling> = counts
+        .iter()
+        .enumerate()
+        .map(|(arc, &count)| {
+            // A bracket for each few samples: enough to start each search close by.
+            let grid = ((count as usize) / 4).clamp(8, 4096);
+            ArcSampling::Ts(length::length_step_ts(curve, arc, ds.0, grid))
+        })
+        .collect();
+    sample(curve, &sampling)
+}
+
 /// The parameters `0, Δt, 2Δt, …` below 1, then exactly 1.
 ///
 /// Each `t_k` is computed from `k`, never accumulated. When Δt is a short
@@ -119,13 +181,17 @@ pub fn step_ts_from(from: f64, step: Step) -> Result<Vec<f64>> {
     Ok(ts)
 }
 
-/// How one arc is sampled. In JSON: `{"step": 0.01}` or `{"ts": [0, 0.5, 1]}`.
+/// How one arc is sampled. In JSON: `{"step": 0.01}`, `{"even": 0.01}` or `{"ts": [0, 0.5, 1]}`.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "lowercase")]
 pub enum ArcSampling {
     /// At `0, Δt, 2Δt, …, 1`, see [`step_ts`].
     Step(Step),
+    /// As many samples as [`ArcSampling::Step`] with this Δt takes, spaced evenly along the arc:
+    /// equal steps Δs in length instead of equal steps in t (see [`Curve::even_ts`]), so that
+    /// the same number of dots shows where the curve runs fast and where slowly.
+    Even(Step),
     /// At these values of t, in this order (replaying a file's `C` rows);
     /// each must be a number in [0, 1].
     Ts(Vec<f64>),
@@ -230,7 +296,7 @@ fn total(curve: &Curve, sampling: &[ArcSampling]) -> Result<usize> {
     }
     let total = (0..arcs)
         .map(|arc| match pick(sampling, arc) {
-            ArcSampling::Step(step) => step.count(),
+            ArcSampling::Step(step) | ArcSampling::Even(step) => step.count(),
             ArcSampling::Ts(ts) => ts.len(),
         })
         .fold(0usize, usize::saturating_add);
@@ -260,9 +326,14 @@ fn for_arcs(
     mut emit: impl FnMut(usize, &[f64], &[Point]),
 ) {
     let mut cached: Option<(Step, Vec<f64>)> = None;
+    let mut even: Vec<f64>;
     let mut pts = Vec::new();
     for arc in arcs {
         let ts: &[f64] = match pick(sampling, arc) {
+            ArcSampling::Even(step) => {
+                even = length::even_ts(curve, arc, step.count());
+                &even
+            }
             ArcSampling::Step(step) => {
                 if cached.as_ref().is_none_or(|(s, _)| s != step) {
                     cached = Some((*step, step_ts(*step)));
@@ -294,6 +365,59 @@ mod tests {
         );
     }
     use crate::{CurveKind, MAX_POINTS};
+
+    #[test]
+    fn samples_by_length_are_one_spacing_apart_along_each_arc() {
+        let c = figure8();
+        let samples = sample_by_length(&c, Spacing::new(7.5).unwrap()).unwrap();
+        for arc in 0..c.arc_count() {
+            let own: Vec<&Sample> = samples.iter().filter(|s| s.arc == arc).collect();
+            assert_eq!((own[0].t, own[own.len() - 1].t), (0.0, 1.0), "arc {arc}");
+            let lengths: Vec<f64> = own.iter().map(|s| c.length_to(arc, s.t).unwrap()).collect();
+            let before = c.length_to(arc, 0.0).unwrap();
+            for (k, s) in lengths[..lengths.len() - 1].iter().enumerate() {
+                assert!(
+                    (s - before - 7.5 * k as f64).abs() < 1e-9,
+                    "arc {arc}, k = {k}: {s}"
+                );
+            }
+            let last = lengths[lengths.len() - 1] - lengths[lengths.len() - 2];
+            assert!(
+                last > 0.0 && last <= 7.5 + 1e-9,
+                "arc {arc}: last piece {last}"
+            );
+        }
+        assert!(matches!(Spacing::new(0.0), Err(Error::BadSpacing(_))));
+        assert!(matches!(Spacing::new(f64::NAN), Err(Error::BadSpacing(_))));
+        assert!(matches!(
+            sample_by_length(&c, Spacing::new(1e-9).unwrap()),
+            Err(Error::TooManySamples { .. })
+        ));
+    }
+
+    #[test]
+    fn even_sampling_takes_as_many_samples_as_its_step() {
+        let c = figure8();
+        let step = Step::new(0.05).unwrap();
+        let even = sample(&c, &[ArcSampling::Even(step)]).unwrap();
+        let by_t = sample(&c, &[ArcSampling::Step(step)]).unwrap();
+        assert_eq!(even.len(), by_t.len());
+        // The gaps between neighbours of one arc are equal along the curve, not in t.
+        let arc0: Vec<f64> = even
+            .iter()
+            .filter(|s| s.arc == 0)
+            .map(|s| c.length_to(0, s.t).unwrap())
+            .collect();
+        let gap = arc0[1] - arc0[0];
+        assert!(
+            arc0.windows(2).all(|w| (w[1] - w[0] - gap).abs() < 1e-9),
+            "{arc0:?}"
+        );
+        let mut flat = Vec::new();
+        sample_into(&c, &[ArcSampling::Even(step)], &mut flat).unwrap();
+        assert_eq!(flat.len(), 4 * even.len());
+        assert_eq!(flat[1..4], [even[0].t, even[0].point.x, even[0].point.y]);
+    }
 
     fn figure8() -> Curve {
         // Six points with their vectors: five Hermite arcs.

@@ -95,6 +95,7 @@ pub fn error_samples() -> Vec<Value> {
         },
         Error::NonFinite { index: 3 },
         Error::BadStep(1.5),
+        Error::BadSpacing(-2.0),
         Error::TooManySamples {
             requested: 2_000_000,
             limit: 1_000_000,

@@ -48,6 +48,7 @@ export const errorsEn = {
   "error.curve.construction-too-large":
     "the de Casteljau construction is shown for up to {limit} control points, but this curve has {points}",
   "error.sample.bad-step": "the step Δt = {dt} is outside the allowed range 0.0001 … 1",
+  "error.sample.bad-spacing": "the spacing Δs = {ds} is not a positive length",
   "error.sample.too-many":
     "that would make {requested} curve samples; at most {limit} are allowed in one go",
   "error.file.no-curve-type":

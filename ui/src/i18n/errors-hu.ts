@@ -47,6 +47,7 @@ export const errorsHu: Record<ErrorKey, string> = {
   "error.curve.construction-too-large":
     "a de Casteljau-szerkesztés legfeljebb {limit} kontrollpontig jelenik meg, ennek a görbének viszont {points} van",
   "error.sample.bad-step": "a Δt = {dt} lépésköz kívül esik a megengedett 0,0001 … 1 tartományon",
+  "error.sample.bad-spacing": "a Δs = {ds} távolság nem pozitív hossz",
   "error.sample.too-many":
     "ez {requested} mintapontot jelentene; egyszerre legfeljebb {limit} engedélyezett",
   "error.file.no-curve-type":

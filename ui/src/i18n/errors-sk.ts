@@ -48,6 +48,7 @@ export const errorsSk: Record<ErrorKey, string> = {
   "error.curve.construction-too-large":
     "konštrukcia de Casteljau sa zobrazuje najviac pre {limit} riadiacich bodov, táto krivka ich má {points}",
   "error.sample.bad-step": "krok Δt = {dt} je mimo povoleného rozsahu 0,0001 … 1",
+  "error.sample.bad-spacing": "rozostup Δs = {ds} nie je kladná dĺžka",
   "error.sample.too-many":
     "počet vzoriek krivky by bol {requested}; naraz ich môže byť najviac {limit}",
   "error.file.no-curve-type":
