@@ -19,8 +19,8 @@ use crate::ops::review::{
 };
 use crate::ops::{
     BasisRequest, BasisTable, CheckRequest, Checked, ConstructionDto, EvalRequest, Evaluation,
-    ExerciseDto, ExerciseFile, GenerateRequest, ImageRequest, ImportText, KindInfo, MakeRequest,
-    OpenedExercise, Preset, SaveExerciseRequest, SettingInfo, StepFrom,
+    ExerciseDto, ExerciseFile, FrameDto, GenerateRequest, ImageRequest, ImportText, KindInfo,
+    MakeRequest, OpenedExercise, Preset, SaveExerciseRequest, SettingInfo, StepFrom,
 };
 
 /// The checked-in file, from the repository root.
@@ -48,7 +48,7 @@ pub fn typescript() -> String {
         CurveKind, CurveFamily, ArcRule, PartNames, Setting, Step, ArcSampling, Comparison, Quoted, Arg,
         ErrorKind, AppError,
         CurveSettings, CurveDto, Chosen, OpenedProject, OpenFileRequest, ExportRequest, DirtyRequest,
-        SettingInfo, KindInfo, StepFrom, EvalRequest, Evaluation, ConstructionDto, BasisRequest, BasisTable,
+        SettingInfo, KindInfo, StepFrom, EvalRequest, Evaluation, FrameDto, ConstructionDto, BasisRequest, BasisTable,
         ImportText, Preset, ImageRequest,
         ExerciseDto, GenerateRequest, CheckRequest, Checked, MakeRequest, SaveExerciseRequest,
         ExerciseFile, OpenedExercise,

@@ -116,6 +116,8 @@ class Ui {
   private readonly loop: Loop;
   private indices = true;
   private construction = false;
+  /** The moving frame and osculating circle at the current sample are drawn. */
+  private curvature = false;
   private snapGrid = false;
   private hovered: number | null = null;
   private evaluation: Evaluation | null = null;
@@ -164,8 +166,9 @@ class Ui {
       overlay: () => {
         const c = m.current();
         return {
-          current: c && m.simState !== "done" ? c : c && this.construction ? c : null,
+          current: c && (m.simState !== "done" || this.construction || this.curvature) ? c : null,
           construction: this.construction ? this.evaluation : null,
+          frame: this.curvature ? this.evaluation : null,
         };
       },
     });
@@ -453,12 +456,11 @@ class Ui {
       },
       construction: (v) => {
         this.construction = v;
-        this.evaluation = null;
-        this.evalKey = "";
-        this.requestEval();
-        this.scene.invalidateOverlay();
-        this.updateWeights();
-        this.loop.wake();
+        this.evaluationWanted();
+      },
+      curvature: (v) => {
+        this.curvature = v;
+        this.evaluationWanted();
       },
       snapGrid: (v) => {
         this.snapGrid = v;
@@ -497,8 +499,18 @@ class Ui {
 
   // ---- construction --------------------------------------------------------------------------
 
+  /** The construction or the frame was switched on or off: the evaluation is asked for again. */
+  private evaluationWanted(): void {
+    this.evaluation = null;
+    this.evalKey = "";
+    this.requestEval();
+    this.scene.invalidateOverlay();
+    this.updateWeights();
+    this.loop.wake();
+  }
+
   private requestEval(): void {
-    if (!this.construction || this.evalBusy) return;
+    if (!(this.construction || this.curvature) || this.evalBusy) return;
     const m = this.model;
     const c = m.current();
     if (!c || !m.complete) return;

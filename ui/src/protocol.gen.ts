@@ -54,9 +54,9 @@ export type Setting = "alpha" | "tension";
 export type Step = number;
 
 /**
- * How one arc is sampled. In JSON: `{"step": 0.01}` or `{"ts": [0, 0.5, 1]}`.
+ * How one arc is sampled. In JSON: `{"step": 0.01}`, `{"even": 0.01}` or `{"ts": [0, 0.5, 1]}`.
  */
-export type ArcSampling = { "step": Step } | { "ts": Array<number> };
+export type ArcSampling = { "step": Step } | { "even": Step } | { "ts": Array<number> };
 
 /**
  * How close a submission's curve is to the key's, in canvas units.
@@ -332,7 +332,36 @@ length: number,
 /**
  * The length of the whole curve.
  */
-totalLength: number, };
+totalLength: number, 
+/**
+ * The tangent, normal, curvature and osculating circle here; null where the curve stops.
+ */
+frame: Frame | null, };
+
+/**
+ * The moving frame at one point of the curve (`curvelab_core::Frame`), as the UI draws it.
+ */
+export type Frame = { 
+/**
+ * The unit tangent, the direction of increasing t.
+ */
+tangent: [number, number], 
+/**
+ * The unit normal, the tangent turned a quarter to the left.
+ */
+normal: [number, number], 
+/**
+ * The signed curvature κ (1 / canvas units), positive turning left (counter-clockwise).
+ */
+curvature: number, 
+/**
+ * The radius of curvature 1/|κ|; null where the curve is straight.
+ */
+radius: number | null, 
+/**
+ * The centre of the osculating circle; null where the curve is straight.
+ */
+centre: [number, number] | null, };
 
 /**
  * [`Construction`] with every point and vector as `[x, y]`, as the UI draws it.

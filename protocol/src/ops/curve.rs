@@ -1,7 +1,8 @@
 //! The curve operations: the kinds, sampling and evaluation.
 
 use curvelab_core::{
-    basis, step_ts_from, ArcRule, Construction, CurveFamily, CurveKind, PartNames, Setting, Step,
+    basis, step_ts_from, ArcRule, Construction, CurveFamily, CurveKind, Frame, PartNames, Setting,
+    Step,
 };
 use serde::{Deserialize, Serialize};
 use ts_rs::TS;
@@ -159,6 +160,37 @@ pub struct Evaluation {
     length: f64,
     /// The length of the whole curve.
     total_length: f64,
+    /// The tangent, normal, curvature and osculating circle here; null where the curve stops.
+    frame: Option<FrameDto>,
+}
+
+/// The moving frame at one point of the curve (`curvelab_core::Frame`), as the UI draws it.
+#[derive(Debug, Clone, Serialize, TS)]
+#[serde(rename_all = "camelCase")]
+#[ts(rename = "Frame")]
+pub struct FrameDto {
+    /// The unit tangent, the direction of increasing t.
+    tangent: Xy,
+    /// The unit normal, the tangent turned a quarter to the left.
+    normal: Xy,
+    /// The signed curvature κ (1 / canvas units), positive turning left (counter-clockwise).
+    curvature: f64,
+    /// The radius of curvature 1/|κ|; null where the curve is straight.
+    radius: Option<f64>,
+    /// The centre of the osculating circle; null where the curve is straight.
+    centre: Option<Xy>,
+}
+
+impl From<Frame> for FrameDto {
+    fn from(f: Frame) -> Self {
+        Self {
+            tangent: [f.tangent.x, f.tangent.y],
+            normal: [f.normal.x, f.normal.y],
+            curvature: f.curvature,
+            radius: f.circle.map(|c| c.radius),
+            centre: f.circle.map(|c| xy(c.centre)),
+        }
+    }
 }
 
 /// The point, derivative, basis weights and construction of one arc at t.
@@ -190,6 +222,7 @@ pub fn eval_curve(request: EvalRequest) -> CmdResult<Evaluation> {
         r_points: curve.r_points().into_iter().map(xy).collect(),
         length: curve.length_to(request.arc, request.t)?,
         total_length: curve.length(),
+        frame: curve.frame(request.arc, request.t)?.map(FrameDto::from),
     })
 }
 

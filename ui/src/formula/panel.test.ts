@@ -3,13 +3,13 @@ import type { CurveId, Evaluation, Xy } from "../api";
 import { setLanguage } from "../i18n";
 import { BasisSampler, GRID } from "./basis";
 import { stripStyles } from "./math";
-import { FormulaPanel, type FormulaSource } from "./panel";
+import { curvatureText, FormulaPanel, type FormulaSource } from "./panel";
 
 function page(): Document {
   const doc = document.implementation.createHTMLDocument("t");
   doc.body.innerHTML = `
     <div id="formula-general"></div><p id="formula-degree"></p><p id="formula-live-label"></p>
-    <div id="formula-live"></div><p id="formula-length"></p><p id="basis-caption"></p><canvas id="basis-plot"></canvas>
+    <div id="formula-live"></div><p id="formula-length"></p><p id="formula-curvature"></p><p id="basis-caption"></p><canvas id="basis-plot"></canvas>
     <p id="formula-about"></p>`;
   return doc;
 }
@@ -31,6 +31,7 @@ function fakeCore(calls: { n: number; points?: number[] }) {
       // The core's lengths (here made up): from the start to the point, and in all.
       length: 1234.56 * t,
       totalLength: 1234.56,
+      frame: null,
     };
   };
 }
@@ -154,6 +155,7 @@ describe("FormulaPanel, what it teaches", () => {
       rPoints: [],
       length: 0,
       totalLength: 0,
+      frame: null,
     });
     const expected = {
       en: "At t = 0.5, arc j = 1:",
@@ -257,5 +259,53 @@ describe("stripStyles", () => {
     expect(
       stripStyles('<math style="display:block math;"><mi style="color:#1F6FEB;">P</mi></math>'),
     ).toBe('<math><mi class="math-point">P</mi></math>');
+  });
+
+  it("says how the curve bends at t: κ, which way, and the osculating circle", () => {
+    const at = (frame: Evaluation["frame"]): Evaluation => ({
+      point: [100, 100],
+      derivative: [50, 0],
+      weights: [],
+      weighted: [],
+      basis: [],
+      construction: { type: "bezier", levels: [] },
+      rPoints: [],
+      length: 0,
+      totalLength: 0,
+      frame,
+    });
+    const left = at({
+      tangent: [1, 0],
+      normal: [0, 1],
+      curvature: 0.0123456,
+      radius: 81.0005,
+      centre: [100, 181.0005],
+    });
+    setLanguage("en");
+    expect(curvatureText(left)).toBe(
+      "Curvature κ = 0.01235, turning left: the osculating circle has radius 81 and centre (100, 181)",
+    );
+    const right = at({
+      tangent: [1, 0],
+      normal: [0, 1],
+      curvature: -0.5,
+      radius: 2,
+      centre: [100, 98],
+    });
+    expect(curvatureText(right)).toContain("κ = −0.5, turning right");
+    expect(
+      curvatureText(
+        at({ tangent: [1, 0], normal: [0, 1], curvature: 0, radius: null, centre: null }),
+      ),
+    ).toMatch(/straight/);
+    expect(curvatureText(at(null))).toMatch(/stops/);
+    // Decimal commas, and a semicolon between the centre's coordinates.
+    setLanguage("sk");
+    expect(curvatureText(left)).toBe(
+      "Krivosť κ = 0,01235, zatáča doľava: oskulačná kružnica má polomer 81 a stred (100; 181)",
+    );
+    setLanguage("hu");
+    expect(curvatureText(right)).toContain("κ = −0,5, jobbra fordul");
+    setLanguage("en");
   });
 });

@@ -49,6 +49,8 @@ export class FormulaPanel {
   private readonly live: HTMLElement;
   /** How long the curve is up to the current point, and in all. */
   private readonly lengthNote: HTMLElement;
+  /** How the curve bends at the current point: κ and the osculating circle. */
+  private readonly curvatureNote: HTMLElement;
   private readonly plot: HTMLCanvasElement;
   private readonly about: HTMLElement;
   private readonly sampler: BasisSampler;
@@ -77,6 +79,7 @@ export class FormulaPanel {
     this.liveLabel = get("formula-live-label");
     this.live = get("formula-live");
     this.lengthNote = get("formula-length");
+    this.curvatureNote = get("formula-curvature");
     this.plot = get("basis-plot") as HTMLCanvasElement;
     this.about = get("formula-about");
     this.sampler = new BasisSampler(evaluate);
@@ -123,6 +126,7 @@ export class FormulaPanel {
       delete this.live.dataset.y;
       this.liveLabel.textContent = tr("formula.none");
       this.lengthNote.textContent = "";
+      this.curvatureNote.textContent = "";
       this.fetchTable();
       this.drawPlot(null);
       return;
@@ -177,6 +181,7 @@ export class FormulaPanel {
         this.live.replaceChildren();
         this.liveLabel.textContent = "";
         this.lengthNote.textContent = "";
+        this.curvatureNote.textContent = "";
       })
       .finally(() => {
         this.busy = false;
@@ -231,6 +236,8 @@ export class FormulaPanel {
       total: fmtNumber(e.ev.totalLength, 1),
     });
     this.lengthNote.dataset.length = String(e.ev.length);
+    this.curvatureNote.textContent = curvatureText(e.ev);
+    this.curvatureNote.dataset.curvature = e.ev.frame ? String(e.ev.frame.curvature) : "";
     this.drawPlot(e.t);
   }
 
@@ -264,4 +271,19 @@ export class FormulaPanel {
       // a canvas without a 2D context (tests): nothing to draw
     }
   }
+}
+
+/** What the curvature line says of `ev`: κ with the way the curve turns and its osculating circle. */
+export function curvatureText(ev: Evaluation): string {
+  const f = ev.frame;
+  if (!f) return tr("formula.stopped");
+  if (f.radius === null || f.centre === null) return tr("formula.straight");
+  const sep = decimalComma() ? "; " : ", ";
+  // κ is small in canvas units (1/r, r in the hundreds): significant digits, not decimals.
+  return tr("formula.curvature", {
+    k: fmtNumber(Number(f.curvature.toPrecision(4)), 8),
+    turn: tr(f.curvature > 0 ? "formula.turn.left" : "formula.turn.right"),
+    r: fmtNumber(f.radius, 1),
+    centre: `(${fmtNumber(f.centre[0], 1)}${sep}${fmtNumber(f.centre[1], 1)})`,
+  });
 }

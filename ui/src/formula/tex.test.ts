@@ -68,6 +68,7 @@ const hermiteHalf: Evaluation = {
   rPoints: [],
   length: 0,
   totalLength: 0,
+  frame: null,
 };
 
 describe("the formula with numbers", () => {
@@ -141,6 +142,7 @@ describe("the formula with numbers", () => {
       rPoints: [],
       length: 0,
       totalLength: 0,
+      frame: null,
     };
     const tex = substitutedTex("bezier-n", 0, 0.5, ev, dot);
     expect(tex.match(/0\.0833\\cdot/g)?.length).toBe(6);
@@ -173,6 +175,7 @@ describe("families", () => {
       rPoints: [],
       length: 0,
       totalLength: 0,
+      frame: null,
     };
     const ts = terms("catmull-rom-n", 2, ev);
     expect(ts.map((x) => x.name)).toEqual(["P_{2}", "P_{3}", "T_{2}", "T_{3}"]);
@@ -197,6 +200,7 @@ describe("families", () => {
       rPoints: [],
       length: 0,
       totalLength: 0,
+      frame: null,
     };
     const ts = terms("natural-n", 0, ev);
     expect(ts.map((x) => x.name)).toEqual(["P_{0}", "P_{1}", "D_{0}", "D_{1}"]);

@@ -23,6 +23,12 @@ export const en = {
   "ui.set": "Set (I)",
   "ui.indices": "Point indices (G)",
   "ui.construction": "Construction",
+  "ui.curvature": "Curvature",
+  "ui.byLength": "Equal steps in length (Δs)",
+  "ui.byLength.title":
+    "Place the samples evenly along the curve, as many as Δt gives, instead of at equal steps in t",
+  "ui.curvature.title":
+    "At the current point: the tangent T, the normal N and the osculating circle, the circle that fits the curve best there",
   "ui.snap": "Snap to grid (10)",
   "ui.hints": "Hints",
   "ui.list": "List (B)",
@@ -215,6 +221,14 @@ export const en = {
   "formula.degree.natural":
     "{arcs} arcs, each a cubic through two points; every D_j depends on every point.",
   "formula.length": "Length of the curve from its start to here: {s} of {total}",
+  "formula.curvature":
+    "Curvature κ = {k}, {turn}: the osculating circle has radius {r} and centre {centre}",
+  "formula.turn.left": "turning left",
+  "formula.turn.right": "turning right",
+  "formula.straight":
+    "Curvature κ = 0: the curve is straight here, and its osculating circle is a line",
+  "formula.stopped":
+    "The curve stops here (its derivative is zero): it has no direction and no curvature",
   "formula.basis": "Basis functions over t ∈ [0, 1]",
   "formula.plotLabel": "Plot of the basis functions; the vertical line marks the current t.",
   "about.hermite":

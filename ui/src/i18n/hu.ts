@@ -24,6 +24,12 @@ export const hu: Catalog = {
   "ui.set": "Beállítás (I)",
   "ui.indices": "Pontindexek (G)",
   "ui.construction": "Szerkesztővonalak",
+  "ui.curvature": "Görbület",
+  "ui.byLength": "Egyenlő lépések ívhosszban (Δs)",
+  "ui.byLength.title":
+    "A mintapontok egyenletesen a görbe mentén, annyi, amennyit a Δt ad, egyenlő t-lépések helyett",
+  "ui.curvature.title":
+    "Az aktuális pontban: a T érintő, az N normális és a simulókör, az a kör, amely ott a legjobban illeszkedik a görbéhez",
   "ui.snap": "Rácshoz igazítás (10)",
   "ui.hints": "Tippek",
   "ui.list": "Lista (B)",
@@ -229,6 +235,11 @@ export const hu: Catalog = {
   "formula.degree.natural":
     "{arcs} ív, mindegyik harmadfokú két pont között; minden D_j az összes ponttól függ.",
   "formula.length": "A görbe hossza az elejétől idáig: {s}, összesen {total}",
+  "formula.curvature": "Görbület κ = {k}, {turn}: a simulókör sugara {r}, középpontja {centre}",
+  "formula.turn.left": "balra fordul",
+  "formula.turn.right": "jobbra fordul",
+  "formula.straight": "Görbület κ = 0: a görbe itt egyenes, a simulóköre egy egyenes",
+  "formula.stopped": "A görbe itt megáll (a deriváltja nulla): nincs iránya és görbülete",
   "formula.basis": "Bázisfüggvények a t ∈ [0, 1] intervallumon",
   "formula.plotLabel": "A bázisfüggvények grafikonja; a függőleges vonal az aktuális t-t jelöli.",
   "about.hermite":

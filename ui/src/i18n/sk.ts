@@ -24,6 +24,12 @@ export const sk: Catalog = {
   "ui.set": "Nastaviť (I)",
   "ui.indices": "Indexy bodov (G)",
   "ui.construction": "Konštrukcia",
+  "ui.curvature": "Krivosť",
+  "ui.byLength": "Rovnaké kroky v dĺžke (Δs)",
+  "ui.byLength.title":
+    "Rozmiestniť vzorky rovnomerne pozdĺž krivky, toľko, koľko dáva Δt, namiesto rovnakých krokov v t",
+  "ui.curvature.title":
+    "V aktuálnom bode: dotyčnica T, normála N a oskulačná kružnica, kružnica, ktorá sa tam krivke prispôsobí najlepšie",
   "ui.snap": "Prichytiť k mriežke (10)",
   "ui.hints": "Tipy",
   "ui.list": "Zoznam (B)",
@@ -225,6 +231,12 @@ export const sk: Catalog = {
   "formula.degree.natural":
     "Oblúkov: {arcs}, každý je kubika medzi dvoma bodmi; každé D_j závisí od všetkých bodov.",
   "formula.length": "Dĺžka krivky od jej začiatku po tento bod: {s} z {total}",
+  "formula.curvature":
+    "Krivosť κ = {k}, {turn}: oskulačná kružnica má polomer {r} a stred {centre}",
+  "formula.turn.left": "zatáča doľava",
+  "formula.turn.right": "zatáča doprava",
+  "formula.straight": "Krivosť κ = 0: krivka je tu rovná a jej oskulačná kružnica je priamka",
+  "formula.stopped": "Krivka sa tu zastaví (jej derivácia je nulová): nemá smer ani krivosť",
   "formula.basis": "Bázové funkcie pre t ∈ [0, 1]",
   "formula.plotLabel": "Graf bázových funkcií; zvislá čiara označuje aktuálne t.",
   "about.hermite":

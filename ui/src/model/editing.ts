@@ -35,8 +35,8 @@ import { copyArc, fitArcs } from "./sampling";
 export interface Plotting {
   /** Where the simulation is. */
   readonly simState: SimState;
-  /** The Δt the slider is at. */
-  readonly step: number;
+  /** How a new arc is sampled: the slider's Δt, in t or along the length. */
+  readonly fill: ArcSampling;
   /** Starts a new animated simulation with the slider's Δt on every arc. */
   startFresh(): void;
   /** Samples with `arcs` and starts: animated from the first sample, or all at once. */
@@ -316,7 +316,7 @@ export class Editing {
     this.selected = null;
     this.events.emit("selection", null);
     this.changed();
-    this.arcs = fitArcs(this.arcs, this.arcTotal, this.plot.step);
+    this.arcs = fitArcs(this.arcs, this.arcTotal, this.plot.fill);
     this.afterStructureChange(false);
   }
 
@@ -336,7 +336,7 @@ export class Editing {
     if (this.points.length > this.required) this.target += 1;
     this.changed();
     this.select((p + 1) * per);
-    this.arcs = fitArcs(this.arcs, this.arcTotal, this.plot.step);
+    this.arcs = fitArcs(this.arcs, this.arcTotal, this.plot.fill);
     this.afterStructureChange(false);
     return null;
   }
@@ -387,7 +387,7 @@ export class Editing {
       .filter((ts) => ts.length > 0)
       .map((ts) => ({ ts: [...ts] }));
     if (this.complete) {
-      void this.plot.startWith(fitArcs(replay, this.arcTotal, this.plot.step), false);
+      void this.plot.startWith(fitArcs(replay, this.arcTotal, this.plot.fill), false);
     } else {
       this.plot.clear();
       this.say(msg("msg.tooFew", { name: opened.name, kind: k.id }));

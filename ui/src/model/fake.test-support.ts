@@ -11,11 +11,15 @@ import { Model } from "./project";
  */
 export const KINDS: KindInfo[] = JSON.parse(kindsJson);
 
-/** The t values of one arc, as the core makes them. */
+/**
+ * The t values of one arc, as the core makes them; evenly along the length is evenly in t here,
+ * where every arc is a straight line run at one speed.
+ */
 export function tsOf(a: ArcSampling): number[] {
   if ("ts" in a) return a.ts;
+  const step = "even" in a ? a.even : a.step;
   const out: number[] = [];
-  for (let k = 0; k * a.step < 1 - 1e-12; k++) out.push(k * a.step);
+  for (let k = 0; k * step < 1 - 1e-12; k++) out.push(k * step);
   out.push(1);
   return out;
 }
@@ -103,6 +107,7 @@ export class FakeBackend implements Backend {
       rPoints: [],
       length: 0,
       totalLength: 0,
+      frame: null,
     };
   }
 }

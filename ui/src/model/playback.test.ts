@@ -96,4 +96,28 @@ describe("Δt recording", () => {
     expect(m.plotted).toBe(21);
     expect(m.simState).toBe("done");
   });
+
+  it("spacing along the length re-samples every arc, keeps the plotted count, and Δt after it", async () => {
+    const { m, b } = model("hermite-n");
+    m.setTarget(3);
+    for (const p of P) m.place(m.next ?? "P", p);
+    await flush();
+    m.advance(30);
+    await m.setSpacing(true);
+    expect(m.byLength).toBe(true);
+    expect(m.arcs).toEqual([{ even: 0.01 }, { even: 0.01 }]);
+    expect(m.plotted, "as many dots, in their new places").toBe(30);
+    expect(m.simState).toBe("running");
+    expect(m.dirty, "the file's samples change").toBe(true);
+    // A Δt change now: the current arc finishes with its spacing, the next takes the new Δt.
+    await m.setStep(0.02);
+    expect(b.stepCalls, "no step_ts along the length").toEqual([]);
+    expect(m.arcs).toEqual([{ even: 0.01 }, { even: 0.02 }]);
+    // Back to equal steps in t, the whole curve at once when it is done.
+    m.advance(1000);
+    await m.setSpacing(false);
+    expect(m.arcs).toEqual([{ step: 0.02 }, { step: 0.02 }]);
+    expect(m.plotted).toBe(m.total);
+    expect(m.simState).toBe("done");
+  });
 });

@@ -1,11 +1,13 @@
 // Playback: the simulation that plots the samples one by one, its play/pause/step controls, the
 // scrubber, and Δt: a change queues behind the one before it and takes effect from the next sample.
+
+import type { ArcSampling } from "../api";
 import type { Backend } from "./backend";
 import type { Editing } from "./editing";
 import type { Emitter } from "./emitter";
 import type { ModelEvents, SimState } from "./events";
 import type { Replot } from "./replot";
-import { arcsAfterStepChange, continueFrom, fitArcs, sampleAt } from "./sampling";
+import { arcsAfterStepChange, continueFrom, fitArcs, sampleAt, uniformArc } from "./sampling";
 
 /** The default Δt of a new simulation. */
 export const DEFAULT_STEP = 0.01;
@@ -17,6 +19,8 @@ export const MAX_STEP = 0.1;
 export class Playback {
   /** The Δt the slider is at. */
   step = DEFAULT_STEP;
+  /** True when the samples are spaced evenly along the length (as many as Δt gives), not in t. */
+  byLength = false;
   /** How many of the samples are plotted. */
   plotted = 0;
   simState: SimState = "idle";
@@ -33,6 +37,11 @@ export class Playback {
 
   private get total(): number {
     return this.plot.total;
+  }
+
+  /** How a new arc is sampled: the slider's Δt, in t or along the length. */
+  get fill(): ArcSampling {
+    return uniformArc(this.step, this.byLength);
   }
 
   /** New samples arrived: animated from the first sample, or all at once. */
@@ -150,12 +159,47 @@ export class Playback {
     return this.stepChain;
   }
 
+  /**
+   * Spaces the samples evenly along the length (`byLength`) or in t, as many as Δt gives either
+   * way: every arc is sampled again at once and as many samples stay plotted, so the same dots
+   * move to their new places.
+   */
+  setSpacing(byLength: boolean): Promise<void> {
+    this.byLength = byLength;
+    this.stepChain = this.stepChain.then(() => this.applySpacing(byLength));
+    return this.stepChain;
+  }
+
+  private async applySpacing(byLength: boolean): Promise<void> {
+    if (byLength !== this.byLength || this.simState === "idle") return;
+    const edit = this.edit;
+    edit.arcs = fitArcs([], edit.arcTotal, this.fill);
+    edit.markDirty();
+    if (this.simState === "done") {
+      await this.plot.startWith(edit.arcs, true);
+      return;
+    }
+    const gen = this.plot.generation;
+    this.resampling = true;
+    try {
+      // Every sample moves (none is kept), and as many stay plotted.
+      const ok = await this.plot.fetch(gen);
+      if (!ok) return;
+      this.plotted = Math.min(this.plotted, this.total);
+      this.events.emit("samples", undefined);
+    } catch (e) {
+      edit.say({ error: e }, "error");
+    } finally {
+      if (gen === this.plot.generation) this.resampling = false;
+    }
+  }
+
   private async applyStep(step: number): Promise<void> {
     if (step !== this.step) return; // a later change is queued
     if (this.simState === "idle") return;
     const edit = this.edit;
     if (this.simState === "done") {
-      edit.arcs = fitArcs([], edit.arcTotal, step);
+      edit.arcs = fitArcs([], edit.arcTotal, this.fill);
       edit.markDirty();
       await this.plot.startWith(edit.arcs, true);
       return;
@@ -164,11 +208,12 @@ export class Playback {
     this.resampling = true;
     try {
       const samples = this.plot.samples;
-      const from = continueFrom(samples, this.plotted);
+      // Spaced along the length, the current arc finishes with the spacing it has.
+      const from = this.byLength ? null : continueFrom(samples, this.plotted);
       const tail = from === null ? null : await this.backend.stepTs(from, step);
       if (gen !== this.plot.generation) return;
-      const arcs = arcsAfterStepChange(edit.arcs, samples, this.plotted, step, tail);
-      edit.arcs = fitArcs(arcs, edit.arcTotal, step);
+      const arcs = arcsAfterStepChange(edit.arcs, samples, this.plotted, this.fill, tail);
+      edit.arcs = fitArcs(arcs, edit.arcTotal, this.fill);
       edit.markDirty();
       const ok = await this.plot.fetch(gen, this.plotted);
       if (ok) this.events.emit("samples", undefined);

@@ -42,8 +42,8 @@ export class Model {
       get simState() {
         return play.simState;
       },
-      get step() {
-        return play.step;
+      get fill() {
+        return play.fill;
       },
       startFresh: () => plot.startFresh(),
       startWith: (arcs, instant) => plot.startWith(arcs, instant),
@@ -237,6 +237,10 @@ export class Model {
   get step(): number {
     return this.play.step;
   }
+  /** True when the samples are spaced evenly along the length, not in t. */
+  get byLength(): boolean {
+    return this.play.byLength;
+  }
   /** How many of `samples` are plotted. */
   get plotted(): number {
     return this.play.plotted;
@@ -264,5 +268,9 @@ export class Model {
   }
   setStep(step: number): Promise<void> {
     return this.play.setStep(step);
+  }
+  /** Spaces the samples evenly along the length or in t (see `Playback.setSpacing`). */
+  setSpacing(byLength: boolean): Promise<void> {
+    return this.play.setSpacing(byLength);
   }
 }

@@ -68,7 +68,7 @@ export class Replot {
 
   /** Starts a new animated simulation with the slider's Δt on every arc. */
   startFresh(): void {
-    void this.startWith(fitArcs([], this.edit.arcTotal, this.play.step), false);
+    void this.startWith(fitArcs([], this.edit.arcTotal, this.play.fill), false);
   }
 
   /** Samples with `arcs` and starts: animated from the first sample, or all at once. */
@@ -83,7 +83,7 @@ export class Replot {
   /** Samples the curve as recorded and shows it whole at once (after an edit, undo, …). */
   replot(): Promise<void> {
     if (!this.edit.complete) return Promise.resolve();
-    return this.startWith(fitArcs(this.edit.arcs, this.edit.arcTotal, this.play.step), true);
+    return this.startWith(fitArcs(this.edit.arcs, this.edit.arcTotal, this.play.fill), true);
   }
 
   /**

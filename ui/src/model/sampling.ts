@@ -78,16 +78,22 @@ export function splice(
   return { samples: out, replaced: { base: samples, from, to } };
 }
 
-/** Makes `arcs` exactly `n` long: cut, or padded with a uniform `step`. */
-export function fitArcs(arcs: readonly ArcSampling[], n: number, step: number): ArcSampling[] {
+/** Makes `arcs` exactly `n` long: cut, or padded with `fill` (the slider's Δt, in t or in length). */
+export function fitArcs(arcs: readonly ArcSampling[], n: number, fill: ArcSampling): ArcSampling[] {
   const out = arcs.slice(0, n).map(copyArc);
-  while (out.length < n) out.push({ step });
+  while (out.length < n) out.push(copyArc(fill));
   return out;
+}
+
+/** How an arc is sampled at the slider's Δt: equal steps in t, or as many evenly along its length. */
+export function uniformArc(step: number, byLength: boolean): ArcSampling {
+  return byLength ? { even: step } : { step };
 }
 
 /** A deep copy of one arc's sampling. */
 export function copyArc(a: ArcSampling): ArcSampling {
-  return "ts" in a ? { ts: [...a.ts] } : { step: a.step };
+  if ("ts" in a) return { ts: [...a.ts] };
+  return "even" in a ? { even: a.even } : { step: a.step };
 }
 
 /** The t values of `arc` among the first `plotted` samples. */
@@ -100,21 +106,22 @@ export function plottedTs(samples: Float64Array, plotted: number, arc: number): 
 }
 
 /**
- * The sampling after Δt becomes `step` with `plotted` samples already drawn: what is drawn stays,
- * the rest of the current arc continues with `tail` (step_ts(lastT, step)), later arcs use `step`.
- * `tail` is null when the last drawn sample ends its arc (or nothing is drawn yet).
+ * The sampling after Δt becomes `fill`'s with `plotted` samples already drawn: what is drawn stays,
+ * the rest of the current arc continues with `tail` (step_ts(lastT, step)), later arcs use `fill`.
+ * `tail` is null when the last drawn sample ends its arc (or nothing is drawn yet), and when the
+ * current arc is to finish as it was sampled (samples spaced along the length keep their spacing).
  */
 export function arcsAfterStepChange(
   arcs: readonly ArcSampling[],
   samples: Float64Array,
   plotted: number,
-  step: number,
+  fill: ArcSampling,
   tail: number[] | null,
 ): ArcSampling[] {
   const out = arcs.map(copyArc);
-  if (plotted <= 0) return out.map(() => ({ step }));
+  if (plotted <= 0) return out.map(() => copyArc(fill));
   const last = sampleAt(samples, plotted - 1);
-  for (let a = last.arc + 1; a < out.length; a++) out[a] = { step };
+  for (let a = last.arc + 1; a < out.length; a++) out[a] = copyArc(fill);
   if (tail !== null && last.t < 1) {
     out[last.arc] = { ts: [...plottedTs(samples, plotted, last.arc), ...tail.slice(1)] };
   }

@@ -21,7 +21,7 @@ const BUTTONS = [
 function mount(curve: "bezier-1" | "bezier-n" = "bezier-1") {
   document.body.innerHTML = `
     ${BUTTONS.map((id) => `<button id="${id}"></button>`).join("")}
-    <input id="indices" type="checkbox" checked /><input id="construction" type="checkbox" />
+    <input id="indices" type="checkbox" checked /><input id="construction" type="checkbox" /><input id="curvature" type="checkbox" /><input id="by-length" type="checkbox" />
     <input id="snap-grid" type="checkbox" />
     <input id="speed" type="range" min="0" max="100" value="44" /><output id="speed-readout"></output>
     <input id="dt" type="range" min="0.001" max="0.1" step="0.001" /><output id="dt-readout"></output>
@@ -37,6 +37,9 @@ function mount(curve: "bezier-1" | "bezier-n" = "bezier-1") {
     construction: (v) => {
       seen.construction = v;
     },
+    curvature: (v) => {
+      seen.curvature = v;
+    },
     snapGrid: (v) => {
       seen.snapGrid = v;
     },
@@ -51,7 +54,12 @@ function mount(curve: "bezier-1" | "bezier-n" = "bezier-1") {
 describe("controls", () => {
   it("tell the view the state of each check box and the speed at once", () => {
     const { seen } = mount();
-    expect(seen).toMatchObject({ indices: true, construction: false, snapGrid: false });
+    expect(seen).toMatchObject({
+      indices: true,
+      construction: false,
+      curvature: false,
+      snapGrid: false,
+    });
     expect(typeof seen.speed).toBe("number");
     expect(document.getElementById("dt-readout")?.textContent).toBe("0.010");
   });

@@ -13,6 +13,8 @@ export interface ControlHooks {
   indices(on: boolean): void;
   /** The construction of the current sample is shown. */
   construction(on: boolean): void;
+  /** The tangent, normal and osculating circle at the current sample are shown. */
+  curvature(on: boolean): void;
   /** Placed and dragged points snap to the 10-unit grid. */
   snapGrid(on: boolean): void;
   /** The simulation plots this many points per second. */
@@ -49,7 +51,12 @@ export function mountControls(doc: Document, model: Model, hooks: ControlHooks):
   };
   check("indices", hooks.indices);
   check("construction", hooks.construction);
+  check("curvature", hooks.curvature);
   check("snap-grid", hooks.snapGrid);
+  // Equal steps in t or in length: the model's sampling, like Δt.
+  const byLength = req(doc, "by-length") as HTMLInputElement;
+  byLength.checked = model.byLength;
+  byLength.addEventListener("change", () => void model.setSpacing(byLength.checked));
 
   const speed = req(doc, "speed") as HTMLInputElement;
   const speedOut = req(doc, "speed-readout");

@@ -15,6 +15,7 @@ describe("weights readout", () => {
       rPoints: [],
       length: 0,
       totalLength: 0,
+      frame: null,
     };
     const label = (i: number) => `${i % 2 === 0 ? "P" : "V"}${Math.floor(i / 2)}`;
     showWeights(el, ev, { t: "0.4", arc: 1 }, label);
@@ -56,6 +57,7 @@ describe("weights readout", () => {
       rPoints: [],
       length: 0,
       totalLength: 0,
+      frame: null,
     } as Parameters<typeof showWeights>[1];
     const label = (i: number) => `${i % 2 === 0 ? "P" : "V"}${Math.floor(i / 2)}`;
     showWeights(el, ev, { t: "0.5", arc: 0 }, label);

@@ -1,15 +1,23 @@
-// The top layer: the current sample, and the construction behind it (from eval_curve).
-import type { Evaluation, Xy } from "../api";
+// The top layer: the current sample, the construction behind it and the moving frame with the
+// osculating circle there (all from eval_curve).
+import type { Evaluation, Frame, Xy } from "../api";
 import { arrow, labelAt } from "./points";
 import { ROLE, type Theme } from "./theme";
-import type { View } from "./view";
+import { PLANE_H, PLANE_W, type View } from "./view";
 
 /** What the overlay draws. */
 export interface OverlayState {
   current: { x: number; y: number } | null;
   /** The evaluation at the current sample, when "construction" is on. */
   construction: Evaluation | null;
+  /** The evaluation at the current sample, when "curvature" is on: its tangent, normal and circle. */
+  frame?: Evaluation | null;
 }
+
+/** How long the unit tangent and normal are drawn, in CSS pixels. */
+const FRAME_ARROW_PX = 56;
+/** A circle larger than this (CSS pixels) is drawn as the tangent line it looks like. */
+const MAX_CIRCLE_PX = 1e5;
 
 /** Draws the overlay. `ctx` is in CSS pixels and already cleared. */
 export function drawOverlay(
@@ -20,6 +28,7 @@ export function drawOverlay(
 ): void {
   const ev = s.construction;
   if (ev) drawConstruction(ctx, v, ev, th);
+  if (s.frame?.frame) drawFrame(ctx, v, s.frame.point, s.frame.frame, th);
   if (s.current) {
     const x = v.sx(s.current.x);
     const y = v.sy(s.current.y);
@@ -145,6 +154,56 @@ function drawConstruction(ctx: CanvasRenderingContext2D, v: View, ev: Evaluation
       "middle",
       v.k,
     );
+  }
+}
+
+/**
+ * The moving frame at `at`: the osculating circle (dashed) with its centre and radius, and the
+ * unit tangent T and normal N as arrows of a fixed length, named.
+ */
+function drawFrame(ctx: CanvasRenderingContext2D, v: View, at: Xy, f: Frame, th: Theme): void {
+  const px = v.sx(at[0]);
+  const py = v.sy(at[1]);
+  ctx.save();
+  ctx.strokeStyle = ROLE.construction;
+  ctx.fillStyle = ROLE.construction;
+  if (f.centre && f.radius !== null && f.radius * v.scale <= MAX_CIRCLE_PX) {
+    // Within the plane: a wide circle would otherwise run over the axes' numbers and the margin.
+    ctx.beginPath();
+    ctx.rect(v.sx(0), v.sy(PLANE_H), PLANE_W * v.scale, PLANE_H * v.scale);
+    ctx.clip();
+    const cx = v.sx(f.centre[0]);
+    const cy = v.sy(f.centre[1]);
+    ctx.globalAlpha = 0.75;
+    ctx.lineWidth = 1.5 * v.k;
+    ctx.setLineDash([7 * v.k, 5 * v.k]);
+    ctx.beginPath();
+    ctx.arc(cx, cy, f.radius * v.scale, 0, Math.PI * 2);
+    ctx.stroke();
+    // The radius, from the point to the centre, and the centre itself.
+    ctx.setLineDash([2 * v.k, 4 * v.k]);
+    ctx.beginPath();
+    ctx.moveTo(px, py);
+    ctx.lineTo(cx, cy);
+    ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.globalAlpha = 1;
+    ctx.beginPath();
+    ctx.arc(cx, cy, 4 * v.k, 0, Math.PI * 2);
+    ctx.fill();
+  }
+  ctx.restore();
+  // The plane's y is up and the canvas's down: a unit vector (x, y) is drawn as (x, −y).
+  const len = FRAME_ARROW_PX * v.k;
+  const gap = 12 * v.k;
+  for (const [name, u] of [
+    ["T", f.tangent],
+    ["N", f.normal],
+  ] as const) {
+    const tx = px + u[0] * len;
+    const ty = py - u[1] * len;
+    arrow(ctx, px, py, tx, ty, ROLE.construction, 2 * v.k);
+    labelAt(ctx, name, tx + u[0] * gap, ty - u[1] * gap, ROLE.construction, th, "middle", v.k);
   }
 }
 

@@ -1,0 +1,168 @@
+// Seeing why, in the real app: how the curve bends at t (κ, the osculating circle, T and N), and
+// the same number of samples spaced evenly along the length instead of in t, kept in the file.
+import { existsSync, mkdirSync, mkdtempSync, readFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { afterEach, beforeEach, describe, expect, it } from "vitest";
+import { type Browser, SCREENSHOT_DIR, screenshot, useApp } from "./app";
+import {
+  answerDialog,
+  chooseCurve,
+  clickPlane,
+  listCounts,
+  setInput,
+  textOf,
+  waitForSim,
+  xdo,
+} from "./ui";
+
+async function shot(b: Browser, name: string): Promise<void> {
+  mkdirSync(SCREENSHOT_DIR, { recursive: true });
+  await screenshot(b, join(SCREENSHOT_DIR, `measure-${name}.png`));
+}
+
+/** Sets a check box of the side panel by clicking it, as a person does. */
+async function check(b: Browser, id: string, on: boolean): Promise<void> {
+  const box = b.$(`#${id}`);
+  if ((await box.isSelected()) !== on) await box.click();
+}
+
+async function canvasImage(b: Browser): Promise<string> {
+  xdo("mousemove", "5", "5");
+  await b.pause(200);
+  return b.execute(() => (document.getElementById("canvas") as HTMLCanvasElement).toDataURL());
+}
+
+/** The C rows of a saved project (`C,index,x,y,arc,t`) as arc, t, x, y. */
+function samplesOf(text: string): number[][] {
+  return text
+    .split("\n")
+    .filter((l) => l.startsWith("C,"))
+    .map((l) => {
+      const [, , x, y, arc, t] = l.split(",").map(Number);
+      return [arc ?? Number.NaN, t ?? Number.NaN, x ?? Number.NaN, y ?? Number.NaN];
+    });
+}
+
+/** The largest and smallest gap between neighbouring samples of one arc, as a ratio. */
+function unevenness(rows: number[][]): number {
+  const gaps: number[] = [];
+  for (let i = 1; i < rows.length; i++) {
+    const [a, b] = [rows[i - 1] ?? [], rows[i] ?? []];
+    if (a[0] !== b[0] || (b[1] ?? 0) === 1) continue; // the last piece of an arc is shorter
+    gaps.push(Math.hypot((b[2] ?? 0) - (a[2] ?? 0), (b[3] ?? 0) - (a[3] ?? 0)));
+  }
+  return Math.max(...gaps) / Math.min(...gaps);
+}
+
+describe("seeing why a curve looks as it does", () => {
+  const b = useApp();
+  beforeEach(async () => {
+    await b().$("#reset").click();
+    await waitForSim(b(), "idle");
+    await setInput(b(), "speed", "100");
+    // Placed on the 10-unit grid: points with exact coordinates, and a κ known in closed form.
+    await check(b(), "snap-grid", true);
+  });
+  afterEach(async () => {
+    await check(b(), "snap-grid", false);
+    await check(b(), "curvature", false);
+    await check(b(), "by-length", false);
+  });
+
+  it("says how much the curve bends at t and draws its osculating circle", async () => {
+    await chooseCurve(b(), "bezier-2");
+    // The parabola B(t) = (200 + 600t, 500 − 800t + 800t²): at t = ½ its vertex (500, 300), where
+    // x′ = 600, y′ = 0, y″ = 1600: κ = 600·1600/600³ = 1/225, the centre 225 above the vertex.
+    for (const [x, y] of [
+      [200, 500],
+      [500, 100],
+      [800, 500],
+    ] as const)
+      await clickPlane(b(), x, y, 1);
+    await waitForSim(b(), "done");
+    const before = await canvasImage(b());
+    await check(b(), "curvature", true);
+    await setInput(b(), "t-scrub", "0.5");
+    await b().waitUntil(async () => (await textOf(b(), "#formula-curvature")).includes("225"), {
+      timeout: 10_000,
+      timeoutMsg: "the curvature line did not say the radius 225",
+    });
+    expect(await textOf(b(), "#formula-curvature")).toBe(
+      "Curvature κ = 0.004444, turning left: the osculating circle has radius 225 and centre (500, 525)",
+    );
+    const k = Number(await b().$("#formula-curvature").getAttribute("data-curvature"));
+    expect(Math.abs(k - 1 / 225)).toBeLessThan(1e-15);
+    expect(await canvasImage(b()), "the circle, T and N are drawn").not.toBe(before);
+    await shot(b(), "curvature");
+    // In Slovak, with decimal commas.
+    await b().$("#language").selectByAttribute("value", "sk");
+    await b().waitUntil(
+      async () => (await textOf(b(), "#formula-curvature")).startsWith("Krivosť"),
+      {
+        timeout: 10_000,
+        timeoutMsg: "the curvature line was not in Slovak",
+      },
+    );
+    expect(await textOf(b(), "#formula-curvature")).toBe(
+      "Krivosť κ = 0,004444, zatáča doľava: oskulačná kružnica má polomer 225 a stred (500; 525)",
+    );
+    await b().$("#language").selectByAttribute("value", "en");
+    // Switched off, the circle, T and N go; the current point stays.
+    const on = await canvasImage(b());
+    await check(b(), "curvature", false);
+    await b().pause(300);
+    expect(await canvasImage(b())).not.toBe(on);
+    expect(
+      await textOf(b(), "#formula-curvature"),
+      "the numbers stay in the formula panel",
+    ).toMatch(/^Curvature/);
+  });
+
+  it("spaces as many samples evenly along the length, and the file keeps them", async () => {
+    await chooseCurve(b(), "bezier-3");
+    // A cubic that runs slowly near its start and fast in the middle: uneven dots at equal Δt.
+    for (const [x, y] of [
+      [100, 100],
+      [120, 130],
+      [900, 650],
+      [900, 150],
+    ] as const)
+      await clickPlane(b(), x, y, 1);
+    await waitForSim(b(), "done");
+    // The first export asks where; later ones save the project's own file again.
+    const file = join(mkdtempSync(join(tmpdir(), "curvelab-spacing-")), "spacing.csv");
+    let last = "";
+    const save = async () => {
+      await b().$("#export").click();
+      if (!last) await answerDialog(b(), file, "save");
+      await b().waitUntil(() => existsSync(file) && readFileSync(file, "utf8") !== last, {
+        timeout: 10_000,
+        timeoutMsg: "not saved",
+      });
+      last = readFileSync(file, "utf8");
+      return samplesOf(last);
+    };
+    const byT = await save();
+    expect(byT.length).toBe(101);
+    expect(unevenness(byT), "equal steps in t bunch the dots up").toBeGreaterThan(3);
+    await shot(b(), "by-t");
+    await check(b(), "by-length", true);
+    await waitForSim(b(), "done");
+    expect(await listCounts(b()), "as many samples as before").toEqual({
+      rows: 4 + 101,
+      samples: 101,
+    });
+    await shot(b(), "by-length");
+    const byLength = await save();
+    expect(byLength.length).toBe(101);
+    // Chords of equal arcs: equal to well within a percent at this density.
+    expect(unevenness(byLength), "equal steps in length").toBeLessThan(1.01);
+    expect(byLength[0]?.[1]).toBe(0);
+    expect(byLength[100]?.[1]).toBe(1);
+    // Back to equal steps in t: the first file's samples again.
+    await check(b(), "by-length", false);
+    await waitForSim(b(), "done");
+    expect(await save()).toEqual(byT);
+  });
+});
