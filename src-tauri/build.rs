@@ -18,6 +18,7 @@ const fn curvelab_commands() -> &'static [&'static str] {
         "step_ts",
         "eval_curve",
         "basis_table",
+        "profile_curve",
         "open_project",
         "open_file",
         "import_text",

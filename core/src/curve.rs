@@ -523,6 +523,15 @@ impl Curve {
             .sum()
     }
 
+    /// The first derivative `C′(t)` of `arc` at `t`; its length is the speed `ds/dt`.
+    ///
+    /// # Errors
+    /// As [`Curve::eval`].
+    pub fn derivative(&self, arc: usize, t: f64) -> Result<Vec2> {
+        self.check(arc, t)?;
+        Ok(self.derivative_unchecked(arc, t))
+    }
+
     /// The tangent, normal, signed curvature and osculating circle of `arc` at `t` (see the
     /// module `frame`); `None` where the curve stops (`C′(t) = 0`).
     ///

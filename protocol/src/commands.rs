@@ -27,6 +27,7 @@ macro_rules! with_commands {
             core step_ts: $crate::ops::StepFrom => ::std::vec::Vec<f64>;
             core eval_curve: $crate::ops::EvalRequest => $crate::ops::Evaluation;
             core basis_table: $crate::ops::BasisRequest => $crate::ops::BasisTable;
+            core profile_curve: $crate::ops::ProfileRequest => $crate::ops::Profile;
             page open_project: () => ::std::option::Option<$crate::dto::OpenedProject>;
             desktop open_file: $crate::dto::OpenFileRequest => $crate::dto::OpenedProject;
             core import_text: $crate::ops::ImportText => $crate::dto::OpenedProject;

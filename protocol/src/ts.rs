@@ -18,9 +18,10 @@ use crate::ops::review::{
     SummaryRow, ThumbnailRequest,
 };
 use crate::ops::{
-    BasisRequest, BasisTable, CheckRequest, Checked, ConstructionDto, EvalRequest, Evaluation,
-    ExerciseDto, ExerciseFile, FrameDto, GenerateRequest, ImageRequest, ImportText, KindInfo,
-    MakeRequest, OpenedExercise, Preset, SaveExerciseRequest, SettingInfo, StepFrom,
+    ArcProfile, BasisRequest, BasisTable, CheckRequest, Checked, ConstructionDto, EvalRequest,
+    Evaluation, ExerciseDto, ExerciseFile, FrameDto, GenerateRequest, ImageRequest, ImportText,
+    KindInfo, MakeRequest, OpenedExercise, Preset, Profile, ProfileRequest, SaveExerciseRequest,
+    SettingInfo, StepFrom,
 };
 
 /// The checked-in file, from the repository root.
@@ -49,6 +50,7 @@ pub fn typescript() -> String {
         ErrorKind, AppError,
         CurveSettings, CurveDto, Chosen, OpenedProject, OpenFileRequest, ExportRequest, DirtyRequest,
         SettingInfo, KindInfo, StepFrom, EvalRequest, Evaluation, FrameDto, ConstructionDto, BasisRequest, BasisTable,
+        ProfileRequest, Profile, ArcProfile,
         ImportText, Preset, ImageRequest,
         ExerciseDto, GenerateRequest, CheckRequest, Checked, MakeRequest, SaveExerciseRequest,
         ExerciseFile, OpenedExercise,

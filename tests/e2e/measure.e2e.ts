@@ -91,6 +91,15 @@ describe("seeing why a curve looks as it does", () => {
     expect(await textOf(b(), "#formula-curvature")).toBe(
       "Curvature κ = 0.004444, turning left: the osculating circle has radius 225 and centre (500, 525)",
     );
+    // The speed and curvature plot of the whole curve, beside the basis plot.
+    expect(await b().$("#profile-plot").isDisplayed()).toBe(true);
+    // Below the fold of the panel, where WebDriver reads no rendered text: the element's own.
+    const caption = await b().execute(
+      () => document.getElementById("profile-caption")?.textContent ?? "",
+    );
+    expect(caption).toMatch(/^Speed \|C′\(t\)\| and curvature κ/);
+    await b().execute(() => document.getElementById("profile-plot")?.scrollIntoView());
+    await shot(b(), "profile");
     const k = Number(await b().$("#formula-curvature").getAttribute("data-curvature"));
     expect(Math.abs(k - 1 / 225)).toBeLessThan(1e-15);
     expect(await canvasImage(b()), "the circle, T and N are drawn").not.toBe(before);

@@ -28,6 +28,7 @@ import type {
   ListProgress,
   OpenedExercise,
   OpenedProject,
+  Profile,
   ReviewDrop,
   OpenFailed as ShellOpenFailed,
   Submission,
@@ -74,6 +75,7 @@ export type {
   ListProgress,
   OpenedExercise,
   OpenedProject,
+  Profile,
   ReviewDrop,
   Submission,
   SummaryRow,
@@ -289,6 +291,15 @@ export function evalPoint(
     construction: false,
     ...(settings ? { settings } : {}),
   });
+}
+
+/** The speed and signed curvature of every arc at equal steps of t, for the formula panel's plot. */
+export function profileCurve(
+  curve: CurveId,
+  points: Xy[],
+  settings?: CurveSettings,
+): Promise<Profile> {
+  return call("profile_curve", { curve, points, ...(settings ? { settings } : {}) });
 }
 
 /** Shows the native open dialog; null when cancelled. */

@@ -415,6 +415,41 @@ export type BasisTable = { ts: Array<number>,
 values: Array<Array<number>>, };
 
 /**
+ * A whole curve, for its speed and curvature over every arc.
+ */
+export type ProfileRequest = { curve: CurveKind, points: Array<[number, number]>, 
+/**
+ * The curve's settings besides its points (see [`CurveDto::settings`]).
+ */
+settings?: CurveSettings, };
+
+/**
+ * How fast the curve runs and how much it bends, arc by arc, for the formula panel's plots.
+ */
+export type Profile = { 
+/**
+ * One entry per arc, in order.
+ */
+arcs: Array<ArcProfile>, 
+/**
+ * The largest speed of all arcs.
+ */
+maxSpeed: number, };
+
+/**
+ * One arc's speed and curvature at equal steps of t from 0 to 1.
+ */
+export type ArcProfile = { ts: Array<number>, 
+/**
+ * `|C′(t)|`, the speed, in canvas units per unit of t.
+ */
+speed: Array<number>, 
+/**
+ * The signed curvature κ(t); null where the curve stops (`C′ = 0`).
+ */
+curvature: Array<number | null>, };
+
+/**
  * The request of `import_text`.
  */
 export type ImportText = { name: string, text: string, };
@@ -683,6 +718,7 @@ export type Commands = {
   step_ts: { request: StepFrom; reply: Array<number> };
   eval_curve: { request: EvalRequest; reply: Evaluation };
   basis_table: { request: BasisRequest; reply: BasisTable };
+  profile_curve: { request: ProfileRequest; reply: Profile };
   open_project: { request: null; reply: OpenedProject | null };
   open_file: { request: OpenFileRequest; reply: OpenedProject };
   import_text: { request: ImportText; reply: OpenedProject };
@@ -713,7 +749,7 @@ export type Events = {
 };
 
 /** The commands whose work both front ends share, the WebAssembly build exporting each by its name. */
-export type CoreCommand = "app_version" | "curve_kinds" | "sample_curve" | "step_ts" | "eval_curve" | "basis_table" | "import_text" | "generate_exercise" | "check_answer" | "make_exercise";
+export type CoreCommand = "app_version" | "curve_kinds" | "sample_curve" | "step_ts" | "eval_curve" | "basis_table" | "profile_curve" | "import_text" | "generate_exercise" | "check_answer" | "make_exercise";
 /** The commands the browser's page answers with its own pickers and downloads. */
 export type PageCommand = "open_project" | "export_project" | "save_image" | "set_dirty" | "save_exercise" | "open_exercise";
 /** The commands only the desktop app serves; the browser's backend refuses them. */

@@ -90,6 +90,15 @@ pub fn basis_table(request: &str) -> Reply<String> {
     reply(parse(request).and_then(ops::basis_table))
 }
 
+/// The speed and curvature of every arc of `{ curve, points, settings? }`, as JSON.
+///
+/// # Errors
+/// The `AppError` JSON when the request is malformed or the curve invalid.
+#[wasm_bindgen]
+pub fn profile_curve(request: &str) -> Reply<String> {
+    reply(parse(request).and_then(ops::profile_curve))
+}
+
 /// Reads the CSV project `{ name, text }` as the JSON `OpenedProject` (it has no `file`).
 ///
 /// # Errors

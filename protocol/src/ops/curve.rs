@@ -283,6 +283,77 @@ impl From<Construction> for ConstructionDto {
     }
 }
 
+/// A whole curve, for its speed and curvature over every arc.
+#[derive(Debug, Clone, Deserialize, TS)]
+pub struct ProfileRequest {
+    #[ts(as = "CurveKind")]
+    curve: String,
+    points: Vec<Xy>,
+    /// The curve's settings besides its points (see [`CurveDto::settings`]).
+    #[serde(default)]
+    #[ts(optional)]
+    settings: Option<CurveSettings>,
+}
+
+/// How fast the curve runs and how much it bends, arc by arc, for the formula panel's plots.
+#[derive(Debug, Clone, Serialize, TS)]
+#[serde(rename_all = "camelCase")]
+pub struct Profile {
+    /// One entry per arc, in order.
+    arcs: Vec<ArcProfile>,
+    /// The largest speed of all arcs.
+    max_speed: f64,
+}
+
+/// One arc's speed and curvature at equal steps of t from 0 to 1.
+#[derive(Debug, Clone, Serialize, TS)]
+pub struct ArcProfile {
+    ts: Vec<f64>,
+    /// `|C′(t)|`, the speed, in canvas units per unit of t.
+    speed: Vec<f64>,
+    /// The signed curvature κ(t); null where the curve stops (`C′ = 0`).
+    curvature: Vec<Option<f64>>,
+}
+
+/// About how many values the profile of a whole curve holds: the arcs share them, 4 to 64 each.
+const PROFILE_SAMPLES: usize = 2048;
+
+/// The speed and curvature of every arc, at `PROFILE_SAMPLES / arcs` (4 … 64) steps of t each.
+pub fn profile_curve(request: ProfileRequest) -> CmdResult<Profile> {
+    let dto = CurveDto {
+        curve: request.curve,
+        points: request.points,
+        arcs: Vec::new(),
+        moved: None,
+        settings: request.settings,
+    };
+    let curve = dto.curve()?;
+    let arcs = curve.arc_count();
+    let steps = (PROFILE_SAMPLES / arcs.max(1)).clamp(4, 64);
+    let ts = curvelab_core::step_ts(Step::new(1.0 / steps as f64)?);
+    let mut max_speed: f64 = 0.0;
+    let mut out = Vec::with_capacity(arcs);
+    for arc in 0..arcs {
+        let mut speed = Vec::with_capacity(ts.len());
+        let mut curvature = Vec::with_capacity(ts.len());
+        for &t in &ts {
+            let v = curve.derivative(arc, t)?.length();
+            max_speed = max_speed.max(v);
+            speed.push(v);
+            curvature.push(curve.frame(arc, t)?.map(|f| f.curvature));
+        }
+        out.push(ArcProfile {
+            ts: ts.clone(),
+            speed,
+            curvature,
+        });
+    }
+    Ok(Profile {
+        arcs: out,
+        max_speed,
+    })
+}
+
 /// Which basis functions to tabulate: the curve type and, for Bézier, its degree.
 #[derive(Debug, Clone, Copy, Deserialize, TS)]
 pub struct BasisRequest {
@@ -321,6 +392,32 @@ pub fn basis_table(request: BasisRequest) -> CmdResult<BasisTable> {
 mod tests {
     use super::*;
     use crate::checked_in::assert_checked_in;
+
+    #[test]
+    fn the_profile_holds_each_arcs_speed_and_curvature() {
+        // The parabola of 200 + 600t, 500 − 800t + 800t²: at t = ½ speed 600 and κ = 1/225.
+        let request: ProfileRequest = serde_json::from_value(serde_json::json!({
+            "curve": "bezier-2",
+            "points": [[200, 500], [500, 100], [800, 500]],
+        }))
+        .expect("a request");
+        let p = profile_curve(request).expect("a profile");
+        assert_eq!(p.arcs.len(), 1);
+        let a = &p.arcs[0];
+        assert_eq!(a.ts.len(), 65, "64 steps for one arc");
+        assert!((a.speed[32] - 600.0).abs() < 1e-9, "{}", a.speed[32]);
+        let k = a.curvature[32].expect("a moving point");
+        assert!((k - 1.0 / 225.0).abs() < 1e-15, "{k}");
+        assert!((p.max_speed - 1000.0).abs() < 1e-9, "at the ends: {}", p.max_speed);
+        // A curve of many arcs shares the samples: at least 4 steps each.
+        let many: ProfileRequest = serde_json::from_value(serde_json::json!({
+            "curve": "coons-n",
+            "points": (0..1000).map(|i| [i, (i * 7) % 13]).collect::<Vec<_>>(),
+        }))
+        .expect("a request");
+        let p = profile_curve(many).expect("a profile");
+        assert_eq!((p.arcs.len(), p.arcs[0].ts.len()), (997, 5));
+    }
 
     /// The UI's tests build their fake core from this file, so that it cannot drift from the
     /// kinds the real one sends.

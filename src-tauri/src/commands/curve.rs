@@ -8,7 +8,8 @@
 use curvelab_protocol::dto::CurveDto;
 use curvelab_protocol::error::CmdResult;
 use curvelab_protocol::ops::{
-    self, BasisRequest, BasisTable, EvalRequest, Evaluation, KindInfo, StepFrom,
+    self, BasisRequest, BasisTable, EvalRequest, Evaluation, KindInfo, Profile, ProfileRequest,
+    StepFrom,
 };
 use tauri::ipc::Response;
 
@@ -46,6 +47,12 @@ pub(crate) async fn step_ts(request: StepFrom) -> CmdResult<Vec<f64>> {
 #[tauri::command]
 pub(crate) async fn eval_curve(request: EvalRequest) -> CmdResult<Evaluation> {
     ops::eval_curve(request)
+}
+
+/// The speed and curvature of every arc, for the formula panel's plots.
+#[tauri::command]
+pub(crate) async fn profile_curve(request: ProfileRequest) -> CmdResult<Profile> {
+    ops::profile_curve(request)
 }
 
 /// Tabulates the basis functions of a curve type at `samples` evenly spaced t (2 ..= 1001).

@@ -4,13 +4,14 @@ import { setLanguage } from "../i18n";
 import { BasisSampler, GRID } from "./basis";
 import { stripStyles } from "./math";
 import { curvatureText, FormulaPanel, type FormulaSource } from "./panel";
+import { curvatureScale } from "./profile";
 
 function page(): Document {
   const doc = document.implementation.createHTMLDocument("t");
   doc.body.innerHTML = `
     <div id="formula-general"></div><p id="formula-degree"></p><p id="formula-live-label"></p>
     <div id="formula-live"></div><p id="formula-length"></p><p id="formula-curvature"></p><p id="basis-caption"></p><canvas id="basis-plot"></canvas>
-    <p id="formula-about"></p>`;
+    <p id="formula-about"></p><p id="profile-caption"></p><canvas id="profile-plot" hidden></canvas>`;
   return doc;
 }
 
@@ -307,5 +308,51 @@ describe("stripStyles", () => {
     setLanguage("hu");
     expect(curvatureText(right)).toContain("κ = −0,5, jobbra fordul");
     setLanguage("en");
+  });
+
+  it("shows the core's speed and curvature plot once it answers, asked once per curve", async () => {
+    setLanguage("en");
+    const doc = page();
+    const src: FormulaSource = {
+      curve: "bezier-2",
+      complete: true,
+      curvePoints: [
+        [0, 0],
+        [100, 200],
+        [300, 0],
+      ],
+      required: 3,
+      arcTotal: 1,
+      current: () => ({ arc: 0, t: 0.25 }),
+    };
+    const asked: number[] = [];
+    const profile = async (_c: CurveId, points: Xy[]) => {
+      asked.push(points.length);
+      return {
+        arcs: [{ ts: [0, 0.5, 1], speed: [100, 50, 100], curvature: [0.01, null, -0.01] }],
+        maxSpeed: 100,
+      };
+    };
+    const panel = new FormulaPanel(doc, src, fakeCore({ n: 0 }), profile);
+    const plot = doc.getElementById("profile-plot") as HTMLCanvasElement;
+    expect(plot.hidden, "nothing before the core answers").toBe(true);
+    panel.update();
+    await settle();
+    await settle();
+    panel.update();
+    expect(plot.hidden).toBe(false);
+    expect(doc.getElementById("profile-caption")?.textContent).toBe(
+      "Speed |C′(t)| and curvature κ along the curve, arc after arc",
+    );
+    expect(asked, "one request for one curve").toEqual([3]);
+  });
+
+  it("scales the curvature plot past a spike at a near-cusp", () => {
+    const curvature = Array.from({ length: 100 }, (_, i) => (i === 50 ? 1000 : 0.01 * (i % 3)));
+    const scale = curvatureScale({
+      arcs: [{ ts: curvature.map((_, i) => i / 99), speed: curvature.map(() => 1), curvature }],
+      maxSpeed: 1,
+    });
+    expect(scale).toBeCloseTo(0.022, 10);
   });
 });

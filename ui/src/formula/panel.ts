@@ -1,10 +1,11 @@
 // The formula panel (F): the general form, the same formula with the numbers at t, the basis plot.
-import type { CurveId, CurveSettings, Evaluation, Xy } from "../api";
+import type { CurveId, CurveSettings, Evaluation, Profile, Xy } from "../api";
 import { decimalComma, fmtNumber, language, type MessageKey, t as tr } from "../i18n";
 import { timed } from "../marks";
 import { BasisSampler, type Evaluate } from "./basis";
 import { setMath, setSubscriptedText } from "./math";
-import { drawBasis, plotCache } from "./plot";
+import { drawBasis, type PlotTheme, plotCache } from "./plot";
+import { drawProfile } from "./profile";
 import {
   arcRangeTex,
   basisNames,
@@ -38,6 +39,13 @@ export function numberStyle(): NumberStyle {
   return { num: (x) => fmtNumber(x, 4, lang), comma: decimalComma(lang) };
 }
 
+/** Asks the core for the speed and curvature of every arc (`api.profileCurve`). */
+export type ProfileOf = (
+  curve: CurveId,
+  points: Xy[],
+  settings?: CurveSettings,
+) => Promise<Profile>;
+
 /** How often the live numbers follow a playing simulation. */
 const RUNNING_UPDATE_MS = 250;
 
@@ -63,11 +71,16 @@ export class FormulaPanel {
   private lastUpdate = Number.NEGATIVE_INFINITY;
   private timer: ReturnType<typeof setTimeout> | undefined;
   private plotted = "";
+  private readonly profilePlot: HTMLCanvasElement | null;
+  /** The speed and curvature of the curve `key`, once the core has answered. */
+  private profile: { key: string; profile: Profile | null } | null = null;
+  private profileBusy = false;
 
   constructor(
     private readonly doc: Document,
     private readonly src: FormulaSource,
     private readonly evaluate: Evaluate,
+    private readonly profileOf?: ProfileOf,
   ) {
     const get = (id: string) => {
       const el = doc.getElementById(id);
@@ -83,6 +96,7 @@ export class FormulaPanel {
     this.plot = get("basis-plot") as HTMLCanvasElement;
     this.about = get("formula-about");
     this.sampler = new BasisSampler(evaluate);
+    this.profilePlot = doc.getElementById("profile-plot") as HTMLCanvasElement | null;
   }
 
   /** Redraws everything (after a language change). */
@@ -90,6 +104,7 @@ export class FormulaPanel {
     this.shownCurve = "";
     this.plotted = "";
     this.evalKey = "";
+    this.profile = this.profile && { ...this.profile, key: "" };
     this.update();
   }
 
@@ -129,11 +144,63 @@ export class FormulaPanel {
       this.curvatureNote.textContent = "";
       this.fetchTable();
       this.drawPlot(null);
+      this.showProfile(null, null);
       return;
     }
-    const key = `${shapeKey}:${c.arc}:${c.t}:${s.curvePoints.map((p) => p.join(",")).join(";")}`;
+    const pointsKey = s.curvePoints.map((p) => p.join(",")).join(";");
+    const key = `${shapeKey}:${c.arc}:${c.t}:${pointsKey}`;
     if (key !== this.evalKey) this.fetch(key, c.arc, c.t);
     this.fetchTable();
+    this.showProfile(`${shapeKey}:${pointsKey}`, c);
+  }
+
+  /** The speed and curvature plot of curve `key` (null: none) with its marker at `at`. */
+  private showProfile(key: string | null, at: { arc: number; t: number } | null): void {
+    const plot = this.profilePlot;
+    const cap = this.doc.getElementById("profile-caption");
+    if (!plot || !this.profileOf) return;
+    const shown = key !== null && this.profile?.key === key ? this.profile.profile : null;
+    plot.hidden = shown === null;
+    if (cap) cap.textContent = shown ? tr("formula.profile") : "";
+    if (shown) {
+      plot.setAttribute("aria-label", tr("formula.profileLabel"));
+      try {
+        drawProfile(
+          plot,
+          shown,
+          at,
+          { speed: tr("formula.profile.speed"), curvature: tr("formula.profile.curvature") },
+          this.plotTheme(),
+        );
+      } catch {
+        // a canvas without a 2D context (tests): nothing to draw
+      }
+    }
+    if (key === null || this.profile?.key === key || this.profileBusy) return;
+    // One request at a time; its answer asks again if the curve changed meanwhile.
+    this.profileBusy = true;
+    const s = this.src;
+    this.profileOf(s.curve, s.curvePoints, s.curveSettings)
+      .then((profile) => {
+        this.profile = { key, profile };
+      })
+      .catch(() => {
+        this.profile = { key, profile: null };
+      })
+      .finally(() => {
+        this.profileBusy = false;
+        this.update();
+      });
+  }
+
+  private plotTheme(): PlotTheme {
+    const cs = this.doc.defaultView?.getComputedStyle(this.doc.documentElement);
+    const v = (n: string, d: string) => cs?.getPropertyValue(n).trim() || d;
+    return {
+      text: v("--muted", "#57606a"),
+      grid: v("--border", "#d0d7de"),
+      marker: v("--text", "#1f2328"),
+    };
   }
 
   private showGeneral(): void {

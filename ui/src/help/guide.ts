@@ -32,7 +32,7 @@ export function mountGuidance(
   storage: Storage | undefined,
   exercises?: ExerciseHost,
 ): Guidance {
-  const formula = new FormulaPanel(doc, model, api.evalPoint);
+  const formula = new FormulaPanel(doc, model, api.evalPoint, api.profileCurve);
   const refresh = () => timed("formula.update", () => formula.update());
   for (const ev of ["project", "samples", "plotted", "sim", "drag"] as const)
     model.events.on(ev, refresh);

@@ -231,6 +231,11 @@ export const en = {
     "The curve stops here (its derivative is zero): it has no direction and no curvature",
   "formula.basis": "Basis functions over t ∈ [0, 1]",
   "formula.plotLabel": "Plot of the basis functions; the vertical line marks the current t.",
+  "formula.profile": "Speed |C′(t)| and curvature κ along the curve, arc after arc",
+  "formula.profileLabel":
+    "Plot of the speed and the curvature along the whole curve; the vertical line marks the current point.",
+  "formula.profile.speed": "speed |C′|",
+  "formula.profile.curvature": "curvature κ",
   "about.hermite":
     "Hermite curves interpolate: every arc starts exactly at P_j and ends exactly at P_{j+1}. The vectors do not lie on the curve. The canvas and the list show where you placed each vector's tip; the formula's V_j is the vector itself, tip − P_j. V_j is the tangent vector at the start of the arc (the curve leaves P_j in its direction), V_{j+1} the tangent vector at its end, and a longer vector pulls the curve further its way. Neighbouring arcs share a point and its vector, so they join smoothly (C¹).",
   "about.bezier":

@@ -242,6 +242,11 @@ export const hu: Catalog = {
   "formula.stopped": "A görbe itt megáll (a deriváltja nulla): nincs iránya és görbülete",
   "formula.basis": "Bázisfüggvények a t ∈ [0, 1] intervallumon",
   "formula.plotLabel": "A bázisfüggvények grafikonja; a függőleges vonal az aktuális t-t jelöli.",
+  "formula.profile": "A |C′(t)| sebesség és a κ görbület a görbe mentén, ívről ívre",
+  "formula.profileLabel":
+    "A sebesség és a görbület grafikonja a teljes görbe mentén; a függőleges vonal az aktuális pontot jelöli.",
+  "formula.profile.speed": "sebesség |C′|",
+  "formula.profile.curvature": "görbület κ",
   "about.hermite":
     "A Hermite-görbék interpolálnak: minden ív pontosan a P_j pontban kezdődik és pontosan a P_{j+1} pontban végződik. A vektorok nincsenek rajta a görbén. A vászon és a lista azt mutatja, hová helyezte az egyes vektorok végpontját; a képletben V_j maga a vektor: végpont − P_j. V_j az ív elején vett érintővektor (a görbe ennek irányában hagyja el P_j-t), V_{j+1} a végén vett érintővektor, és a hosszabb vektor jobban maga felé húzza a görbét. A szomszédos ívek közös pontja és vektora miatt az ívek simán (C¹) csatlakoznak.",
   "about.bezier":

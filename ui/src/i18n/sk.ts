@@ -239,6 +239,11 @@ export const sk: Catalog = {
   "formula.stopped": "Krivka sa tu zastaví (jej derivácia je nulová): nemá smer ani krivosť",
   "formula.basis": "Bázové funkcie pre t ∈ [0, 1]",
   "formula.plotLabel": "Graf bázových funkcií; zvislá čiara označuje aktuálne t.",
+  "formula.profile": "Rýchlosť |C′(t)| a krivosť κ pozdĺž krivky, oblúk za oblúkom",
+  "formula.profileLabel":
+    "Graf rýchlosti a krivosti pozdĺž celej krivky; zvislá čiara označuje aktuálny bod.",
+  "formula.profile.speed": "rýchlosť |C′|",
+  "formula.profile.curvature": "krivosť κ",
   "about.hermite":
     "Hermitove krivky interpolujú: každý oblúk začína presne v bode P_j a končí presne v bode P_{j+1}. Vektory na krivke neležia. Plátno a zoznam ukazujú, kam ste umiestnili koncový bod každého vektora; V_j vo vzorci je samotný vektor: koncový bod − P_j. V_j je dotyčnicový vektor na začiatku oblúka (krivka opúšťa P_j v jeho smere), V_{j+1} dotyčnicový vektor na jeho konci a dlhší vektor ťahá krivku viac na svoju stranu. Susedné oblúky majú spoločný bod aj jeho vektor, preto sa napájajú hladko (C¹).",
   "about.bezier":
