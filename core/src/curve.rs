@@ -2,6 +2,7 @@
 
 use crate::bezier::Bezier;
 use crate::catmull_rom::{self, CatmullRom, CatmullRomArc};
+use crate::continuity::{self, Join};
 use crate::coons::{self, CoonsArc};
 use crate::cubic::PowerCubic;
 use crate::frame::{self, Frame};
@@ -521,6 +522,12 @@ impl Curve {
         (0..self.arc_count())
             .map(|a| length::arc_length(self, a, 1.0))
             .sum()
+    }
+
+    /// How smoothly each pair of neighbouring arcs meets: C⁰, G¹, C¹ or C², with what was
+    /// measured (see the module `continuity`). Empty for a curve of one arc.
+    pub fn joins(&self) -> Vec<Join> {
+        continuity::joins(self, extent(&self.placed))
     }
 
     /// The first derivative `C′(t)` of `arc` at `t`; its length is the speed `ds/dt`.

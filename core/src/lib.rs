@@ -29,6 +29,7 @@ mod bezier;
 mod catmull_rom;
 mod checked;
 mod compare;
+mod continuity;
 mod coons;
 mod csv_io;
 mod cubic;
@@ -55,6 +56,7 @@ mod summary;
 
 pub use catmull_rom::{cardinal_basis, Alpha, CatmullRom, Tension};
 pub use compare::{compare, Comparison, Tolerance, DEFAULT_TOLERANCE};
+pub use continuity::{Continuity, Join};
 pub use csv_io::{read_csv, write_csv, write_samples_csv, CsvPreset};
 pub use curve::{basis, ArcEval, Construction, Curve, MAX_CONSTRUCTION_POINTS, MAX_COORDINATE};
 pub use document::export_csv;

@@ -4,7 +4,8 @@
 //! with a fresh generation and, with `CURVELAB_WRITE_JSON=1`, rewrites it.
 
 use curvelab_core::{
-    ArcRule, ArcSampling, Arg, Comparison, CurveFamily, CurveKind, PartNames, Quoted, Setting, Step,
+    ArcRule, ArcSampling, Arg, Comparison, Continuity, CurveFamily, CurveKind, PartNames, Quoted,
+    Setting, Step,
 };
 use ts_rs::{Config, TS};
 
@@ -20,8 +21,8 @@ use crate::ops::review::{
 use crate::ops::{
     ArcProfile, BasisRequest, BasisTable, CheckRequest, Checked, ConstructionDto, EvalRequest,
     Evaluation, ExerciseDto, ExerciseFile, FrameDto, GenerateRequest, ImageRequest, ImportText,
-    KindInfo, MakeRequest, OpenedExercise, Preset, Profile, ProfileRequest, SaveExerciseRequest,
-    SettingInfo, StepFrom,
+    JoinDto, KindInfo, MakeRequest, OpenedExercise, Preset, Profile, ProfileRequest,
+    SaveExerciseRequest, SettingInfo, StepFrom,
 };
 
 /// The checked-in file, from the repository root.
@@ -50,7 +51,7 @@ pub fn typescript() -> String {
         ErrorKind, AppError,
         CurveSettings, CurveDto, Chosen, OpenedProject, OpenFileRequest, ExportRequest, DirtyRequest,
         SettingInfo, KindInfo, StepFrom, EvalRequest, Evaluation, FrameDto, ConstructionDto, BasisRequest, BasisTable,
-        ProfileRequest, Profile, ArcProfile,
+        ProfileRequest, Profile, ArcProfile, JoinDto, Continuity,
         ImportText, Preset, ImageRequest,
         ExerciseDto, GenerateRequest, CheckRequest, Checked, MakeRequest, SaveExerciseRequest,
         ExerciseFile, OpenedExercise,

@@ -9,6 +9,7 @@ import {
   answerDialog,
   chooseCurve,
   clickPlane,
+  clickTool,
   listCounts,
   setInput,
   textOf,
@@ -173,5 +174,44 @@ describe("seeing why a curve looks as it does", () => {
     await check(b(), "by-length", false);
     await waitForSim(b(), "done");
     expect(await save()).toEqual(byT);
+  });
+
+  it("says how the arcs meet: C¹ for uniform Catmull-Rom, G¹ for centripetal, C² for a natural spline", async () => {
+    const joins = () => b().$("#formula-joins").getAttribute("data-joins");
+    const open = async (id: string) => {
+      await clickTool(b(), "#examples");
+      await b().$(`#example-${id}`).click();
+      await b().waitUntil(async () => (await textOf(b(), "#message")).includes(`${id}.csv`), {
+        timeout: 10_000,
+        timeoutMsg: `the example ${id} was not opened`,
+      });
+      await waitForSim(b(), "done");
+    };
+    await open("catmull-rom-uniform");
+    await b().waitUntil(async () => /^(C1 )*C1$/.test((await joins()) ?? ""), {
+      timeout: 10_000,
+      timeoutMsg: "the uniform Catmull-Rom joins were not all C¹",
+    });
+    // Centripetal: the tangents keep their direction across a join, not their length.
+    await b().$("#setting-alpha-0_5").click();
+    await waitForSim(b(), "done");
+    await b().waitUntil(async () => /^(G1 )*G1$/.test((await joins()) ?? ""), {
+      timeout: 10_000,
+      timeoutMsg: "the centripetal joins were not all G¹",
+    });
+    const reason = await b().execute(
+      () => document.querySelector("#formula-joins span")?.getAttribute("title") ?? "",
+    );
+    expect(reason).toMatch(/^G¹ but not C¹: the same direction, lengths [\d.]+ and [\d.]+$/);
+    await open("natural-wave");
+    await b().waitUntil(async () => (await joins()) === "C2 C2 C2 C2 C2", {
+      timeout: 10_000,
+      timeoutMsg: "the natural spline's five joins were not C²",
+    });
+    expect(
+      await b().execute(() => document.getElementById("formula-joins")?.textContent ?? ""),
+    ).toBe("Where the arcs meet: 0|1 C², 1|2 C², 2|3 C², 3|4 C², 4|5 C²");
+    await b().execute(() => document.getElementById("profile-plot")?.scrollIntoView());
+    await shot(b(), "joins");
   });
 });

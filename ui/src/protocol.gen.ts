@@ -434,7 +434,11 @@ arcs: Array<ArcProfile>,
 /**
  * The largest speed of all arcs.
  */
-maxSpeed: number, };
+maxSpeed: number, 
+/**
+ * How each pair of neighbouring arcs meets, in order (none for one arc).
+ */
+joins: Array<Join>, };
 
 /**
  * One arc's speed and curvature at equal steps of t from 0 to 1.
@@ -448,6 +452,32 @@ speed: Array<number>,
  * The signed curvature κ(t); null where the curve stops (`C′ = 0`).
  */
 curvature: Array<number | null>, };
+
+/**
+ * What the core measured where arc `arc` ends and the next begins (`curvelab_core::Join`).
+ */
+export type Join = { arc: number, point: [number, number], continuity: Continuity, gap: number, 
+/**
+ * The first derivatives: the end of arc `arc`, the start of the next.
+ */
+d1: [[number, number], [number, number]], 
+/**
+ * The second derivatives, likewise.
+ */
+d2: [[number, number], [number, number]], 
+/**
+ * The angle between the first derivatives, in degrees.
+ */
+angle: number, 
+/**
+ * The curve stops at the join (a first derivative is zero).
+ */
+stops: boolean, };
+
+/**
+ * The best continuity that holds at a join.
+ */
+export type Continuity = "None" | "C0" | "G1" | "C1" | "C2";
 
 /**
  * The request of `import_text`.

@@ -1,8 +1,8 @@
 //! The curve operations: the kinds, sampling and evaluation.
 
 use curvelab_core::{
-    basis, step_ts_from, ArcRule, Construction, CurveFamily, CurveKind, Frame, PartNames, Setting,
-    Step,
+    basis, step_ts_from, ArcRule, Construction, Continuity, CurveFamily, CurveKind, Frame, Join,
+    PartNames, Setting, Step, Vec2,
 };
 use serde::{Deserialize, Serialize};
 use ts_rs::TS;
@@ -303,6 +303,42 @@ pub struct Profile {
     arcs: Vec<ArcProfile>,
     /// The largest speed of all arcs.
     max_speed: f64,
+    /// How each pair of neighbouring arcs meets, in order (none for one arc).
+    joins: Vec<JoinDto>,
+}
+
+/// What the core measured where arc `arc` ends and the next begins (`curvelab_core::Join`).
+#[derive(Debug, Clone, Serialize, TS)]
+#[ts(rename = "Join")]
+pub struct JoinDto {
+    arc: usize,
+    point: Xy,
+    continuity: Continuity,
+    gap: f64,
+    /// The first derivatives: the end of arc `arc`, the start of the next.
+    d1: [Xy; 2],
+    /// The second derivatives, likewise.
+    d2: [Xy; 2],
+    /// The angle between the first derivatives, in degrees.
+    angle: f64,
+    /// The curve stops at the join (a first derivative is zero).
+    stops: bool,
+}
+
+impl From<Join> for JoinDto {
+    fn from(j: Join) -> Self {
+        let v = |v: Vec2| [v.x, v.y];
+        Self {
+            arc: j.arc,
+            point: xy(j.point),
+            continuity: j.continuity,
+            gap: j.gap,
+            d1: [v(j.d1[0]), v(j.d1[1])],
+            d2: [v(j.d2[0]), v(j.d2[1])],
+            angle: j.angle,
+            stops: j.stops,
+        }
+    }
 }
 
 /// One arc's speed and curvature at equal steps of t from 0 to 1.
@@ -351,6 +387,7 @@ pub fn profile_curve(request: ProfileRequest) -> CmdResult<Profile> {
     Ok(Profile {
         arcs: out,
         max_speed,
+        joins: curve.joins().into_iter().map(JoinDto::from).collect(),
     })
 }
 
@@ -408,7 +445,11 @@ mod tests {
         assert!((a.speed[32] - 600.0).abs() < 1e-9, "{}", a.speed[32]);
         let k = a.curvature[32].expect("a moving point");
         assert!((k - 1.0 / 225.0).abs() < 1e-15, "{k}");
-        assert!((p.max_speed - 1000.0).abs() < 1e-9, "at the ends: {}", p.max_speed);
+        assert!(
+            (p.max_speed - 1000.0).abs() < 1e-9,
+            "at the ends: {}",
+            p.max_speed
+        );
         // A curve of many arcs shares the samples: at least 4 steps each.
         let many: ProfileRequest = serde_json::from_value(serde_json::json!({
             "curve": "coons-n",

@@ -2,6 +2,7 @@ import { describe, expect, it } from "vitest";
 import type { CurveId, Evaluation, Xy } from "../api";
 import { setLanguage } from "../i18n";
 import { BasisSampler, GRID } from "./basis";
+import { showJoins } from "./joins";
 import { stripStyles } from "./math";
 import { curvatureText, FormulaPanel, type FormulaSource } from "./panel";
 import { curvatureScale } from "./profile";
@@ -331,6 +332,7 @@ describe("stripStyles", () => {
       return {
         arcs: [{ ts: [0, 0.5, 1], speed: [100, 50, 100], curvature: [0.01, null, -0.01] }],
         maxSpeed: 100,
+        joins: [],
       };
     };
     const panel = new FormulaPanel(doc, src, fakeCore({ n: 0 }), profile);
@@ -352,7 +354,93 @@ describe("stripStyles", () => {
     const scale = curvatureScale({
       arcs: [{ ts: curvature.map((_, i) => i / 99), speed: curvature.map(() => 1), curvature }],
       maxSpeed: 1,
+      joins: [],
     });
     expect(scale).toBeCloseTo(0.022, 10);
+  });
+
+  it("says how each join meets, with the numbers in its tooltip", () => {
+    setLanguage("en");
+    const el = document.createElement("p");
+    const join = (
+      continuity: "C2" | "C1" | "G1" | "C0",
+      d1: [number, number][],
+      stops = false,
+    ) => ({
+      arc: 0,
+      point: [0, 0] as [number, number],
+      continuity,
+      gap: 0,
+      d1: d1 as [[number, number], [number, number]],
+      d2: [
+        [0, 10],
+        [0, -10],
+      ] as [[number, number], [number, number]],
+      angle: continuity === "C0" ? 90 : 0,
+      stops,
+    });
+    showJoins(el, [
+      {
+        ...join("C1", [
+          [30, 40],
+          [30, 40],
+        ]),
+        arc: 0,
+      },
+      {
+        ...join("G1", [
+          [30, 40],
+          [60, 80],
+        ]),
+        arc: 1,
+      },
+      {
+        ...join("C0", [
+          [30, 0],
+          [0, 30],
+        ]),
+        arc: 2,
+      },
+      {
+        ...join(
+          "C2",
+          [
+            [0, 0],
+            [0, 0],
+          ],
+          true,
+        ),
+        arc: 3,
+      },
+    ]);
+    expect(el.textContent).toBe("Where the arcs meet: 0|1 C¹, 1|2 G¹, 2|3 C⁰, 3|4 C²*");
+    const titles = Array.from(el.querySelectorAll("span")).map((s) => s.title);
+    expect(titles[0]).toBe(
+      "C¹ but not C²: the first derivatives are equal, (30, 40); the second ones differ, (0, 10) and (0, −10)",
+    );
+    expect(titles[1]).toBe("G¹ but not C¹: the same direction, lengths 50 and 100");
+    expect(titles[2]).toBe("C⁰ only: the arcs meet at an angle of 90°");
+    expect(titles[3]).toMatch(/stops here/);
+    // Many alike: summed up.
+    showJoins(
+      el,
+      Array.from({ length: 99 }, (_, i) => ({
+        ...join("C2", [
+          [1, 0],
+          [1, 0],
+        ]),
+        arc: i,
+      })),
+    );
+    expect(el.textContent).toBe("Where the arcs meet: all 99 joins C²");
+    setLanguage("sk");
+    showJoins(el, [
+      join("G1", [
+        [30, 40],
+        [60, 80],
+      ]),
+    ]);
+    expect(el.querySelector("span")?.title).toBe("G¹, ale nie C¹: rovnaký smer, dĺžky 50 a 100");
+    setLanguage("en");
   });
 });

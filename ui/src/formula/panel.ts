@@ -3,6 +3,7 @@ import type { CurveId, CurveSettings, Evaluation, Profile, Xy } from "../api";
 import { decimalComma, fmtNumber, language, type MessageKey, t as tr } from "../i18n";
 import { timed } from "../marks";
 import { BasisSampler, type Evaluate } from "./basis";
+import { showJoins } from "./joins";
 import { setMath, setSubscriptedText } from "./math";
 import { drawBasis, type PlotTheme, plotCache } from "./plot";
 import { drawProfile } from "./profile";
@@ -162,6 +163,12 @@ export class FormulaPanel {
     const shown = key !== null && this.profile?.key === key ? this.profile.profile : null;
     plot.hidden = shown === null;
     if (cap) cap.textContent = shown ? tr("formula.profile") : "";
+    const joins = this.doc.getElementById("formula-joins");
+    const joinsKey = shown ? `${key}:${language()}` : "";
+    if (joins && joins.dataset.shownFor !== joinsKey) {
+      joins.dataset.shownFor = joinsKey;
+      showJoins(joins, shown?.joins ?? []);
+    }
     if (shown) {
       plot.setAttribute("aria-label", tr("formula.profileLabel"));
       try {

@@ -2,6 +2,7 @@
 // marker at the current point. The values are the core's (`profile_curve`); this only draws them.
 import type { Profile } from "../api";
 import { ROLE } from "../roles.gen";
+import { CONTINUITY_MARK } from "./joins";
 import type { PlotTheme } from "./plot";
 
 /** Where the marker stands: arc j at t. */
@@ -76,6 +77,13 @@ export function drawProfile(
   ctx.textBaseline = "top";
   ctx.fillText(labels.speed, left + 4, 4);
   ctx.fillText(labels.curvature, left + 4, 4 + half + gap);
+  // Each join's continuity above its line, while there is room to read them.
+  if (profile.joins.length > 0 && profile.joins.length <= 12) {
+    ctx.textAlign = "center";
+    ctx.textBaseline = "bottom";
+    for (const j of profile.joins)
+      ctx.fillText(CONTINUITY_MARK[j.continuity], sx(j.arc + 1, 0), 4 + half + gap - 1);
+  }
 
   const line = (value: (a: number, k: number) => number | null, color: string) => {
     ctx.strokeStyle = color;

@@ -236,6 +236,16 @@ export const en = {
     "Plot of the speed and the curvature along the whole curve; the vertical line marks the current point.",
   "formula.profile.speed": "speed |C′|",
   "formula.profile.curvature": "curvature κ",
+  "formula.joins": "Where the arcs meet:",
+  "formula.joins.all": "all {n} joins {c}",
+  "join.C2": "C²: the first and the second derivatives of both arcs are equal here",
+  "join.C1":
+    "C¹ but not C²: the first derivatives are equal, {d}; the second ones differ, {a} and {b}",
+  "join.G1": "G¹ but not C¹: the same direction, lengths {a} and {b}",
+  "join.C0": "C⁰ only: the arcs meet at an angle of {angle}°",
+  "join.None": "the arcs do not meet: {gap} apart",
+  "join.stops":
+    "The curve stops here (a derivative is zero), so it can turn a corner all the same.",
   "about.hermite":
     "Hermite curves interpolate: every arc starts exactly at P_j and ends exactly at P_{j+1}. The vectors do not lie on the curve. The canvas and the list show where you placed each vector's tip; the formula's V_j is the vector itself, tip − P_j. V_j is the tangent vector at the start of the arc (the curve leaves P_j in its direction), V_{j+1} the tangent vector at its end, and a longer vector pulls the curve further its way. Neighbouring arcs share a point and its vector, so they join smoothly (C¹).",
   "about.bezier":

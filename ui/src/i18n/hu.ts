@@ -247,6 +247,14 @@ export const hu: Catalog = {
     "A sebesség és a görbület grafikonja a teljes görbe mentén; a függőleges vonal az aktuális pontot jelöli.",
   "formula.profile.speed": "sebesség |C′|",
   "formula.profile.curvature": "görbület κ",
+  "formula.joins": "Ahol az ívek találkoznak:",
+  "formula.joins.all": "csatlakozások ({n}): mind {c}",
+  "join.C2": "C²: a két ív első és második deriváltja itt egyenlő",
+  "join.C1": "C¹, de nem C²: az első deriváltak egyenlők, {d}; a másodikak eltérnek, {a} és {b}",
+  "join.G1": "G¹, de nem C¹: azonos irány, hosszak {a} és {b}",
+  "join.C0": "csak C⁰: az ívek {angle}°-os szögben találkoznak",
+  "join.None": "az ívek nem találkoznak: {gap} távolság",
+  "join.stops": "A görbe itt megáll (egy derivált nulla), így mégis sarkot fordulhat.",
   "about.hermite":
     "A Hermite-görbék interpolálnak: minden ív pontosan a P_j pontban kezdődik és pontosan a P_{j+1} pontban végződik. A vektorok nincsenek rajta a görbén. A vászon és a lista azt mutatja, hová helyezte az egyes vektorok végpontját; a képletben V_j maga a vektor: végpont − P_j. V_j az ív elején vett érintővektor (a görbe ennek irányában hagyja el P_j-t), V_{j+1} a végén vett érintővektor, és a hosszabb vektor jobban maga felé húzza a görbét. A szomszédos ívek közös pontja és vektora miatt az ívek simán (C¹) csatlakoznak.",
   "about.bezier":

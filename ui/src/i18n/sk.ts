@@ -244,6 +244,14 @@ export const sk: Catalog = {
     "Graf rýchlosti a krivosti pozdĺž celej krivky; zvislá čiara označuje aktuálny bod.",
   "formula.profile.speed": "rýchlosť |C′|",
   "formula.profile.curvature": "krivosť κ",
+  "formula.joins": "Kde sa oblúky stretávajú:",
+  "formula.joins.all": "spoje ({n}): všetky {c}",
+  "join.C2": "C²: prvé aj druhé derivácie oboch oblúkov sa tu rovnajú",
+  "join.C1": "C¹, ale nie C²: prvé derivácie sa rovnajú, {d}; druhé sa líšia, {a} a {b}",
+  "join.G1": "G¹, ale nie C¹: rovnaký smer, dĺžky {a} a {b}",
+  "join.C0": "len C⁰: oblúky sa stretávajú pod uhlom {angle}°",
+  "join.None": "oblúky sa nestretávajú: vzdialenosť {gap}",
+  "join.stops": "Krivka sa tu zastaví (derivácia je nulová), takže aj tak môže urobiť roh.",
   "about.hermite":
     "Hermitove krivky interpolujú: každý oblúk začína presne v bode P_j a končí presne v bode P_{j+1}. Vektory na krivke neležia. Plátno a zoznam ukazujú, kam ste umiestnili koncový bod každého vektora; V_j vo vzorci je samotný vektor: koncový bod − P_j. V_j je dotyčnicový vektor na začiatku oblúka (krivka opúšťa P_j v jeho smere), V_{j+1} dotyčnicový vektor na jeho konci a dlhší vektor ťahá krivku viac na svoju stranu. Susedné oblúky majú spoločný bod aj jeho vektor, preto sa napájajú hladko (C¹).",
   "about.bezier":
