@@ -19,6 +19,7 @@ const fn curvelab_commands() -> &'static [&'static str] {
         "eval_curve",
         "basis_table",
         "profile_curve",
+        "elevate_curve",
         "open_project",
         "open_file",
         "import_text",

@@ -176,6 +176,27 @@ impl Bezier {
         Vec2::new(d.x * k, d.y * k)
     }
 
+    /// The control points of the same curve one degree higher: `Q_0 = P_0`, `Q_(n+1) = P_n` and
+    /// `Q_i = (i/(n+1))·P_(i−1) + (1 − i/(n+1))·P_i` between (Farin, *Curves and Surfaces for
+    /// CAGD*, 5.1). Repeated, the control polygon converges to the curve.
+    pub(crate) fn elevated(&self) -> Vec<Point> {
+        let n = self.degree();
+        let m = (n + 1) as f64;
+        (0..=n + 1)
+            .map(|i| {
+                if i == 0 {
+                    self.point(0)
+                } else if i == n + 1 {
+                    self.point(n)
+                } else {
+                    let (a, b) = (self.point(i - 1), self.point(i));
+                    let w = i as f64 / m;
+                    Point::new(w * a.x + (1.0 - w) * b.x, w * a.y + (1.0 - w) * b.y)
+                }
+            })
+            .collect()
+    }
+
     /// The Bernstein weights `b_(n,i)(t)` of each control point.
     pub(crate) fn weights(&self, t: f64) -> Vec<f64> {
         bernstein::bernstein_weights(self.degree(), t)

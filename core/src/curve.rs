@@ -530,6 +530,32 @@ impl Curve {
         continuity::joins(self, extent(&self.placed))
     }
 
+    /// The same Bézier curve one degree higher: its kind (Bézier-1 and -2 become the next fixed
+    /// degree, Bézier-3 and Bézier-n become Bézier-n) and its `n + 2` control points.
+    ///
+    /// # Errors
+    /// [`Error::NotBezier`] for a curve of another family, [`Error::TooManyPoints`] when the
+    /// curve has [`MAX_POINTS`] control points already.
+    pub fn elevated(&self) -> Result<(CurveKind, Vec<Point>)> {
+        let Shape::Bezier(b) = &self.shape else {
+            return Err(Error::NotBezier(self.kind));
+        };
+        let count = b.degree() + 2;
+        if count > MAX_POINTS {
+            return Err(Error::TooManyPoints {
+                kind: CurveKind::BezierN,
+                allowed: MAX_POINTS,
+                got: count,
+            });
+        }
+        let kind = match count {
+            3 => CurveKind::Bezier2,
+            4 => CurveKind::Bezier3,
+            _ => CurveKind::BezierN,
+        };
+        Ok((kind, b.elevated()))
+    }
+
     /// The first derivative `C′(t)` of `arc` at `t`; its length is the speed `ds/dt`.
     ///
     /// # Errors

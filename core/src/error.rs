@@ -110,6 +110,9 @@ pub enum Error {
     /// A Bézier curve of degree above 3 asked for as one cubic.
     #[error("a Bézier curve of degree {0} is not a cubic, so it has no single cubic Bézier form")]
     NotCubic(usize),
+    /// Degree elevation asked of a curve that is not a Bézier curve.
+    #[error("only a Bézier curve has a degree to raise, but this is a \"{0}\" curve")]
+    NotBezier(CurveKind),
     /// A de Casteljau construction too large to show.
     #[error("the de Casteljau construction is shown for up to {limit} control points, but this curve has {points}")]
     ConstructionTooLarge {
@@ -226,6 +229,7 @@ impl Error {
             Self::ZeroSegment { .. } => Code::ZeroSegment,
             Self::NoSuchArc { .. } => Code::NoSuchArc,
             Self::NotCubic(_) => Code::NotCubic,
+            Self::NotBezier(_) => Code::NotBezier,
             Self::ConstructionTooLarge { .. } => Code::ConstructionTooLarge,
             Self::Csv { code, .. }
             | Self::Encoding { code, .. }
@@ -284,6 +288,7 @@ impl Error {
             }
             Self::NoSuchArc { arc, arcs } => vec![("arc", (*arc).into()), ("arcs", (*arcs).into())],
             Self::NotCubic(degree) => vec![("degree", (*degree).into())],
+            Self::NotBezier(kind) => vec![("kind", kind.id().into())],
             Self::ConstructionTooLarge { points, limit } => {
                 vec![("points", (*points).into()), ("limit", (*limit).into())]
             }

@@ -112,6 +112,8 @@ codes! {
     ZeroSegment = "curve.zero-segment",
     /// A Bézier of degree above 3 asked for as a cubic.
     NotCubic = "curve.not-cubic",
+    /// Degree elevation of a curve that is not a Bézier curve.
+    NotBezier = "curve.not-bezier",
     /// A de Casteljau construction too large to show.
     ConstructionTooLarge = "curve.construction-too-large",
     /// A Δt outside its range.

@@ -115,6 +115,7 @@ pub fn error_samples() -> Vec<Value> {
         },
         Error::NoSuchArc { arc: 3, arcs: 2 },
         Error::NotCubic(5),
+        Error::NotBezier(CurveKind::HermiteN),
         Error::ConstructionTooLarge {
             points: 40,
             limit: 32,

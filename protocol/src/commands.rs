@@ -28,6 +28,7 @@ macro_rules! with_commands {
             core eval_curve: $crate::ops::EvalRequest => $crate::ops::Evaluation;
             core basis_table: $crate::ops::BasisRequest => $crate::ops::BasisTable;
             core profile_curve: $crate::ops::ProfileRequest => $crate::ops::Profile;
+            core elevate_curve: $crate::ops::ElevateRequest => $crate::ops::Elevated;
             page open_project: () => ::std::option::Option<$crate::dto::OpenedProject>;
             desktop open_file: $crate::dto::OpenFileRequest => $crate::dto::OpenedProject;
             core import_text: $crate::ops::ImportText => $crate::dto::OpenedProject;

@@ -19,10 +19,10 @@ use crate::ops::review::{
     SummaryRow, ThumbnailRequest,
 };
 use crate::ops::{
-    ArcProfile, BasisRequest, BasisTable, CheckRequest, Checked, ConstructionDto, EvalRequest,
-    Evaluation, ExerciseDto, ExerciseFile, FrameDto, GenerateRequest, ImageRequest, ImportText,
-    JoinDto, KindInfo, MakeRequest, OpenedExercise, Preset, Profile, ProfileRequest,
-    SaveExerciseRequest, SettingInfo, StepFrom,
+    ArcProfile, BasisRequest, BasisTable, CheckRequest, Checked, ConstructionDto, ElevateRequest,
+    Elevated, EvalRequest, Evaluation, ExerciseDto, ExerciseFile, FrameDto, GenerateRequest,
+    ImageRequest, ImportText, JoinDto, KindInfo, MakeRequest, OpenedExercise, Preset, Profile,
+    ProfileRequest, SaveExerciseRequest, SettingInfo, StepFrom,
 };
 
 /// The checked-in file, from the repository root.
@@ -51,7 +51,7 @@ pub fn typescript() -> String {
         ErrorKind, AppError,
         CurveSettings, CurveDto, Chosen, OpenedProject, OpenFileRequest, ExportRequest, DirtyRequest,
         SettingInfo, KindInfo, StepFrom, EvalRequest, Evaluation, FrameDto, ConstructionDto, BasisRequest, BasisTable,
-        ProfileRequest, Profile, ArcProfile, JoinDto, Continuity,
+        ProfileRequest, Profile, ArcProfile, JoinDto, Continuity, ElevateRequest, Elevated,
         ImportText, Preset, ImageRequest,
         ExerciseDto, GenerateRequest, CheckRequest, Checked, MakeRequest, SaveExerciseRequest,
         ExerciseFile, OpenedExercise,

@@ -214,4 +214,51 @@ describe("seeing why a curve looks as it does", () => {
     await b().execute(() => document.getElementById("profile-plot")?.scrollIntoView());
     await shot(b(), "joins");
   });
+
+  it("raises a Bézier curve's degree: the same curve, more control points, closer to it", async () => {
+    await chooseCurve(b(), "bezier-3");
+    for (const [x, y] of [
+      [100, 100],
+      [150, 600],
+      [700, 650],
+      [900, 120],
+    ] as const)
+      await clickPlane(b(), x, y, 1);
+    await waitForSim(b(), "done");
+    const before = await listCounts(b());
+    expect(await b().$("#elevate").isDisplayed()).toBe(true);
+    await b().$("#elevate").click();
+    await b().waitUntil(async () => (await textOf(b(), "#message")).startsWith("Degree 4"), {
+      timeout: 10_000,
+      timeoutMsg: "no word of the raised degree",
+    });
+    await waitForSim(b(), "done");
+    expect(await textOf(b(), "#message")).toBe(
+      "Degree 4: the same curve, now with 5 control points",
+    );
+    expect(await b().$(`#curve-chooser input[value="bezier-n"]`).isSelected()).toBe(true);
+    expect(await b().$("#point-count").getValue()).toBe("5");
+    expect(await listCounts(b()), "one more point, as many samples").toEqual({
+      rows: before.rows + 1,
+      samples: before.samples,
+    });
+    for (let i = 0; i < 5; i++) {
+      await b().$("#elevate").click();
+      await b().waitUntil(
+        async () => (await textOf(b(), "#message")).startsWith(`Degree ${5 + i}`),
+        { timeout: 10_000, timeoutMsg: `degree ${5 + i} was not reached` },
+      );
+    }
+    await waitForSim(b(), "done");
+    expect(await b().$("#point-count").getValue()).toBe("10");
+    await shot(b(), "elevated");
+    await b().$("#undo").click();
+    await b().waitUntil(async () => (await b().$("#point-count").getValue()) === "9", {
+      timeout: 10_000,
+      timeoutMsg: "undo did not take one degree back",
+    });
+    // Not a Bézier curve: no degree to raise.
+    await chooseCurve(b(), "coons-n");
+    expect(await b().$("#elevate").isDisplayed()).toBe(false);
+  });
 });

@@ -18,6 +18,7 @@ import type {
   CurveFamily,
   CurveKind,
   CurveSettings,
+  Elevated,
   ErrorKind,
   Evaluation,
   Events,
@@ -68,6 +69,7 @@ export type {
   CsvPreset,
   CurveFamily,
   CurveSettings,
+  Elevated,
   ErrorKind,
   Evaluation,
   ExerciseDto,
@@ -302,6 +304,11 @@ export function profileCurve(
   settings?: CurveSettings,
 ): Promise<Profile> {
   return call("profile_curve", { curve, points, ...(settings ? { settings } : {}) });
+}
+
+/** The same Bézier curve one degree higher: its type and control points. */
+export function elevateCurve(curve: CurveId, points: Xy[]): Promise<Elevated> {
+  return call("elevate_curve", { curve, points });
 }
 
 /** Shows the native open dialog; null when cancelled. */

@@ -52,6 +52,7 @@ export async function start(doc: Document): Promise<void> {
       sampleCurve: api.sampleCurve,
       sampleCurveNow: api.sampleCurveNow,
       stepTs: api.stepTs,
+      elevateCurve: api.elevateCurve,
       evalCurve: api.evalCurve,
     },
     kinds,

@@ -480,6 +480,16 @@ stops: boolean, };
 export type Continuity = "None" | "C0" | "G1" | "C1" | "C2";
 
 /**
+ * A Bézier curve whose degree is to be raised by one.
+ */
+export type ElevateRequest = { curve: CurveKind, points: Array<[number, number]>, };
+
+/**
+ * The same curve one degree higher: its type and control points.
+ */
+export type Elevated = { curve: CurveKind, points: Array<[number, number]>, };
+
+/**
  * The request of `import_text`.
  */
 export type ImportText = { name: string, text: string, };
@@ -749,6 +759,7 @@ export type Commands = {
   eval_curve: { request: EvalRequest; reply: Evaluation };
   basis_table: { request: BasisRequest; reply: BasisTable };
   profile_curve: { request: ProfileRequest; reply: Profile };
+  elevate_curve: { request: ElevateRequest; reply: Elevated };
   open_project: { request: null; reply: OpenedProject | null };
   open_file: { request: OpenFileRequest; reply: OpenedProject };
   import_text: { request: ImportText; reply: OpenedProject };
@@ -779,7 +790,7 @@ export type Events = {
 };
 
 /** The commands whose work both front ends share, the WebAssembly build exporting each by its name. */
-export type CoreCommand = "app_version" | "curve_kinds" | "sample_curve" | "step_ts" | "eval_curve" | "basis_table" | "profile_curve" | "import_text" | "generate_exercise" | "check_answer" | "make_exercise";
+export type CoreCommand = "app_version" | "curve_kinds" | "sample_curve" | "step_ts" | "eval_curve" | "basis_table" | "profile_curve" | "elevate_curve" | "import_text" | "generate_exercise" | "check_answer" | "make_exercise";
 /** The commands the browser's page answers with its own pickers and downloads. */
 export type PageCommand = "open_project" | "export_project" | "save_image" | "set_dirty" | "save_exercise" | "open_exercise";
 /** The commands only the desktop app serves; the browser's backend refuses them. */

@@ -99,6 +99,15 @@ pub fn profile_curve(request: &str) -> Reply<String> {
     reply(parse(request).and_then(ops::profile_curve))
 }
 
+/// The Bézier curve `{ curve, points }` one degree higher, as the JSON `{ curve, points }`.
+///
+/// # Errors
+/// The `AppError` JSON when the request is malformed or the curve is not a Bézier curve.
+#[wasm_bindgen]
+pub fn elevate_curve(request: &str) -> Reply<String> {
+    reply(parse(request).and_then(ops::elevate_curve))
+}
+
 /// Reads the CSV project `{ name, text }` as the JSON `OpenedProject` (it has no `file`).
 ///
 /// # Errors

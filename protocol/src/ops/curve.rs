@@ -391,6 +391,37 @@ pub fn profile_curve(request: ProfileRequest) -> CmdResult<Profile> {
     })
 }
 
+/// A Bézier curve whose degree is to be raised by one.
+#[derive(Debug, Clone, Deserialize, TS)]
+pub struct ElevateRequest {
+    #[ts(as = "CurveKind")]
+    curve: String,
+    points: Vec<Xy>,
+}
+
+/// The same curve one degree higher: its type and control points.
+#[derive(Debug, Clone, Serialize, TS)]
+pub struct Elevated {
+    curve: CurveKind,
+    points: Vec<Xy>,
+}
+
+/// Raises the degree of a Bézier curve by one (see `curvelab_core::Curve::elevated`).
+pub fn elevate_curve(request: ElevateRequest) -> CmdResult<Elevated> {
+    let dto = CurveDto {
+        curve: request.curve,
+        points: request.points,
+        arcs: Vec::new(),
+        moved: None,
+        settings: None,
+    };
+    let (curve, points) = dto.curve()?.elevated()?;
+    Ok(Elevated {
+        curve,
+        points: points.into_iter().map(xy).collect(),
+    })
+}
+
 /// Which basis functions to tabulate: the curve type and, for Bézier, its degree.
 #[derive(Debug, Clone, Copy, Deserialize, TS)]
 pub struct BasisRequest {

@@ -8,8 +8,8 @@
 use curvelab_protocol::dto::CurveDto;
 use curvelab_protocol::error::CmdResult;
 use curvelab_protocol::ops::{
-    self, BasisRequest, BasisTable, EvalRequest, Evaluation, KindInfo, Profile, ProfileRequest,
-    StepFrom,
+    self, BasisRequest, BasisTable, ElevateRequest, Elevated, EvalRequest, Evaluation, KindInfo,
+    Profile, ProfileRequest, StepFrom,
 };
 use tauri::ipc::Response;
 
@@ -53,6 +53,12 @@ pub(crate) async fn eval_curve(request: EvalRequest) -> CmdResult<Evaluation> {
 #[tauri::command]
 pub(crate) async fn profile_curve(request: ProfileRequest) -> CmdResult<Profile> {
     ops::profile_curve(request)
+}
+
+/// The same Bézier curve one degree higher.
+#[tauri::command]
+pub(crate) async fn elevate_curve(request: ElevateRequest) -> CmdResult<Elevated> {
+    ops::elevate_curve(request)
 }
 
 /// Tabulates the basis functions of a curve type at `samples` evenly spaced t (2 ..= 1001).

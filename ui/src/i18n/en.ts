@@ -21,6 +21,9 @@ export const en = {
   "ui.approximation": "Approximation",
   "ui.points": "Points (H)",
   "ui.set": "Set (I)",
+  "ui.elevate": "Raise degree (n → n + 1)",
+  "ui.elevate.title":
+    "The same curve with one more control point: the control polygon comes closer to the curve",
   "ui.indices": "Point indices (G)",
   "ui.construction": "Construction",
   "ui.curvature": "Curvature",
@@ -114,6 +117,7 @@ export const en = {
   "msg.wholeNumber": "The number of points must be a whole number",
   "msg.minPoints": "{family} needs at least {n} points",
   "msg.maxPoints": "{family} can have at most {n} points",
+  "msg.elevated": "Degree {degree}: the same curve, now with {count} control points",
   "msg.usesFirst":
     'A "{kind}" curve uses the first {n} points; {extra, plural, one {the other entry stays} other {the other # entries stay}} in the list, dimmed',
   "msg.needsOne": 'A "{kind}" curve needs one more entry: continue placing',

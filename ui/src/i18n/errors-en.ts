@@ -43,6 +43,8 @@ export const errorsEn = {
     "P{first} and P{second} are at the same place: a Catmull-Rom segment needs two different points",
   "error.curve.no-such-arc":
     "arc {arc} does not exist: this curve has {arcs} arc(s), numbered from 0",
+  "error.curve.not-bezier":
+    'only a Bézier curve has a degree to raise, but this is a "{kind}" curve',
   "error.curve.not-cubic":
     "a Bézier curve of degree {degree} is not a cubic, so it has no single cubic Bézier form",
   "error.curve.construction-too-large":

@@ -42,6 +42,7 @@ export const errorsHu: Record<ErrorKey, string> = {
   "error.curve.zero-segment":
     "P{first} és P{second} ugyanott van: egy Catmull-Rom-szakaszhoz két különböző pont kell",
   "error.curve.no-such-arc": "nincs {arc}. ív: ennek a görbének {arcs} íve van, 0-tól számozva",
+  "error.curve.not-bezier": "csak Bézier-görbe fokszáma növelhető, ez viszont „{kind}” típus",
   "error.curve.not-cubic":
     "ennek a Bézier-görbének a foka {degree}, tehát nem harmadfokú, ezért nincs egyetlen harmadfokú Bézier-alakja",
   "error.curve.construction-too-large":

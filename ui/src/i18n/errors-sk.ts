@@ -43,6 +43,7 @@ export const errorsSk: Record<ErrorKey, string> = {
     "P{first} a P{second} sú na tom istom mieste: úsek krivky Catmull-Rom potrebuje dva rôzne body",
   "error.curve.no-such-arc":
     "oblúk {arc} neexistuje: počet oblúkov tejto krivky je {arcs}, číslujú sa od 0",
+  "error.curve.not-bezier": "zvýšiť stupeň možno len Bézierovej krivke, toto je však typ „{kind}“",
   "error.curve.not-cubic":
     "Bézierova krivka stupňa {degree} nie je kubika, a preto nemá jediný kubický Bézierov tvar",
   "error.curve.construction-too-large":

@@ -22,6 +22,9 @@ export const hu: Catalog = {
   "ui.approximation": "Approximáció",
   "ui.points": "Pontok (H)",
   "ui.set": "Beállítás (I)",
+  "ui.elevate": "Fokszám növelése (n → n + 1)",
+  "ui.elevate.title":
+    "Ugyanaz a görbe eggyel több kontrollponttal: a kontrollpoligon közelebb kerül a görbéhez",
   "ui.indices": "Pontindexek (G)",
   "ui.construction": "Szerkesztővonalak",
   "ui.curvature": "Görbület",
@@ -122,6 +125,7 @@ export const hu: Catalog = {
   "msg.wholeNumber": "A pontok száma csak egész szám lehet",
   "msg.minPoints": "{family} legalább {n} pontot igényel",
   "msg.maxPoints": "{family} legfeljebb {n} pontból állhat",
+  "msg.elevated": "{degree}. fokszám: ugyanaz a görbe, most {count} kontrollponttal",
   "msg.usesFirst":
     "A „{kind}” görbe az első {n} pontot használja; a többi {extra} bejegyzés halványan a listában marad",
   "msg.needsOne": "A „{kind}” görbéhez még egy bejegyzés hiányzik: folytassa az elhelyezést",

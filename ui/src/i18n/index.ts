@@ -115,6 +115,8 @@ const STATIC: [string, MessageKey, "text" | "title" | "label"][] = [
   ["import", "ui.import", "text"],
   ["export-list", "ui.exportList", "text"],
   ["set-count", "ui.set", "text"],
+  ["elevate", "ui.elevate", "text"],
+  ["elevate", "ui.elevate.title", "title"],
   ["help-label", "ui.help", "text"],
   ["help", "ui.help", "title"],
   ["examples-label", "ui.examples", "text"],

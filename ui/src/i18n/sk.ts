@@ -22,6 +22,9 @@ export const sk: Catalog = {
   "ui.approximation": "Aproximácia",
   "ui.points": "Body (H)",
   "ui.set": "Nastaviť (I)",
+  "ui.elevate": "Zvýšiť stupeň (n → n + 1)",
+  "ui.elevate.title":
+    "Tá istá krivka s jedným riadiacim bodom navyše: riadiaci polygón sa priblíži ku krivke",
   "ui.indices": "Indexy bodov (G)",
   "ui.construction": "Konštrukcia",
   "ui.curvature": "Krivosť",
@@ -122,6 +125,7 @@ export const sk: Catalog = {
   "msg.minPoints": "{family} musí mať aspoň {n, plural, one {# bod} few {# body} other {# bodov}}",
   "msg.maxPoints":
     "{family} môže mať najviac {n, plural, one {# bod} few {# body} other {# bodov}}",
+  "msg.elevated": "Stupeň {degree}: tá istá krivka, teraz s {count} riadiacimi bodmi",
   "msg.usesFirst":
     "Typ „{kind}“ použije {n, plural, one {prvý bod} few {prvé # body} other {prvých # bodov}}; {extra, plural, one {zvyšná položka zostáva} few {zvyšné # položky zostávajú} other {zvyšných # položiek zostáva}} v zozname sivou farbou",
   "msg.needsOne": "Typ „{kind}“ potrebuje ešte jednu položku: pokračujte v umiestňovaní",

@@ -1,5 +1,5 @@
 // What the model needs from the core: api.ts satisfies it, tests pass a fake.
-import type { ArcSampling, CurveId, CurveSettings, Evaluation, Xy } from "../api";
+import type { ArcSampling, CurveId, CurveSettings, Elevated, Evaluation, Xy } from "../api";
 
 /** The core's curve services, as the model uses them. */
 export interface Backend {
@@ -33,4 +33,6 @@ export interface Backend {
     t: number,
     settings?: CurveSettings,
   ): Promise<Evaluation>;
+  /** The same Bézier curve one degree higher. */
+  elevateCurve(curve: CurveId, points: Xy[]): Promise<Elevated>;
 }

@@ -337,3 +337,42 @@ describe("settings besides the points", () => {
     expect(m.blank, "moved back to its default").toBe(true);
   });
 });
+
+describe("degree elevation", () => {
+  it("puts the same Bézier curve one degree higher in place, as one undo step", async () => {
+    const { m } = model("bezier-3");
+    for (const p of [
+      [0, 0],
+      [100, 300],
+      [400, 300],
+      [500, 0],
+    ] as Xy[])
+      m.place("P", p);
+    await flush();
+    await m.elevate();
+    await flush();
+    expect(m.curve).toBe("bezier-n");
+    expect(m.points).toEqual([
+      [0, 0],
+      [75, 225],
+      [250, 300],
+      [425, 225],
+      [500, 0],
+    ]);
+    expect(m.target).toBe(5);
+    expect(m.complete).toBe(true);
+    await m.undo();
+    expect(m.curve).toBe("bezier-3");
+    expect(m.points).toHaveLength(4);
+  });
+
+  it("does nothing to a curve of another family", async () => {
+    const { m, b } = model("hermite-1");
+    for (const p of P.slice(0, 4)) m.place(m.next ?? "P", p);
+    await flush();
+    const before = m.points.map((p) => [...p]);
+    await m.elevate();
+    expect(m.points).toEqual(before);
+    expect(b.calls.length).toBeGreaterThan(0);
+  });
+});

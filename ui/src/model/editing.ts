@@ -304,6 +304,23 @@ export class Editing {
     if (this.complete) await this.plot.replot();
   }
 
+  /**
+   * Puts another curve of another type in place of this one, as one undoable step (degree
+   * elevation: the same curve, other control points); it re-plots at once.
+   */
+  replaceCurve(id: CurveId, points: Xy[]): void {
+    const k = kindById(this.kinds, id);
+    this.checkpoint();
+    this.curve = id;
+    this.points = points.map((p) => [p[0], p[1]] as Xy);
+    if (isVariable(k)) this.target = points.length;
+    this.selected = null;
+    this.events.emit("selection", null);
+    this.changed();
+    this.arcs = fitArcs([], this.arcTotal, this.plot.fill);
+    this.afterStructureChange(false);
+  }
+
   /** Deletes entry `i` (Hermite: the point together with its vector). */
   async deleteEntry(i: number): Promise<void> {
     if (i < 0 || i >= this.points.length) return;

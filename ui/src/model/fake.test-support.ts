@@ -1,5 +1,13 @@
 // A fake core for the model's tests: the same KindInfo as the real one, straight-line "curves".
-import type { ArcSampling, CurveId, CurveSettings, Evaluation, KindInfo, Xy } from "../api";
+import type {
+  ArcSampling,
+  CurveId,
+  CurveSettings,
+  Elevated,
+  Evaluation,
+  KindInfo,
+  Xy,
+} from "../api";
 import type { Backend } from "./backend";
 import kindsJson from "./curve-kinds.json?raw";
 import { arcCount, entriesPerPoint, kindById } from "./kinds";
@@ -93,6 +101,18 @@ export class FakeBackend implements Backend {
     for (let k = 0; from + k * step < 1 - 1e-12; k++) out.push(from + k * step);
     out.push(1);
     return out;
+  }
+
+  /** Degree elevation by the textbook rule, as the core does it. */
+  async elevateCurve(_curve: CurveId, points: Xy[]): Promise<Elevated> {
+    const n = points.length - 1;
+    const out: Xy[] = points.map((p, i) => {
+      const a = points[i - 1] ?? p;
+      const w = i / (n + 1);
+      return [w * a[0] + (1 - w) * p[0], w * a[1] + (1 - w) * p[1]];
+    });
+    out.push(points[n] ?? [0, 0]);
+    return { curve: n + 2 <= 4 ? (`bezier-${n + 1}` as CurveId) : "bezier-n", points: out };
   }
 
   async evalCurve(_curve: CurveId, points: Xy[], _arc: number, t: number): Promise<Evaluation> {

@@ -31,7 +31,11 @@ export class Model {
   private readonly plot: Replot;
   private readonly play: Playback;
 
-  constructor(backend: Backend, kinds: readonly KindInfo[], curve?: CurveId) {
+  constructor(
+    private readonly backend: Backend,
+    kinds: readonly KindInfo[],
+    curve?: CurveId,
+  ) {
     this.edit = new Editing(kinds, this.events, curve);
     this.plot = new Replot(backend, this.edit, this.events);
     this.play = new Playback(backend, this.edit, this.plot, this.events);
@@ -145,6 +149,22 @@ export class Model {
   setSetting(key: Setting, value: number, final: boolean): Promise<void> {
     return this.edit.setSetting(key, value, final);
   }
+  /**
+   * Raises the degree of a complete Bézier curve by one: the same curve with one more control
+   * point (the core's rule), undoable; says what it did, or why it could not.
+   */
+  async elevate(): Promise<void> {
+    const e = this.edit;
+    if (!this.complete || this.kind.family !== "bezier") return;
+    try {
+      const r = await this.backend.elevateCurve(e.curve, this.curvePoints);
+      e.replaceCurve(r.curve, r.points);
+      e.say(msg("msg.elevated", { degree: r.points.length - 1, count: r.points.length }));
+    } catch (err) {
+      e.say({ error: err }, "error");
+    }
+  }
+
   setTarget(n: number): Message | null {
     return this.edit.setTarget(n);
   }

@@ -21,7 +21,7 @@ const BUTTONS = [
 function mount(curve: "bezier-1" | "bezier-n" = "bezier-1") {
   document.body.innerHTML = `
     ${BUTTONS.map((id) => `<button id="${id}"></button>`).join("")}
-    <input id="indices" type="checkbox" checked /><input id="construction" type="checkbox" /><input id="curvature" type="checkbox" /><input id="by-length" type="checkbox" />
+    <input id="indices" type="checkbox" checked /><input id="construction" type="checkbox" /><input id="curvature" type="checkbox" /><input id="by-length" type="checkbox" /><button id="elevate" hidden></button>
     <input id="snap-grid" type="checkbox" />
     <input id="speed" type="range" min="0" max="100" value="44" /><output id="speed-readout"></output>
     <input id="dt" type="range" min="0.001" max="0.1" step="0.001" /><output id="dt-readout"></output>

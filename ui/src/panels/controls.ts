@@ -38,6 +38,7 @@ export function mountControls(doc: Document, model: Model, hooks: ControlHooks):
   on("delete-point", () => {
     if (model.selected !== null) void model.deleteEntry(model.selected);
   });
+  on("elevate", () => void model.elevate());
   on("insert-point", async () => {
     if (model.selected === null) return;
     const err = await model.insertAfter(model.selected);
@@ -107,6 +108,11 @@ export function mountControls(doc: Document, model: Model, hooks: ControlHooks):
     dis("redo", !model.canRedo);
     dis("delete-point", model.selected === null);
     dis("insert-point", model.selected === null || !isVariable(model.kind));
+    // Degree elevation: a Bézier curve's own action, once the curve is there to raise.
+    const elevate = req(doc, "elevate") as HTMLButtonElement;
+    if (elevate.hidden !== (model.kind.family !== "bezier"))
+      elevate.hidden = model.kind.family !== "bezier";
+    dis("elevate", !model.complete);
     const play = req(doc, "play");
     setText(play, playLabel(s));
     // Its name is the word it shows (a name must hold the visible label); the title says more.

@@ -86,6 +86,7 @@ const ANSWERS: { [C in CoreCommand | PageCommand]: Answer<C> } = {
   eval_curve: (request) => JSON.parse(call(() => core.eval_curve(text(request)))),
   basis_table: (request) => JSON.parse(call(() => core.basis_table(text(request)))),
   profile_curve: (request) => JSON.parse(call(() => core.profile_curve(text(request)))),
+  elevate_curve: (request) => JSON.parse(call(() => core.elevate_curve(text(request)))),
   import_text: (request) => JSON.parse(call(() => core.import_text(text(request)))),
   open_project: () => openProject(),
   export_project: (request) => exportProject(request),
