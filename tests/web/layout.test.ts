@@ -317,6 +317,12 @@ async function editorScreens(run: Run): Promise<void> {
   await press(page, "#examples");
   await page.waitForSelector("#examples-menu:not([hidden])");
   await check(run, "02-examples-menu");
+  // A Bézier curve first, with its "Degree + 1" in the formula panel.
+  await page.click("#example-fig5-bezier-10");
+  await page.waitForSelector("#elevate:not([hidden]):not([disabled])");
+  await check(run, "03-bezier");
+  await press(page, "#examples");
+  await page.waitForSelector("#examples-menu:not([hidden])");
   await page.click("#example-fig3-hermite-10");
   await page.waitForSelector("#message:not(:empty)");
   await page.click("label:has(#construction)");

@@ -21,15 +21,15 @@ export const en = {
   "ui.approximation": "Approximation",
   "ui.points": "Points (H)",
   "ui.set": "Set (I)",
-  "ui.elevate": "Raise degree (n → n + 1)",
+  "ui.elevate": "Degree + 1",
   "ui.elevate.title":
-    "The same curve with one more control point: the control polygon comes closer to the curve",
+    "Raise the degree (n → n + 1): the same curve with one more control point: the control polygon comes closer to the curve",
   "ui.indices": "Point indices (G)",
   "ui.construction": "Construction",
   "ui.curvature": "Curvature",
-  "ui.byLength": "Equal steps in length (Δs)",
+  "ui.byLength": "Equal Δs",
   "ui.byLength.title":
-    "Place the samples evenly along the curve, as many as Δt gives, instead of at equal steps in t",
+    "Equal steps in length (Δs): place the samples evenly along the curve, as many as Δt gives, instead of at equal steps in t",
   "ui.curvature.title":
     "At the current point: the tangent T, the normal N and the osculating circle, the circle that fits the curve best there",
   "ui.snap": "Snap to grid (10)",
@@ -48,8 +48,7 @@ export const en = {
   "ui.examples": "Examples",
   "ui.language": "Language",
   "ui.formula": "Formula (F)",
-  "ui.degreeNote":
-    "Degree: the number of arcs for Hermite (each arc a cubic), the polynomial degree for Bézier.",
+  "ui.degreeNote": "Degree: the number of arcs for Hermite, the polynomial degree for Bézier.",
   "ui.step": "Step",
   "ui.arc": "arc j = {arc} of 0…{last}",
   "ui.arcOne": "the only arc, j = 0",

@@ -22,15 +22,15 @@ export const hu: Catalog = {
   "ui.approximation": "Approximáció",
   "ui.points": "Pontok (H)",
   "ui.set": "Beállítás (I)",
-  "ui.elevate": "Fokszám növelése (n → n + 1)",
+  "ui.elevate": "Fokszám + 1",
   "ui.elevate.title":
-    "Ugyanaz a görbe eggyel több kontrollponttal: a kontrollpoligon közelebb kerül a görbéhez",
+    "Fokszám növelése (n → n + 1): ugyanaz a görbe eggyel több kontrollponttal: a kontrollpoligon közelebb kerül a görbéhez",
   "ui.indices": "Pontindexek (G)",
   "ui.construction": "Szerkesztővonalak",
   "ui.curvature": "Görbület",
-  "ui.byLength": "Egyenlő lépések ívhosszban (Δs)",
+  "ui.byLength": "Egyenlő Δs",
   "ui.byLength.title":
-    "A mintapontok egyenletesen a görbe mentén, annyi, amennyit a Δt ad, egyenlő t-lépések helyett",
+    "Egyenlő lépések ívhosszban (Δs): a mintapontok egyenletesen a görbe mentén, annyi, amennyit a Δt ad, egyenlő t-lépések helyett",
   "ui.curvature.title":
     "Az aktuális pontban: a T érintő, az N normális és a simulókör, az a kör, amely ott a legjobban illeszkedik a görbéhez",
   "ui.snap": "Rácshoz igazítás (10)",
@@ -49,8 +49,7 @@ export const hu: Catalog = {
   "ui.examples": "Példák",
   "ui.language": "Nyelv",
   "ui.formula": "Képlet (F)",
-  "ui.degreeNote":
-    "Fokszám: Hermite-görbénél az ívek száma (mindegyik ív harmadfokú), Bézier-görbénél a polinom foka.",
+  "ui.degreeNote": "Fokszám: Hermite-görbénél az ívek száma, Bézier-görbénél a polinom foka.",
   "ui.step": "Lépés",
   "ui.arc": "ív: j = {arc} (0…{last})",
   "ui.arcOne": "egyetlen ív, j = 0",

@@ -22,15 +22,15 @@ export const sk: Catalog = {
   "ui.approximation": "Aproximácia",
   "ui.points": "Body (H)",
   "ui.set": "Nastaviť (I)",
-  "ui.elevate": "Zvýšiť stupeň (n → n + 1)",
+  "ui.elevate": "Stupeň + 1",
   "ui.elevate.title":
-    "Tá istá krivka s jedným riadiacim bodom navyše: riadiaci polygón sa priblíži ku krivke",
+    "Zvýšiť stupeň (n → n + 1): tá istá krivka s jedným riadiacim bodom navyše: riadiaci polygón sa priblíži ku krivke",
   "ui.indices": "Indexy bodov (G)",
   "ui.construction": "Konštrukcia",
   "ui.curvature": "Krivosť",
-  "ui.byLength": "Rovnaké kroky v dĺžke (Δs)",
+  "ui.byLength": "Rovnaké Δs",
   "ui.byLength.title":
-    "Rozmiestniť vzorky rovnomerne pozdĺž krivky, toľko, koľko dáva Δt, namiesto rovnakých krokov v t",
+    "Rovnaké kroky v dĺžke (Δs): rozmiestniť vzorky rovnomerne pozdĺž krivky, toľko, koľko dáva Δt, namiesto rovnakých krokov v t",
   "ui.curvature.title":
     "V aktuálnom bode: dotyčnica T, normála N a oskulačná kružnica, kružnica, ktorá sa tam krivke prispôsobí najlepšie",
   "ui.snap": "Prichytiť k mriežke (10)",
@@ -49,8 +49,7 @@ export const sk: Catalog = {
   "ui.examples": "Príklady",
   "ui.language": "Jazyk",
   "ui.formula": "Vzorec (F)",
-  "ui.degreeNote":
-    "Stupeň: pri Hermitovej krivke počet oblúkov (každý oblúk je kubika), pri Bézierovej krivke stupeň polynómu.",
+  "ui.degreeNote": "Stupeň: pri Hermitovej krivke počet oblúkov, pri Bézierovej stupeň polynómu.",
   "ui.step": "Krok",
   "ui.arc": "oblúk j = {arc} z 0…{last}",
   "ui.arcOne": "jediný oblúk, j = 0",
