@@ -65,6 +65,9 @@ pub struct Curve {
     kind: CurveKind,
     placed: Vec<Point>,
     shape: Shape,
+    /// The larger side of the box around the placed points: how large the curve is, for telling
+    /// a stop or a straight piece from rounding (see `frame` and `continuity`).
+    size: f64,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -244,6 +247,7 @@ impl Curve {
             kind,
             placed: placed.to_vec(),
             shape,
+            size: extent(placed),
         })
     }
 
@@ -527,7 +531,7 @@ impl Curve {
     /// How smoothly each pair of neighbouring arcs meets: C⁰, G¹, C¹ or C², with what was
     /// measured (see the module `continuity`). Empty for a curve of one arc.
     pub fn joins(&self) -> Vec<Join> {
-        continuity::joins(self, extent(&self.placed))
+        continuity::joins(self, self.size)
     }
 
     /// The same Bézier curve one degree higher: its kind (Bézier-1 and -2 become the next fixed
@@ -572,12 +576,11 @@ impl Curve {
     /// As [`Curve::eval`].
     pub fn frame(&self, arc: usize, t: f64) -> Result<Option<Frame>> {
         self.check(arc, t)?;
-        let size = extent(&self.placed);
         Ok(frame::frame(
             self.point_unchecked(arc, t),
             self.derivative_unchecked(arc, t),
             self.second_derivative_unchecked(arc, t),
-            size,
+            self.size,
         ))
     }
 

@@ -36,6 +36,18 @@ pub struct CurveDto {
 }
 
 impl CurveDto {
+    /// A curve to evaluate or measure rather than sample: no sampling, nothing moved.
+    #[must_use]
+    pub fn unsampled(curve: String, points: Vec<Xy>, settings: Option<CurveSettings>) -> Self {
+        Self {
+            curve,
+            points,
+            arcs: Vec::new(),
+            moved: None,
+            settings,
+        }
+    }
+
     /// The curve type.
     pub fn kind(&self) -> CmdResult<CurveKind> {
         Ok(CurveKind::parse(&self.curve)?)

@@ -87,6 +87,8 @@ export function fakeShell(files: FakeFiles): void {
     step_ts: (r) => json("step_ts", r),
     eval_curve: (r) => json("eval_curve", r),
     basis_table: (r) => json("basis_table", r),
+    profile_curve: (r) => json("profile_curve", r),
+    elevate_curve: (r) => json("elevate_curve", r),
     import_text: (r) => json("import_text", r),
     set_dirty: () => null,
     open_file: (r) => open(String(r.file)),

@@ -195,14 +195,7 @@ impl From<Frame> for FrameDto {
 
 /// The point, derivative, basis weights and construction of one arc at t.
 pub fn eval_curve(request: EvalRequest) -> CmdResult<Evaluation> {
-    let dto = CurveDto {
-        curve: request.curve,
-        points: request.points,
-        arcs: Vec::new(),
-        moved: None,
-        settings: request.settings,
-    };
-    let curve = dto.curve()?;
+    let curve = CurveDto::unsampled(request.curve, request.points, request.settings).curve()?;
     let eval = curve.eval(request.arc, request.t)?;
     Ok(Evaluation {
         point: xy(eval.point),
@@ -356,14 +349,7 @@ const PROFILE_SAMPLES: usize = 2048;
 
 /// The speed and curvature of every arc, at `PROFILE_SAMPLES / arcs` (4 … 64) steps of t each.
 pub fn profile_curve(request: ProfileRequest) -> CmdResult<Profile> {
-    let dto = CurveDto {
-        curve: request.curve,
-        points: request.points,
-        arcs: Vec::new(),
-        moved: None,
-        settings: request.settings,
-    };
-    let curve = dto.curve()?;
+    let curve = CurveDto::unsampled(request.curve, request.points, request.settings).curve()?;
     let arcs = curve.arc_count();
     let steps = (PROFILE_SAMPLES / arcs.max(1)).clamp(4, 64);
     let ts = curvelab_core::step_ts(Step::new(1.0 / steps as f64)?);
@@ -408,14 +394,9 @@ pub struct Elevated {
 
 /// Raises the degree of a Bézier curve by one (see `curvelab_core::Curve::elevated`).
 pub fn elevate_curve(request: ElevateRequest) -> CmdResult<Elevated> {
-    let dto = CurveDto {
-        curve: request.curve,
-        points: request.points,
-        arcs: Vec::new(),
-        moved: None,
-        settings: None,
-    };
-    let (curve, points) = dto.curve()?.elevated()?;
+    let (curve, points) = CurveDto::unsampled(request.curve, request.points, None)
+        .curve()?
+        .elevated()?;
     Ok(Elevated {
         curve,
         points: points.into_iter().map(xy).collect(),

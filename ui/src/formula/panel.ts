@@ -321,8 +321,6 @@ export class FormulaPanel {
     const shown = `${this.table.key}:${t}:${this.plot.clientWidth}x${this.plot.clientHeight}@${dpr}`;
     if (shown === this.plotted && this.plotCache.table === this.table.rows) return;
     this.plotted = shown;
-    const cs = this.doc.defaultView?.getComputedStyle(this.doc.documentElement);
-    const v = (n: string, d: string) => cs?.getPropertyValue(n).trim() || d;
     const s = this.src;
     const names = basisNames(s.curve, Math.max(this.degree(), 1)).map((n) =>
       n.replace(/[{}]/g, "").replace("(t)", "").replace("_", ""),
@@ -334,11 +332,7 @@ export class FormulaPanel {
         familyOf(s.curve),
         names,
         t,
-        {
-          text: v("--muted", "#57606a"),
-          grid: v("--border", "#d0d7de"),
-          marker: v("--text", "#1f2328"),
-        },
+        this.plotTheme(),
         this.plotCache,
       );
     } catch {

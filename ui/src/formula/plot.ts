@@ -34,6 +34,26 @@ export function plotCache(): PlotCache {
 }
 
 /**
+ * `canvas`'s 2D context, its bitmap fitted to its CSS size at the device's pixel ratio and
+ * cleared, drawing in CSS pixels; null without a 2D context. `h` is the height when it has none.
+ */
+export function fitCanvas(
+  canvas: HTMLCanvasElement,
+  h: number,
+): { ctx: CanvasRenderingContext2D; w: number; h: number } | null {
+  const ctx = canvas.getContext("2d");
+  if (!ctx) return null;
+  const dpr = canvas.ownerDocument.defaultView?.devicePixelRatio || 1;
+  const cw = canvas.clientWidth || 300;
+  const ch = canvas.clientHeight || h;
+  if (canvas.width !== Math.round(cw * dpr)) canvas.width = Math.round(cw * dpr);
+  if (canvas.height !== Math.round(ch * dpr)) canvas.height = Math.round(ch * dpr);
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.clearRect(0, 0, cw, ch);
+  return { ctx, w: cw, h: ch };
+}
+
+/**
  * Draws `table` (rows = t grid, columns = functions) into `canvas` at `t`, labelling each
  * function at its maximum with `names[i]`.
  */
@@ -46,15 +66,9 @@ export function drawBasis(
   theme: PlotTheme,
   cache: PlotCache = plotCache(),
 ): void {
-  const ctx = canvas.getContext("2d");
-  if (!ctx) return;
-  const dpr = canvas.ownerDocument.defaultView?.devicePixelRatio || 1;
-  const w = canvas.clientWidth || 300;
-  const h = canvas.clientHeight || 140;
-  if (canvas.width !== Math.round(w * dpr)) canvas.width = Math.round(w * dpr);
-  if (canvas.height !== Math.round(h * dpr)) canvas.height = Math.round(h * dpr);
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.clearRect(0, 0, w, h);
+  const fitted = fitCanvas(canvas, 140);
+  if (!fitted) return;
+  const { ctx, w, h } = fitted;
   const key = `${family}|${names.join(",")}|${canvas.width}x${canvas.height}|${theme.text}|${theme.grid}`;
   const reuse = cache.table === table && cache.key === key && cache.image !== null;
   const left = 26;

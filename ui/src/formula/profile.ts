@@ -3,7 +3,7 @@
 import type { Profile } from "../api";
 import { ROLE } from "../roles.gen";
 import { CONTINUITY_MARK } from "./joins";
-import type { PlotTheme } from "./plot";
+import { fitCanvas, type PlotTheme } from "./plot";
 
 /** Where the marker stands: arc j at t. */
 export interface ProfileAt {
@@ -33,15 +33,9 @@ export function drawProfile(
   labels: { speed: string; curvature: string },
   theme: PlotTheme,
 ): void {
-  const ctx = canvas.getContext("2d");
-  if (!ctx) return;
-  const dpr = canvas.ownerDocument.defaultView?.devicePixelRatio || 1;
-  const w = canvas.clientWidth || 300;
-  const h = canvas.clientHeight || 150;
-  if (canvas.width !== Math.round(w * dpr)) canvas.width = Math.round(w * dpr);
-  if (canvas.height !== Math.round(h * dpr)) canvas.height = Math.round(h * dpr);
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.clearRect(0, 0, w, h);
+  const fitted = fitCanvas(canvas, 150);
+  if (!fitted) return;
+  const { ctx, w, h } = fitted;
   const arcs = Math.max(profile.arcs.length, 1);
   const [left, right, gap] = [26, 8, 10];
   const half = (h - gap - 6) / 2;
