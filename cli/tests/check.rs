@@ -117,7 +117,7 @@ fn class(dir: &Path) -> Vec<(String, Expect)> {
         ("empty", b"", ":1: the file is empty; expected a CurveLab project (kind,index,x,y,arc,t) or a list of x,y points"),
         ("nan", b"# curve: bezier-3\nkind,index,x,y,arc,t\nP,0,NaN,1,,\n", ":3: column 3: \"NaN\" is not a number: coordinates must be finite numbers"),
         ("too-few", b"# curve: bezier-3\nP,0,1,2\nP,1,3,4\n", ": a \"Bézier, third degree\" curve needs at least 4 points, but 2 were given"),
-        ("unknown-curve", b"# curve: spline\nP,0,1,2\n", ":1: column 1: \"spline\" is not a curve type; expected one of hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n, catmull-rom-n, natural-n"),
+        ("unknown-curve", b"# curve: spline\nP,0,1,2\n", ":1: column 1: \"spline\" is not a curve type; expected one of hermite-1, hermite-2, hermite-3, hermite-n, bezier-1, bezier-2, bezier-3, bezier-n, coons-4, coons-n, catmull-rom-n, natural-n, kochanek-bartels-n"),
         ("windows-1250", b"# student: \x8aimon\nP,0,1,2\n", ":1: "),
         ("one-point-sketch", b"x,y\n5,5\n", ": a sketched curve needs at least 2 points, but 1 was given"),
         ("hermite-no-vector", b"# curve: hermite-1\nP,0,1,2\nV,0,3,4\nP,1,5,6\n", ": P1 has no vector yet: a Hermite curve needs each point followed by the tip of its vector"),

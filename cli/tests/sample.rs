@@ -178,6 +178,36 @@ fn a_catmull_rom_file_is_sampled_with_its_own_alpha() {
 }
 
 #[test]
+fn a_kochanek_bartels_file_is_sampled_with_its_tension_bias_and_continuity() {
+    let path = "../../examples/kochanek-bartels.csv";
+    let out = curvelab(&["sample", path, "--step", "0.25"]);
+    assert!(out.status.success(), "stderr {}", text(&out.stderr));
+    let bytes = std::fs::read(fixtures().join(path)).expect("the example");
+    let project = curvelab_core::read_csv(&bytes).expect("the example reads");
+    let curve = project.to_curve(None).expect("a curve");
+    let plain =
+        curvelab_core::Curve::new(curvelab_core::CurveKind::KochanekBartelsN, &curve.points())
+            .expect("the same points with T = B = C = 0");
+    let rows: Vec<Vec<f64>> = text(&out.stdout)
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().expect("number")).collect())
+        .collect();
+    assert_eq!(
+        rows.len(),
+        5 * 5,
+        "six points, five arcs at t = 0, ¼, ½, ¾, 1"
+    );
+    let mut differs = false;
+    for row in &rows {
+        let p = curve.point(row[0] as usize, row[1]).expect("on the curve");
+        assert_eq!((row[2], row[3]), (p.x, p.y), "{row:?}");
+        differs |= plain.point(row[0] as usize, row[1]).expect("plain") != p;
+    }
+    assert!(differs, "the file's T, B, C shape the samples");
+}
+
+#[test]
 fn by_length_places_the_samples_one_spacing_apart_along_the_curve() {
     let path = "../../examples/fig4-bezier-1.csv";
     let out = curvelab(&["sample", path, "--by-length", "50"]);
@@ -223,5 +253,148 @@ fn by_length_refuses_a_spacing_that_is_no_length_and_a_step_beside_it() {
         text(&out.stderr).contains("at most"),
         "{}",
         text(&out.stderr)
+    );
+}
+
+/// Writes a project file of `kind` through `points` to a temporary file and returns its path.
+fn temporary_project(name: &str, kind: &str, points: &[(f64, f64)]) -> std::path::PathBuf {
+    let mut text = format!("# curvelab 1\n# curve: {kind}\nkind,index,x,y,arc,t\n");
+    for (i, (x, y)) in points.iter().enumerate() {
+        text.push_str(&format!("P,{i},{x},{y},,\n"));
+    }
+    let path = std::env::temp_dir().join(format!("curvelab-{}-{name}.csv", std::process::id()));
+    std::fs::write(&path, text).expect("a temporary file");
+    path
+}
+
+/// The rows of `curvelab sample` as numbers, an empty field as `None`, and the header.
+fn measured(args: &[&str]) -> (String, Vec<Vec<Option<f64>>>) {
+    let out = curvelab(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: stderr {}",
+        text(&out.stderr)
+    );
+    let stdout = text(&out.stdout);
+    let mut lines = stdout.lines();
+    let header = lines.next().unwrap_or_default().to_owned();
+    let rows = lines
+        .map(|l| {
+            l.split(',')
+                .map(|v| (!v.is_empty()).then(|| v.parse().expect("number")))
+                .collect()
+        })
+        .collect();
+    (header, rows)
+}
+
+#[test]
+fn with_measures_a_line_its_constant_speed_its_length_and_no_curvature() {
+    // Bézier-1 from (100, 100) to (400, 500): |P1 − P0| = 500, s = 500·t, κ = 0.
+    let path = temporary_project("line", "bezier-1", &[(100.0, 100.0), (400.0, 500.0)]);
+    let file = path.to_str().expect("a UTF-8 path");
+    let (header, rows) = measured(&[
+        "sample",
+        file,
+        "--step",
+        "0.1",
+        "--with",
+        "speed,length,curvature",
+    ]);
+    assert_eq!(header, "arc,t,x,y,speed,length,curvature");
+    assert_eq!(rows.len(), 11, "{rows:?}");
+    for row in &rows {
+        let t = row[1].expect("t");
+        let (speed, length, kappa) = (row[4].expect("speed"), row[5].expect("s"), row[6]);
+        assert!((speed - 500.0).abs() < 1e-9, "speed at {t}: {speed}");
+        assert!((length - 500.0 * t).abs() < 1e-9, "s at {t}: {length}");
+        assert_eq!(kappa.map(f64::abs), Some(0.0), "κ at {t}: {kappa:?}");
+    }
+    // Any subset, in the order given; and with samples spaced along the length.
+    let (header, rows) = measured(&["sample", file, "--by-length", "100", "--with", "length"]);
+    assert_eq!(header, "arc,t,x,y,length");
+    let lengths: Vec<f64> = rows.iter().map(|r| r[4].expect("s")).collect();
+    for (k, s) in lengths.iter().enumerate() {
+        assert!((s - 100.0 * k as f64).abs() < 1e-9, "{lengths:?}");
+    }
+    let _ = std::fs::remove_file(path);
+}
+
+#[test]
+fn with_measures_a_quadratic_bezier_by_its_closed_form() {
+    // B(t) = (200t, 100t²): |B′| = 200·√(1 + t²), κ = 1/(200·(1 + t²)^{3/2}),
+    // s(t) = 100·(t·√(1 + t²) + asinh t).
+    let path = temporary_project(
+        "quadratic",
+        "bezier-2",
+        &[(0.0, 0.0), (100.0, 0.0), (200.0, 100.0)],
+    );
+    let file = path.to_str().expect("a UTF-8 path");
+    let (header, rows) = measured(&["sample", file, "--with", "curvature,speed,length"]);
+    assert_eq!(header, "arc,t,x,y,curvature,speed,length");
+    assert_eq!(rows.len(), 101, "Δt = 0.01");
+    for row in &rows {
+        let t = row[1].expect("t");
+        let root = (1.0 + t * t).sqrt();
+        let (kappa, speed, s) = (
+            row[4].expect("κ"),
+            row[5].expect("speed"),
+            row[6].expect("s"),
+        );
+        let want_kappa = 1.0 / (200.0 * root.powi(3));
+        assert!(
+            (kappa - want_kappa).abs() < 1e-12 * want_kappa.max(1e-3),
+            "κ at {t}: {kappa} vs {want_kappa}"
+        );
+        assert!((speed - 200.0 * root).abs() < 1e-9, "speed at {t}: {speed}");
+        let want_s = 100.0 * (t * root + t.asinh());
+        assert!(
+            (s - want_s).abs() < 1e-9 * want_s.max(1.0),
+            "s at {t}: {s} vs {want_s}"
+        );
+    }
+    let _ = std::fs::remove_file(path);
+}
+
+#[test]
+fn with_ends_at_the_curves_length_and_leaves_a_stop_without_curvature() {
+    // Figure 8's five Hermite arcs: the last s is the curve's length, as the core measures it.
+    let (_, rows) = measured(&["sample", "figure8-hermite-n.csv", "--with", "length"]);
+    let bytes = std::fs::read(fixtures().join("figure8-hermite-n.csv")).expect("fixture");
+    let curve = curvelab_core::read_csv(&bytes)
+        .and_then(|p| p.to_curve(None))
+        .expect("a curve");
+    let last = rows.last().and_then(|r| r[4]).expect("s");
+    assert!(
+        (last - curve.length()).abs() < 1e-9 * curve.length(),
+        "{last} vs {}",
+        curve.length()
+    );
+    assert!(
+        rows.windows(2).all(|w| w[0][4] <= w[1][4]),
+        "s never goes down"
+    );
+
+    // A Bézier whose first two points coincide stops at t = 0: no curvature there.
+    let path = temporary_project(
+        "stop",
+        "bezier-2",
+        &[(0.0, 0.0), (0.0, 0.0), (200.0, 100.0)],
+    );
+    let file = path.to_str().expect("a UTF-8 path");
+    let (_, rows) = measured(&["sample", file, "--step", "0.5", "--with", "speed,curvature"]);
+    assert_eq!((rows[0][4], rows[0][5]), (Some(0.0), None), "{rows:?}");
+    assert!(rows[1][5].is_some(), "{rows:?}");
+    let _ = std::fs::remove_file(path);
+}
+
+#[test]
+fn with_refuses_an_unknown_column_naming_it_and_the_allowed_ones() {
+    let out = curvelab(&["sample", "figure8-hermite-n.csv", "--with", "speed,torsion"]);
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("\"torsion\" is not a column") && err.contains("speed, length, curvature"),
+        "{err}"
     );
 }

@@ -7,7 +7,7 @@ use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use curvelab_core::{
-    render_pixmap, render_png, CurveKind, Point, RenderOptions, Sample, Scale, Scene,
+    render_pixmap, render_png, CurveKind, Measures, Point, RenderOptions, Sample, Scale, Scene,
 };
 
 /// 200 control points zig-zagging across the default view, the Coons arcs
@@ -53,6 +53,7 @@ fn coons_200() -> Scene {
         placed,
         samples,
         r_points,
+        measures: Measures::default(),
     }
 }
 

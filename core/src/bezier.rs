@@ -1,5 +1,7 @@
 //! Bézier curves of any degree: accurate O(n) evaluation and the de Casteljau construction.
 
+use std::sync::OnceLock;
+
 use crate::bernstein::{self, Split, LANES};
 use crate::cubic::PowerCubic;
 use crate::{Point, Vec2};
@@ -27,6 +29,25 @@ pub(crate) struct Bezier {
     ratios: Vec<f64>,
     /// For degree ≤ 3, the power form, which is faster at the same accuracy.
     low: Option<PowerCubic>,
+    /// The curves of the derivatives, built on first use.
+    differences: Differences,
+}
+
+/// The Bézier curves of the control points' first and second differences, whose points are
+/// `B′/n` and `B″/(n(n − 1))`. Each is built the first time a derivative is asked for and then
+/// kept: building one costs more than evaluating it, and the speed, length, curvature and marks
+/// ask for thousands of derivatives of one curve. They follow from the control points, which never
+/// change, so they take no part in comparing two curves.
+#[derive(Debug, Clone, Default)]
+struct Differences {
+    first: OnceLock<Box<Bezier>>,
+    second: OnceLock<Box<Bezier>>,
+}
+
+impl PartialEq for Differences {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 impl Bezier {
@@ -67,6 +88,7 @@ impl Bezier {
             ys,
             rxs,
             rys,
+            differences: Differences::default(),
         }
     }
 
@@ -143,13 +165,16 @@ impl Bezier {
     /// The derivative `B'(t) = n Σ_{i<n} b_(n−1,i)(t) (P_(i+1) − P_i)`.
     pub(crate) fn derivative(&self, t: f64) -> Vec2 {
         let n = self.degree();
-        let diffs: Vec<Point> = (0..n)
-            .map(|i| (self.point(i + 1) - self.point(i)).to_point())
-            .collect();
         let d = if n == 1 {
-            diffs[0]
+            (self.point(1) - self.point(0)).to_point()
         } else {
-            Self::new(&diffs).eval(t)
+            let first = self.differences.first.get_or_init(|| {
+                let diffs: Vec<Point> = (0..n)
+                    .map(|i| (self.point(i + 1) - self.point(i)).to_point())
+                    .collect();
+                Box::new(Self::new(&diffs))
+            });
+            first.eval(t)
         };
         Vec2::new(d.x * n as f64, d.y * n as f64)
     }
@@ -161,16 +186,18 @@ impl Bezier {
         if n < 2 {
             return Vec2::new(0.0, 0.0);
         }
-        let diffs: Vec<Point> = (0..n - 1)
-            .map(|i| {
-                let (a, b, c) = (self.point(i), self.point(i + 1), self.point(i + 2));
-                Point::new(c.x - 2.0 * b.x + a.x, c.y - 2.0 * b.y + a.y)
-            })
-            .collect();
+        let second = |i: usize| {
+            let (a, b, c) = (self.point(i), self.point(i + 1), self.point(i + 2));
+            Point::new(c.x - 2.0 * b.x + a.x, c.y - 2.0 * b.y + a.y)
+        };
         let d = if n == 2 {
-            diffs[0]
+            second(0)
         } else {
-            Self::new(&diffs).eval(t)
+            let curve = self
+                .differences
+                .second
+                .get_or_init(|| Box::new(Self::new(&(0..n - 1).map(second).collect::<Vec<_>>())));
+            curve.eval(t)
         };
         let k = (n * (n - 1)) as f64;
         Vec2::new(d.x * k, d.y * k)

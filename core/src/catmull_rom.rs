@@ -42,7 +42,7 @@
 //! Centripetal (α = ½) arcs have no cusp and no self-intersection (Yuksel et
 //! al. 2011); uniform arcs can form both where points are unevenly spaced.
 
-use crate::checked::checked_number;
+use crate::checked::{checked_number, signed_unit};
 use crate::cubic::PowerCubic;
 use crate::hermite::HermiteArc;
 use crate::{Error, Point, Quoted, Result, Vec2};
@@ -100,41 +100,14 @@ impl Alpha {
 
 checked_number!(Alpha(f64), default Alpha::DEFAULT);
 
-/// The tension τ of a cardinal spline: a number from −1 to 1; the tangents are
-/// scaled by `1 − τ`.
-///
-/// In JSON it is a plain number; deserializing checks it like [`Tension::new`].
-#[derive(Debug, Clone, Copy, PartialEq, PartialOrd, serde::Serialize, serde::Deserialize)]
-#[serde(try_from = "f64", into = "f64")]
-pub struct Tension(f64);
-
-impl Tension {
-    /// The least tension, −1 (tangents twice as long as Catmull-Rom's).
-    pub const MIN: f64 = -1.0;
-    /// The most tension, 1 (zero tangents).
-    pub const MAX: f64 = 1.0;
-    /// The default, 0: the Catmull-Rom tangents.
-    pub const DEFAULT: Self = Self(0.0);
-
-    /// The tension `tension`.
-    ///
-    /// # Errors
-    /// [`Error::BadTension`] unless `tension` is a number from −1 to 1.
-    pub fn new(tension: f64) -> Result<Self> {
-        if (Self::MIN..=Self::MAX).contains(&tension) {
-            Ok(Self(tension + 0.0))
-        } else {
-            Err(Error::BadTension(Quoted::new(&tension.to_string())))
-        }
-    }
-
-    /// τ as a number.
-    pub const fn get(self) -> f64 {
-        self.0
-    }
+signed_unit! {
+    /// The tension τ of a cardinal spline: a number from −1 to 1; the tangents are
+    /// scaled by `1 − τ`.
+    Tension, BadTension, "tension",
+    "The least tension, −1 (tangents twice as long as Catmull-Rom's).",
+    "The most tension, 1 (zero tangents).",
+    "The default, 0: the Catmull-Rom tangents."
 }
-
-checked_number!(Tension(f64), default Tension::DEFAULT);
 
 /// The settings of a Catmull-Rom curve: its parametrisation and its tension.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
@@ -198,7 +171,7 @@ impl CatmullRom {
 }
 
 /// A number as a setting line gives it: a decimal point or a decimal comma.
-fn parse_setting(text: &str) -> Option<f64> {
+pub(crate) fn parse_setting(text: &str) -> Option<f64> {
     let text = text.trim();
     let valid = !text.is_empty()
         && text
@@ -296,6 +269,28 @@ impl CatmullRomArc {
                 v1: m1 * scale,
             },
             tangent_weights: [w0.map(|w| w * scale), w1.map(|w| w * scale)],
+        }
+    }
+
+    /// The arc from `controls[1]` to `controls[2]` with the tangent vectors `[v0, v1]`, which
+    /// are `tangent_weights` (rows summing to 0) of the four controls: how a
+    /// Kochanek–Bartels arc is made (see `kochanek_bartels`).
+    pub(crate) fn from_tangents(
+        controls: [Point; 4],
+        phantom: [bool; 2],
+        [v0, v1]: [Vec2; 2],
+        tangent_weights: [[f64; 4]; 2],
+    ) -> Self {
+        Self {
+            controls,
+            phantom,
+            hermite: HermiteArc {
+                p0: controls[1],
+                p1: controls[2],
+                v0,
+                v1,
+            },
+            tangent_weights,
         }
     }
 

@@ -58,13 +58,36 @@ pub(crate) fn read_csv_located(bytes: &[u8]) -> Result<(Project, Vec<usize>)> {
 /// reads back to the same `f64` (`120`, not `120.0`; `-0` as `0`), so
 /// writing what [`read_csv`] read gives the same file again. Non-finite
 /// coordinates are written as `NaN`/`inf`, which [`read_csv`] refuses.
+///
+/// A project with [`Project::length_column`] set gets the `s` column, left empty: use
+/// [`write_csv_with_lengths`] to fill it.
 pub fn write_csv(project: &Project, samples: &[Sample], preset: CsvPreset) -> String {
-    write::write(project, samples, preset)
+    write::write(project, samples, &[], preset)
+}
+
+/// As [`write_csv`], with the optional `s` column (header `kind,index,x,y,arc,t,s`) when the
+/// project has [`Project::length_column`] set: `lengths[k]` in the row of `samples[k]`, the
+/// length of the curve from its start to that sample ([`Curve::lengths_at`](crate::Curve::lengths_at)
+/// measures them), empty on `P` and `V` rows. Without the flag, `lengths` is not used.
+pub fn write_csv_with_lengths(
+    project: &Project,
+    samples: &[Sample],
+    lengths: &[f64],
+    preset: CsvPreset,
+) -> String {
+    write::write(project, samples, lengths, preset)
 }
 
 /// The samples alone as CSV: the header `arc,t,x,y`, then one row per sample,
 /// numbers in the shortest form that reads back to the same f64 (what
 /// `curvelab sample` prints).
 pub fn write_samples_csv(samples: &[Sample]) -> String {
-    write::samples_only(samples)
+    write::samples_only(samples, &[])
+}
+
+/// As [`write_samples_csv`], with more columns after `arc,t,x,y`: each entry of `extra` is a
+/// column's name and its value at each sample (`None`, or a missing value, is an empty field),
+/// such as the speed, length and curvature that `curvelab sample --with` prints.
+pub fn write_samples_csv_with(samples: &[Sample], extra: &[(&str, &[Option<f64>])]) -> String {
+    write::samples_only(samples, extra)
 }

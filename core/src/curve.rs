@@ -7,7 +7,8 @@ use crate::coons::{self, CoonsArc};
 use crate::cubic::PowerCubic;
 use crate::frame::{self, Frame};
 use crate::hermite::{self, HermiteArc};
-use crate::{bernstein, CurveFamily, CurveKind, Error, Point, Result, Vec2, MAX_POINTS};
+use crate::kochanek_bartels::{self, KochanekBartels};
+use crate::{bernstein, CurveFamily, CurveKind, Error, Point, Result, Sample, Vec2, MAX_POINTS};
 use crate::{length, natural};
 
 /// The largest absolute coordinate accepted (far outside any view, and small
@@ -52,6 +53,11 @@ pub const MAX_CONSTRUCTION_POINTS: usize = 1_000;
 ///   every point `P_0 … P_n`; at the ends a phantom point mirrored through the
 ///   end (`2P_0 − P_1`, `2P_n − P_(n−1)`) stands in for the missing neighbour.
 ///
+/// - Kochanek–Bartels arc j, from `P_(j−1)..P_(j+2)`: the Hermite arc from `P_j` to
+///   `P_(j+1)` with the outgoing tangent of `P_j` and the incoming one of `P_(j+1)` made by
+///   the tension, bias and continuity of its [`KochanekBartels`] settings (see the module
+///   `kochanek_bartels`), the same phantom end points as Catmull-Rom.
+///
 /// - Natural spline arc j: the Hermite arc from `P_j` to `P_(j+1)` with the
 ///   tangents `D_j`, `D_(j+1)` that make the whole curve C² with a zero second
 ///   derivative at both ends (see the module `natural`): every tangent depends on
@@ -70,12 +76,42 @@ pub struct Curve {
     size: f64,
 }
 
+/// The settings of a curve besides its points, of every family that has some: each kind
+/// reads its own (see [`Curve::with_settings`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FamilySettings {
+    /// α and τ of a Catmull-Rom curve.
+    pub catmull_rom: CatmullRom,
+    /// T, B and C of a Kochanek–Bartels curve.
+    pub kochanek_bartels: KochanekBartels,
+}
+
+impl From<CatmullRom> for FamilySettings {
+    fn from(catmull_rom: CatmullRom) -> Self {
+        Self {
+            catmull_rom,
+            ..Self::default()
+        }
+    }
+}
+
+impl From<KochanekBartels> for FamilySettings {
+    fn from(kochanek_bartels: KochanekBartels) -> Self {
+        Self {
+            kochanek_bartels,
+            ..Self::default()
+        }
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 enum Shape {
     Hermite(Vec<(HermiteArc, PowerCubic)>),
     Bezier(Box<Bezier>),
     Coons(Vec<(CoonsArc, PowerCubic)>),
     CatmullRom(CatmullRom, Vec<(CatmullRomArc, PowerCubic)>),
+    /// Arcs of the same four-control form as Catmull-Rom's, with the TCB tangents.
+    KochanekBartels(KochanekBartels, Vec<(CatmullRomArc, PowerCubic)>),
     Natural(Vec<(HermiteArc, PowerCubic)>),
 }
 
@@ -116,9 +152,10 @@ pub struct ArcEval {
     pub weighted: Vec<usize>,
     /// The kind's basis functions at `t`, in the order of its formula: the
     /// Bernstein `b_(n,0..=n)`, the Hermite `[F1, F2, F3, F4]`, or the four
-    /// Coons functions, or the arc's Catmull-Rom functions; for a natural spline
-    /// the Hermite functions of its form `F1·P_j + F2·P_(j+1) + F3·D_j + F4·D_(j+1)`.
-    /// Equal to `weights` except for Hermite and the natural spline.
+    /// Coons functions; for the natural spline, Catmull-Rom and Kochanek–Bartels,
+    /// which the formula writes in Hermite form `F1·P_j + F2·P_(j+1) + F3·D_j + F4·D_(j+1)`
+    /// (with their own tangents), the Hermite functions. Equal to `weights` for Bézier
+    /// and Coons; a Catmull-Rom arc's functions of its four points are its `weights`.
     pub basis: Vec<f64>,
 }
 
@@ -172,17 +209,26 @@ impl Curve {
     /// - [`Error::NonFinite`] for a NaN or infinite coordinate,
     /// - [`Error::CoordinateTooLarge`] beyond ±[`MAX_COORDINATE`].
     pub fn new(kind: CurveKind, placed: &[Point]) -> Result<Self> {
-        Self::with_settings(kind, placed, CatmullRom::default())
+        Self::with_settings(kind, placed, FamilySettings::default())
     }
 
-    /// As [`Curve::new`], with the parametrisation and tension of a Catmull-Rom
-    /// curve (other kinds have no settings and ignore them). `catmull-rom-n`
-    /// takes at least 2 points.
+    /// As [`Curve::new`], with the settings of a Catmull-Rom curve (α, τ) or of a
+    /// Kochanek–Bartels one (T, B, C): a [`CatmullRom`], a [`KochanekBartels`] or both as
+    /// [`FamilySettings`]; each kind reads its own and the others ignore them.
+    /// `catmull-rom-n` and `kochanek-bartels-n` take at least 2 points.
     ///
     /// # Errors
     /// As [`Curve::new`]; for Catmull-Rom also [`Error::ZeroSegment`] for two
     /// consecutive points at the same place.
-    pub fn with_settings(kind: CurveKind, placed: &[Point], settings: CatmullRom) -> Result<Self> {
+    pub fn with_settings(
+        kind: CurveKind,
+        placed: &[Point],
+        settings: impl Into<FamilySettings>,
+    ) -> Result<Self> {
+        let FamilySettings {
+            catmull_rom: settings,
+            kochanek_bartels: tcb,
+        } = settings.into();
         let per = kind.entries_per_point();
         let points = placed.len().div_ceil(per);
         let (min, max) = (kind.min_points(), kind.max_points());
@@ -241,6 +287,16 @@ impl Curve {
                     })
                     .collect(),
             ),
+            CurveFamily::KochanekBartels => Shape::KochanekBartels(
+                tcb,
+                kochanek_bartels::arcs(placed, tcb)
+                    .into_iter()
+                    .map(|arc| {
+                        let power = arc.power();
+                        (arc, power)
+                    })
+                    .collect(),
+            ),
             CurveFamily::Natural => Shape::Natural(natural::arcs(placed)),
         };
         Ok(Self {
@@ -260,7 +316,23 @@ impl Curve {
     pub fn catmull_rom(&self) -> Option<CatmullRom> {
         match &self.shape {
             Shape::CatmullRom(settings, _) => Some(*settings),
-            Shape::Hermite(_) | Shape::Bezier(_) | Shape::Coons(_) | Shape::Natural(_) => None,
+            Shape::Hermite(_)
+            | Shape::Bezier(_)
+            | Shape::Coons(_)
+            | Shape::KochanekBartels(..)
+            | Shape::Natural(_) => None,
+        }
+    }
+
+    /// The tension, bias and continuity of a Kochanek–Bartels curve; `None` for the other kinds.
+    pub fn kochanek_bartels(&self) -> Option<KochanekBartels> {
+        match &self.shape {
+            Shape::KochanekBartels(settings, _) => Some(*settings),
+            Shape::Hermite(_)
+            | Shape::Bezier(_)
+            | Shape::Coons(_)
+            | Shape::CatmullRom(..)
+            | Shape::Natural(_) => None,
         }
     }
 
@@ -292,7 +364,7 @@ impl Curve {
             Shape::Hermite(arcs) => arcs.len(),
             Shape::Bezier(_) => 1,
             Shape::Coons(arcs) => arcs.len(),
-            Shape::CatmullRom(_, arcs) => arcs.len(),
+            Shape::CatmullRom(_, arcs) | Shape::KochanekBartels(_, arcs) => arcs.len(),
             Shape::Natural(arcs) => arcs.len(),
         }
     }
@@ -301,7 +373,11 @@ impl Curve {
     pub fn degree(&self) -> usize {
         match &self.shape {
             Shape::Bezier(b) => b.degree(),
-            Shape::Hermite(_) | Shape::Coons(_) | Shape::CatmullRom(..) | Shape::Natural(_) => 3,
+            Shape::Hermite(_)
+            | Shape::Coons(_)
+            | Shape::CatmullRom(..)
+            | Shape::KochanekBartels(..)
+            | Shape::Natural(_) => 3,
         }
     }
 
@@ -344,15 +420,15 @@ impl Curve {
                     weights: w,
                 }
             }
-            Shape::CatmullRom(_, arcs) => {
+            Shape::CatmullRom(_, arcs) | Shape::KochanekBartels(_, arcs) => {
                 let (a, c) = &arcs[arc];
-                let w = a.placed_weights(t);
                 ArcEval {
                     point: c.eval(t),
                     derivative: c.derivative(t),
                     weighted: a.weighted(arc).collect(),
-                    basis: w.clone(),
-                    weights: w,
+                    // The formula writes the arc in Hermite form, F1·P_j + … + F4·T_(j+1).
+                    basis: hermite::hermite_basis(t).to_vec(),
+                    weights: a.placed_weights(t),
                 }
             }
             Shape::Natural(arcs) => {
@@ -416,7 +492,7 @@ impl Curve {
                     r1: a.end(),
                 }
             }
-            Shape::CatmullRom(_, arcs) => {
+            Shape::CatmullRom(_, arcs) | Shape::KochanekBartels(_, arcs) => {
                 let h = arcs[arc].0.hermite;
                 Construction::Hermite {
                     p0: h.p0,
@@ -450,7 +526,9 @@ impl Curve {
         match &self.shape {
             Shape::Hermite(arcs) => Ok(arcs[arc].0.to_bezier()),
             Shape::Coons(arcs) => Ok(arcs[arc].0.to_bezier()),
-            Shape::CatmullRom(_, arcs) => Ok(arcs[arc].0.hermite.to_bezier()),
+            Shape::CatmullRom(_, arcs) | Shape::KochanekBartels(_, arcs) => {
+                Ok(arcs[arc].0.hermite.to_bezier())
+            }
             Shape::Natural(arcs) => Ok(arcs[arc].0.to_bezier()),
             Shape::Bezier(b) => {
                 let p = |i| b.point(i);
@@ -486,9 +564,11 @@ impl Curve {
                 }
                 r
             }
-            Shape::Hermite(_) | Shape::Bezier(_) | Shape::CatmullRom(..) | Shape::Natural(_) => {
-                Vec::new()
-            }
+            Shape::Hermite(_)
+            | Shape::Bezier(_)
+            | Shape::CatmullRom(..)
+            | Shape::KochanekBartels(..)
+            | Shape::Natural(_) => Vec::new(),
         }
     }
 
@@ -509,6 +589,20 @@ impl Curve {
         self.check(arc, t)?;
         let before: f64 = (0..arc).map(|a| length::arc_length(self, a, 1.0)).sum();
         Ok(before + length::arc_length(self, arc, t))
+    }
+
+    /// The length from the curve's start to each of `samples` (as [`Curve::length_to`] of its
+    /// arc and t), in one walk: the samples in order, each arc integrated from one sample's t to
+    /// the next, so n samples cost about one pass over the curve, not n. The samples may be in
+    /// any order (a step back in arc or t starts that arc again from 0).
+    ///
+    /// # Errors
+    /// As [`Curve::eval`], for the first sample of an arc past the last or a t outside [0, 1].
+    pub fn lengths_at(&self, samples: &[Sample]) -> Result<Vec<f64>> {
+        for s in samples {
+            self.check(s.arc, s.t)?;
+        }
+        Ok(length::lengths_at(self, samples))
     }
 
     /// The `count` values of t (at least 2: 0 and 1) at which `arc` is cut into pieces of equal
@@ -560,6 +654,30 @@ impl Curve {
         Ok((kind, b.elevated()))
     }
 
+    /// The Bézier curve cut at `t` (de Casteljau): the control points of the piece from its start
+    /// to `t` and of the piece from `t` to its end, each a Bézier curve of the same degree that
+    /// is exactly that piece (`first(u) = B(t·u)`, `second(u) = B(t + (1 − t)·u)`). They are the
+    /// two outer edges of the construction at `t`: the first point of each level, and the last
+    /// point of each level from the bottom up.
+    ///
+    /// # Errors
+    /// [`Error::NotBezier`] for a curve of another family, [`Error::BadParameter`] for a `t`
+    /// that is not a number in [0, 1].
+    pub fn split_at(&self, t: f64) -> Result<[Vec<Point>; 2]> {
+        let Shape::Bezier(b) = &self.shape else {
+            return Err(Error::NotBezier(self.kind));
+        };
+        check_t(t)?;
+        let levels = b.levels(t);
+        let first = levels.iter().map(|level| level[0]).collect();
+        let second = levels
+            .iter()
+            .rev()
+            .map(|level| level[level.len() - 1])
+            .collect();
+        Ok([first, second])
+    }
+
     /// The first derivative `C′(t)` of `arc` at `t`; its length is the speed `ds/dt`.
     ///
     /// # Errors
@@ -584,13 +702,21 @@ impl Curve {
         ))
     }
 
+    /// How large the curve is: the larger side of the box around its placed points, the
+    /// yardstick below which a speed counts as a stop and a jump as rounding.
+    pub(crate) fn size(&self) -> f64 {
+        self.size
+    }
+
     /// The second derivative of a valid `arc` at a `t` in [0, 1].
     pub(crate) fn second_derivative_unchecked(&self, arc: usize, t: f64) -> Vec2 {
         match &self.shape {
             Shape::Hermite(arcs) => arcs[arc].1.second_derivative(t),
             Shape::Bezier(b) => b.second_derivative(t),
             Shape::Coons(arcs) => arcs[arc].1.second_derivative(t),
-            Shape::CatmullRom(_, arcs) => arcs[arc].1.second_derivative(t),
+            Shape::CatmullRom(_, arcs) | Shape::KochanekBartels(_, arcs) => {
+                arcs[arc].1.second_derivative(t)
+            }
             Shape::Natural(arcs) => arcs[arc].1.second_derivative(t),
         }
     }
@@ -601,7 +727,9 @@ impl Curve {
             Shape::Hermite(arcs) => arcs[arc].1.derivative(t),
             Shape::Bezier(b) => b.derivative(t),
             Shape::Coons(arcs) => arcs[arc].1.derivative(t),
-            Shape::CatmullRom(_, arcs) => arcs[arc].1.derivative(t),
+            Shape::CatmullRom(_, arcs) | Shape::KochanekBartels(_, arcs) => {
+                arcs[arc].1.derivative(t)
+            }
             Shape::Natural(arcs) => arcs[arc].1.derivative(t),
         }
     }
@@ -612,7 +740,7 @@ impl Curve {
             Shape::Hermite(arcs) => arcs[arc].1.eval(t),
             Shape::Bezier(b) => b.eval(t),
             Shape::Coons(arcs) => arcs[arc].1.eval(t),
-            Shape::CatmullRom(_, arcs) => arcs[arc].1.eval(t),
+            Shape::CatmullRom(_, arcs) | Shape::KochanekBartels(_, arcs) => arcs[arc].1.eval(t),
             Shape::Natural(arcs) => arcs[arc].1.eval(t),
         }
     }
@@ -623,7 +751,9 @@ impl Curve {
             Shape::Hermite(arcs) => eval_cubic(&arcs[arc].1, ts, out),
             Shape::Bezier(b) => b.eval_many(ts, out),
             Shape::Coons(arcs) => eval_cubic(&arcs[arc].1, ts, out),
-            Shape::CatmullRom(_, arcs) => eval_cubic(&arcs[arc].1, ts, out),
+            Shape::CatmullRom(_, arcs) | Shape::KochanekBartels(_, arcs) => {
+                eval_cubic(&arcs[arc].1, ts, out)
+            }
             Shape::Natural(arcs) => eval_cubic(&arcs[arc].1, ts, out),
         }
     }
@@ -673,6 +803,8 @@ pub(crate) fn check_t(t: f64) -> Result<()> {
 ///   `½·[−t + 2t² − t³, 2 − 5t² + 3t³, t + 4t² − 3t³, −t² + t³]`; `degree` is
 ///   ignored. Other tensions: [`cardinal_basis`](crate::cardinal_basis); for α > 0 the
 ///   functions differ per arc (they depend on the points), see [`ArcEval`].
+/// - Kochanek–Bartels: the same functions, those of T = B = C = 0; other settings give
+///   other functions (the weights of [`ArcEval`]).
 ///
 /// # Errors
 /// [`Error::BadParameter`] for `t` outside [0, 1]; for Bézier,
@@ -683,7 +815,7 @@ pub fn basis(family: CurveFamily, degree: usize, t: f64) -> Result<Vec<f64>> {
     Ok(match family {
         CurveFamily::Hermite | CurveFamily::Natural => hermite::hermite_basis(t).to_vec(),
         CurveFamily::Coons => coons::coons_basis(t).to_vec(),
-        CurveFamily::CatmullRom => {
+        CurveFamily::CatmullRom | CurveFamily::KochanekBartels => {
             catmull_rom::cardinal_basis(catmull_rom::Tension::DEFAULT, t).to_vec()
         }
         CurveFamily::Bezier => {

@@ -5,14 +5,15 @@
 //! `curvelab` command.
 
 use crate::{
-    sample, write_csv, ArcSampling, CatmullRom, CsvPreset, Curve, CurveFamily, CurveKind, Entry,
-    Error, Project, Result,
+    sample, write_csv, write_csv_with_lengths, ArcSampling, CatmullRom, CsvPreset, Curve,
+    CurveFamily, CurveKind, Entry, Error, FamilySettings, KochanekBartels, Project, Result,
 };
 
 impl Project {
     /// The project of `curve`: its type and its placed points as P (and, for
     /// Hermite, V) entries in placement order, and for Catmull-Rom its
-    /// settings as the metadata `alpha` and `tension`. Nothing is recorded yet.
+    /// settings as the metadata `alpha` and `tension` (Kochanek–Bartels: `tension`, `bias`,
+    /// `continuity`). Nothing is recorded yet.
     pub fn from_curve(curve: &Curve) -> Self {
         let per_point = curve.kind().entries_per_point();
         let entries = curve
@@ -31,6 +32,11 @@ impl Project {
         let metadata = curve
             .catmull_rom()
             .map(|settings| settings.metadata().to_vec())
+            .or_else(|| {
+                curve
+                    .kochanek_bartels()
+                    .map(|settings| settings.metadata().to_vec())
+            })
             .unwrap_or_default();
         Self {
             curve: Some(curve.kind()),
@@ -47,15 +53,18 @@ impl Project {
     /// [`Error::NoCurveType`] when neither names a type, and every error of
     /// [`Curve::new`] (too few points, a point without its vector, …); for
     /// Catmull-Rom, [`Error::BadAlpha`] and [`Error::BadTension`] for a bad
-    /// `alpha` or `tension` metadata line (other kinds do not read them).
+    /// `alpha` or `tension` metadata line; for Kochanek–Bartels, [`Error::BadTension`],
+    /// [`Error::BadBias`] and [`Error::BadContinuity`] for a bad `tension`, `bias` or
+    /// `continuity` line (other kinds do not read them).
     pub fn to_curve(&self, kind: Option<CurveKind>) -> Result<Curve> {
         let kind = kind.or(self.curve).ok_or(Error::NoCurveType)?;
-        let settings = match kind.family() {
-            CurveFamily::CatmullRom => CatmullRom::from_metadata(&self.metadata)?,
+        let settings: FamilySettings = match kind.family() {
+            CurveFamily::CatmullRom => CatmullRom::from_metadata(&self.metadata)?.into(),
+            CurveFamily::KochanekBartels => KochanekBartels::from_metadata(&self.metadata)?.into(),
             CurveFamily::Hermite
             | CurveFamily::Bezier
             | CurveFamily::Coons
-            | CurveFamily::Natural => CatmullRom::default(),
+            | CurveFamily::Natural => FamilySettings::default(),
         };
         Curve::with_settings(kind, &self.placed(), settings)
     }
@@ -80,6 +89,25 @@ pub fn export_csv(curve: &Curve, sampling: &[ArcSampling], preset: CsvPreset) ->
     Ok(write_csv(&Project::from_curve(curve), &samples, preset))
 }
 
+/// As [`export_csv`], with the `s` column: on each `C` row the length of the curve from its
+/// start to that sample ([`Curve::lengths_at`]).
+///
+/// # Errors
+/// Every error of [`sample`].
+pub fn export_csv_with_lengths(
+    curve: &Curve,
+    sampling: &[ArcSampling],
+    preset: CsvPreset,
+) -> Result<String> {
+    let samples = sample(curve, sampling)?;
+    let lengths = curve.lengths_at(&samples)?;
+    let project = Project {
+        length_column: true,
+        ..Project::from_curve(curve)
+    };
+    Ok(write_csv_with_lengths(&project, &samples, &lengths, preset))
+}
+
 #[cfg(feature = "render")]
 impl crate::Scene {
     /// The picture of `curve` sampled as `sampling` says: its placed points,
@@ -93,6 +121,7 @@ impl crate::Scene {
             placed: curve.placed().to_vec(),
             samples: sample(curve, sampling)?,
             r_points: curve.r_points(),
+            measures: crate::Measures::default(),
         })
     }
 }

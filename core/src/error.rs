@@ -87,6 +87,12 @@ pub enum Error {
         "\"{0}\" is not a tension τ; expected a number from -1 to 1 (0 Catmull-Rom, 1 no tangents)"
     )]
     BadTension(Quoted),
+    /// A Kochanek–Bartels bias B that is not a number from −1 to 1.
+    #[error("\"{0}\" is not a bias B; expected a number from -1 to 1 (0 both chords alike)")]
+    BadBias(Quoted),
+    /// A Kochanek–Bartels continuity C that is not a number from −1 to 1.
+    #[error("\"{0}\" is not a continuity C; expected a number from -1 to 1 (0 smooth joins)")]
+    BadContinuity(Quoted),
     /// Two consecutive Catmull-Rom points at the same place: a zero-length
     /// segment, which the knot intervals would divide by.
     #[error("P{first} and P{second} are at the same place: a Catmull-Rom segment needs two different points")]
@@ -113,6 +119,25 @@ pub enum Error {
     /// Degree elevation asked of a curve that is not a Bézier curve.
     #[error("only a Bézier curve has a degree to raise, but this is a \"{0}\" curve")]
     NotBezier(CurveKind),
+    /// A conversion between curve types that is not exact for this curve.
+    #[error("a \"{kind}\" curve of {points} points has no exact form as a \"{to}\" curve")]
+    NoExactForm {
+        /// The curve's type.
+        kind: CurveKind,
+        /// The type asked for.
+        to: CurveKind,
+        /// How many control points the curve has.
+        points: usize,
+    },
+    /// A Catmull-Rom curve with α > 0 asked for as Hermite-n: two arcs meet with different
+    /// tangents, and a Hermite point has one vector.
+    #[error("the Hermite form is exact only for uniform Catmull-Rom (α = 0): with α = {alpha} the two arcs meeting at P{point} have different tangent vectors there")]
+    NotUniform {
+        /// The curve's parametrisation α.
+        alpha: f64,
+        /// The first point where the two tangents differ.
+        point: usize,
+    },
     /// A de Casteljau construction too large to show.
     #[error("the de Casteljau construction is shown for up to {limit} control points, but this curve has {points}")]
     ConstructionTooLarge {
@@ -226,10 +251,14 @@ impl Error {
             Self::BadParameter(_) => Code::BadParameter,
             Self::BadAlpha(_) => Code::BadAlpha,
             Self::BadTension(_) => Code::BadTension,
+            Self::BadBias(_) => Code::BadBias,
+            Self::BadContinuity(_) => Code::BadContinuity,
             Self::ZeroSegment { .. } => Code::ZeroSegment,
             Self::NoSuchArc { .. } => Code::NoSuchArc,
             Self::NotCubic(_) => Code::NotCubic,
             Self::NotBezier(_) => Code::NotBezier,
+            Self::NoExactForm { .. } => Code::NoExactForm,
+            Self::NotUniform { .. } => Code::NotUniform,
             Self::ConstructionTooLarge { .. } => Code::ConstructionTooLarge,
             Self::Csv { code, .. }
             | Self::Encoding { code, .. }
@@ -282,13 +311,24 @@ impl Error {
                 ]
             }
             Self::BadParameter(t) => vec![("t", (*t).into())],
-            Self::BadAlpha(value) | Self::BadTension(value) => vec![("value", value.into())],
+            Self::BadAlpha(value)
+            | Self::BadTension(value)
+            | Self::BadBias(value)
+            | Self::BadContinuity(value) => vec![("value", value.into())],
             Self::ZeroSegment { first, second } => {
                 vec![("first", (*first).into()), ("second", (*second).into())]
             }
             Self::NoSuchArc { arc, arcs } => vec![("arc", (*arc).into()), ("arcs", (*arcs).into())],
             Self::NotCubic(degree) => vec![("degree", (*degree).into())],
             Self::NotBezier(kind) => vec![("kind", kind.id().into())],
+            Self::NoExactForm { kind, to, points } => vec![
+                ("kind", kind.id().into()),
+                ("points", (*points).into()),
+                ("to", to.id().into()),
+            ],
+            Self::NotUniform { alpha, point } => {
+                vec![("alpha", (*alpha).into()), ("point", (*point).into())]
+            }
             Self::ConstructionTooLarge { points, limit } => {
                 vec![("points", (*points).into()), ("limit", (*limit).into())]
             }

@@ -108,12 +108,20 @@ codes! {
     BadAlpha = "curve.bad-alpha",
     /// A cardinal tension τ outside −1 … 1.
     BadTension = "curve.bad-tension",
+    /// A Kochanek–Bartels bias B outside −1 … 1.
+    BadBias = "curve.bad-bias",
+    /// A Kochanek–Bartels continuity C outside −1 … 1.
+    BadContinuity = "curve.bad-continuity",
     /// Two consecutive Catmull-Rom points at the same place: a zero-length segment.
     ZeroSegment = "curve.zero-segment",
     /// A Bézier of degree above 3 asked for as a cubic.
     NotCubic = "curve.not-cubic",
     /// Degree elevation of a curve that is not a Bézier curve.
     NotBezier = "curve.not-bezier",
+    /// A conversion between types that is not exact for the curve.
+    NoExactForm = "curve.no-exact-form",
+    /// A Catmull-Rom curve with α > 0 whose arcs meet with different tangents, as Hermite-n.
+    NotUniform = "curve.not-uniform",
     /// A de Casteljau construction too large to show.
     ConstructionTooLarge = "curve.construction-too-large",
     /// A Δt outside its range.
@@ -200,6 +208,8 @@ codes! {
     TextAfterQuoteTab = "csv.text-after-quote-tab",
     /// An arc or t value in a P or V row.
     ArcOrTInPointRow = "csv.arc-or-t-in-point-row",
+    /// An s value (the length column) in a P or V row.
+    LengthInPointRow = "csv.length-in-point-row",
     /// A C row without its arc.
     MissingArc = "csv.missing-arc",
     /// A row without a kind.
@@ -208,6 +218,8 @@ codes! {
     UnknownKind = "csv.unknown-kind",
     /// A seventh field in a row.
     ExtraField = "csv.extra-field",
+    /// An eighth field in a row of a file with the length column.
+    ExtraFieldWithLength = "csv.extra-field-with-length",
     /// A third column in a plain x,y list.
     ExtraColumn = "csv.extra-column",
     /// A file format newer than this version reads.
@@ -248,7 +260,11 @@ codes! {
     CsvBadAlpha = "csv.bad-alpha",
     /// A `# tension:` line that is not a number from −1 to 1.
     CsvBadTension = "csv.bad-tension",
-    /// A second `# alpha:` or `# tension:` line.
+    /// A `# bias:` line that is not a number from −1 to 1.
+    CsvBadBias = "csv.bad-bias",
+    /// A `# continuity:` line that is not a number from −1 to 1.
+    CsvBadContinuity = "csv.bad-continuity",
+    /// A second `# alpha:`, `# tension:`, `# bias:` or `# continuity:` line.
     SecondSettingLine = "csv.second-setting-line",
 }
 

@@ -22,6 +22,10 @@ pub enum CurveFamily {
     /// consecutive points.
     #[serde(rename = "catmull-rom")]
     CatmullRom,
+    /// Kochanek–Bartels (TCB) cubics through every point, one arc per two consecutive
+    /// points, with a tension, bias and continuity.
+    #[serde(rename = "kochanek-bartels")]
+    KochanekBartels,
     /// The natural cubic spline: C² cubics through every point, one arc per two consecutive
     /// points, each shaped by all of them.
     Natural,
@@ -94,6 +98,9 @@ pub enum CurveKind {
     /// n − 1 Catmull-Rom arcs through all n points: n ≥ 2 points.
     #[serde(rename = "catmull-rom-n")]
     CatmullRomN,
+    /// n − 1 Kochanek–Bartels arcs through all n points: n ≥ 2 points.
+    #[serde(rename = "kochanek-bartels-n")]
+    KochanekBartelsN,
     /// n − 1 arcs of the natural cubic spline through all n points: n ≥ 2 points.
     #[serde(rename = "natural-n")]
     NaturalN,
@@ -101,8 +108,8 @@ pub enum CurveKind {
 
 impl CurveKind {
     /// Every kind: the ten of the paper, in the order of its chooser, then the
-    /// families that follow them (Catmull-Rom, the natural spline).
-    pub const ALL: [Self; 12] = [
+    /// families that follow them (Catmull-Rom, the natural spline, Kochanek–Bartels).
+    pub const ALL: [Self; 13] = [
         Self::Hermite1,
         Self::Hermite2,
         Self::Hermite3,
@@ -115,6 +122,7 @@ impl CurveKind {
         Self::CoonsN,
         Self::CatmullRomN,
         Self::NaturalN,
+        Self::KochanekBartelsN,
     ];
 
     /// The id used in files and on the command line, e.g. `hermite-n`.
@@ -131,6 +139,7 @@ impl CurveKind {
             Self::Coons4 => "coons-4",
             Self::CoonsN => "coons-n",
             Self::CatmullRomN => "catmull-rom-n",
+            Self::KochanekBartelsN => "kochanek-bartels-n",
             Self::NaturalN => "natural-n",
         }
     }
@@ -154,6 +163,7 @@ impl CurveKind {
             Self::Coons4 => "Coons cubic, 4 points",
             Self::CoonsN => "Coons cubic, n points",
             Self::CatmullRomN => "Catmull-Rom, n points",
+            Self::KochanekBartelsN => "Kochanek–Bartels, n points",
             Self::NaturalN => "Natural spline, n points",
         }
     }
@@ -167,6 +177,7 @@ impl CurveKind {
             Self::Bezier1 | Self::Bezier2 | Self::Bezier3 | Self::BezierN => CurveFamily::Bezier,
             Self::Coons4 | Self::CoonsN => CurveFamily::Coons,
             Self::CatmullRomN => CurveFamily::CatmullRom,
+            Self::KochanekBartelsN => CurveFamily::KochanekBartels,
             Self::NaturalN => CurveFamily::Natural,
         }
     }
@@ -176,7 +187,10 @@ impl CurveKind {
     pub const fn interpolates(self) -> bool {
         matches!(
             self.family(),
-            CurveFamily::Hermite | CurveFamily::CatmullRom | CurveFamily::Natural
+            CurveFamily::Hermite
+                | CurveFamily::CatmullRom
+                | CurveFamily::KochanekBartels
+                | CurveFamily::Natural
         )
     }
 
@@ -188,6 +202,7 @@ impl CurveKind {
             CurveFamily::Bezier => Self::BezierN,
             CurveFamily::Coons => Self::CoonsN,
             CurveFamily::CatmullRom => Self::CatmullRomN,
+            CurveFamily::KochanekBartels => Self::KochanekBartelsN,
             CurveFamily::Natural => Self::NaturalN,
         }
     }
@@ -195,9 +210,10 @@ impl CurveKind {
     /// How many arcs the control points make (see [`arcs_for`](Self::arcs_for)).
     pub const fn arc_rule(self) -> ArcRule {
         match self.family() {
-            CurveFamily::Hermite | CurveFamily::CatmullRom | CurveFamily::Natural => {
-                ArcRule::PointsLess(1)
-            }
+            CurveFamily::Hermite
+            | CurveFamily::CatmullRom
+            | CurveFamily::KochanekBartels
+            | CurveFamily::Natural => ArcRule::PointsLess(1),
             CurveFamily::Bezier => ArcRule::One,
             CurveFamily::Coons => ArcRule::PointsLess(3),
         }
@@ -213,16 +229,19 @@ impl CurveKind {
                 CurveFamily::Hermite
                 | CurveFamily::Bezier
                 | CurveFamily::CatmullRom
+                | CurveFamily::KochanekBartels
                 | CurveFamily::Natural => None,
             },
         }
     }
 
     /// The settings of the whole curve that the user can change, besides its points: for
-    /// Catmull-Rom the parametrisation α and the tension τ; none for the ten of the paper.
+    /// Catmull-Rom the parametrisation α and the tension τ, for Kochanek–Bartels the tension,
+    /// bias and continuity; none for the ten of the paper.
     pub const fn settings(self) -> &'static [Setting] {
         match self.family() {
             CurveFamily::CatmullRom => &[Setting::Alpha, Setting::Tension],
+            CurveFamily::KochanekBartels => &[Setting::Tension, Setting::Bias, Setting::Continuity],
             CurveFamily::Hermite
             | CurveFamily::Bezier
             | CurveFamily::Coons
@@ -243,9 +262,12 @@ impl CurveKind {
             Self::Hermite2 | Self::Bezier2 => Some(3),
             Self::Hermite3 | Self::Bezier3 => Some(4),
             Self::Coons4 => Some(4),
-            Self::HermiteN | Self::BezierN | Self::CoonsN | Self::CatmullRomN | Self::NaturalN => {
-                None
-            }
+            Self::HermiteN
+            | Self::BezierN
+            | Self::CoonsN
+            | Self::CatmullRomN
+            | Self::KochanekBartelsN
+            | Self::NaturalN => None,
         }
     }
 
@@ -259,6 +281,7 @@ impl CurveKind {
                 CurveFamily::Hermite
                 | CurveFamily::Bezier
                 | CurveFamily::CatmullRom
+                | CurveFamily::KochanekBartels
                 | CurveFamily::Natural => 2,
             },
         }
@@ -308,13 +331,15 @@ impl CurveKind {
             CurveFamily::Bezier => (0, 0),
             CurveFamily::Natural => (0, arcs.saturating_sub(1)),
             CurveFamily::Coons => (point.saturating_sub(3), point),
-            CurveFamily::CatmullRom => (point.saturating_sub(2), point + 1),
+            CurveFamily::CatmullRom | CurveFamily::KochanekBartels => {
+                (point.saturating_sub(2), point + 1)
+            }
         };
         first.min(arcs)..(last + 1).min(arcs)
     }
 
-    /// Parses an id; `hermite`, `bezier`, `coons`, `catmull-rom` and `natural` (any case)
-    /// are taken as the n-variants.
+    /// Parses an id; `hermite`, `bezier`, `coons`, `catmull-rom`, `natural` and
+    /// `kochanek-bartels` (any case) are taken as the n-variants.
     ///
     /// # Errors
     /// [`Error::UnknownCurve`] for anything else.
@@ -331,6 +356,8 @@ impl CurveKind {
             Self::CatmullRomN
         } else if is("natural") {
             Self::NaturalN
+        } else if is("kochanek-bartels") {
+            Self::KochanekBartelsN
         } else {
             Self::ALL
                 .into_iter()
@@ -466,8 +493,13 @@ mod tests {
 pub enum Setting {
     /// The parametrisation α of Catmull-Rom (0 uniform, ½ centripetal, 1 chordal).
     Alpha,
-    /// The tension τ of a cardinal spline (the tangents are scaled by 1 − τ).
+    /// The tension τ of a cardinal spline (the tangents are scaled by 1 − τ), and the tension
+    /// T of Kochanek–Bartels, the same number.
     Tension,
+    /// The bias B of Kochanek–Bartels.
+    Bias,
+    /// The continuity C of Kochanek–Bartels.
+    Continuity,
 }
 
 impl Setting {
@@ -476,6 +508,8 @@ impl Setting {
         match self {
             Self::Alpha => crate::CatmullRom::ALPHA_KEY,
             Self::Tension => crate::CatmullRom::TENSION_KEY,
+            Self::Bias => crate::KochanekBartels::BIAS_KEY,
+            Self::Continuity => crate::KochanekBartels::CONTINUITY_KEY,
         }
     }
 
@@ -484,6 +518,8 @@ impl Setting {
         match self {
             Self::Alpha => (0.0, 1.0),
             Self::Tension => (crate::Tension::MIN, crate::Tension::MAX),
+            Self::Bias => (crate::Bias::MIN, crate::Bias::MAX),
+            Self::Continuity => (crate::KbContinuity::MIN, crate::KbContinuity::MAX),
         }
     }
 
@@ -492,6 +528,8 @@ impl Setting {
         match self {
             Self::Alpha => crate::Alpha::DEFAULT.get(),
             Self::Tension => crate::Tension::DEFAULT.get(),
+            Self::Bias => crate::Bias::DEFAULT.get(),
+            Self::Continuity => crate::KbContinuity::DEFAULT.get(),
         }
     }
 
@@ -500,6 +538,7 @@ impl Setting {
         match self {
             Self::Alpha => &[0.0, 0.5, 1.0],
             Self::Tension => &[0.0],
+            Self::Bias | Self::Continuity => &[],
         }
     }
 }

@@ -6,7 +6,7 @@
 //! where the arc stops (a cusp, `C′ = 0`), so most intervals need no halving; at a cusp the
 //! halving gathers there.
 
-use crate::Curve;
+use crate::{Curve, Sample};
 
 /// Nodes and weights of the five-point Gauss–Legendre rule on [−1, 1].
 const NODES: [(f64, f64); 5] = [
@@ -43,11 +43,45 @@ fn adaptive(f: &impl Fn(f64) -> f64, a: f64, b: f64, whole: f64, depth: u32) -> 
 
 /// The length of a valid `arc` of `curve` from `t = 0` to `t` (in [0, 1]).
 pub(crate) fn arc_length(curve: &Curve, arc: usize, t: f64) -> f64 {
-    if t <= 0.0 {
+    piece(curve, arc, 0.0, t)
+}
+
+/// The length of a valid `arc` of `curve` from `t = a` to `t = b` (a ≤ b, both in [0, 1]).
+fn piece(curve: &Curve, arc: usize, a: f64, b: f64) -> f64 {
+    if b <= a {
         return 0.0;
     }
     let speed = |u: f64| curve.derivative_unchecked(arc, u).length();
-    adaptive(&speed, 0.0, t, gauss(&speed, 0.0, t), 0)
+    adaptive(&speed, a, b, gauss(&speed, a, b), 0)
+}
+
+/// The length from the curve's start to each of the valid `samples`: walking them in order and
+/// integrating only from one sample's t to the next on the same arc (the rest of an arc and the
+/// arcs between when the next sample is on a later one), so the work is that of measuring the
+/// curve once, however many samples there are. A sample behind the one before it (an earlier
+/// arc, or a smaller t) is measured again from the curve's start.
+pub(crate) fn lengths_at(curve: &Curve, samples: &[Sample]) -> Vec<f64> {
+    // Where the walk is: the arc, its t, and the length from the curve's start to there.
+    let (mut arc, mut t, mut s) = (0, 0.0, 0.0);
+    samples
+        .iter()
+        .map(|sample| {
+            if sample.arc < arc || (sample.arc == arc && sample.t < t) {
+                (arc, t) = (sample.arc, 0.0);
+                s = (0..arc).map(|a| arc_length(curve, a, 1.0)).sum();
+            }
+            if sample.arc > arc {
+                s += piece(curve, arc, t, 1.0);
+                s += (arc + 1..sample.arc)
+                    .map(|a| arc_length(curve, a, 1.0))
+                    .sum::<f64>();
+                (arc, t) = (sample.arc, 0.0);
+            }
+            s += piece(curve, arc, t, sample.t);
+            t = sample.t;
+            s
+        })
+        .collect()
 }
 
 /// The `count` values of t (≥ 2) that cut a valid `arc` into `count − 1` pieces of equal length,
@@ -236,6 +270,49 @@ mod tests {
             "{} vs {chords}",
             c.length()
         );
+    }
+
+    #[test]
+    fn lengths_at_agree_with_length_to_sample_by_sample() {
+        // Three Hermite arcs: samples arc after arc, then a step back to an earlier arc.
+        let c = curve(
+            CurveKind::HermiteN,
+            &[
+                (100.0, 100.0),
+                (300.0, 400.0),
+                (400.0, 200.0),
+                (700.0, 100.0),
+                (600.0, 500.0),
+                (500.0, 800.0),
+                (200.0, 600.0),
+                (100.0, 500.0),
+            ],
+        );
+        let mut samples = crate::sample(&c, &[]).expect("samples");
+        samples.push(samples[150]);
+        samples.push(samples[3]);
+        let got = c.lengths_at(&samples).expect("lengths");
+        assert_eq!(got.len(), samples.len());
+        let total = c.length();
+        for (s, &g) in samples.iter().zip(&got) {
+            let want = c.length_to(s.arc, s.t).unwrap();
+            assert!(
+                (g - want).abs() <= 1e-11 * total,
+                "arc {} t {}: {g} vs {want}",
+                s.arc,
+                s.t
+            );
+        }
+        assert!(
+            (got[samples.len() - 3] - total).abs() <= 1e-11 * total,
+            "{got:?}"
+        );
+        // A sample past the last arc is refused, as length_to refuses it.
+        let past = crate::Sample {
+            arc: 3,
+            ..samples[0]
+        };
+        assert!(c.lengths_at(&[past]).is_err());
     }
 
     #[test]

@@ -30,6 +30,7 @@ mod catmull_rom;
 mod checked;
 mod compare;
 mod continuity;
+mod convert;
 mod coons;
 mod csv_io;
 mod cubic;
@@ -39,10 +40,12 @@ mod document;
 mod error;
 mod error_code;
 mod exercise;
+mod features;
 mod frame;
 mod hermite;
 mod key;
 mod kind;
+mod kochanek_bartels;
 mod length;
 mod limits;
 mod natural;
@@ -57,26 +60,34 @@ mod summary;
 pub use catmull_rom::{cardinal_basis, Alpha, CatmullRom, Tension};
 pub use compare::{compare, Comparison, Tolerance, DEFAULT_TOLERANCE};
 pub use continuity::{Continuity, Join};
-pub use csv_io::{read_csv, write_csv, write_samples_csv, CsvPreset};
-pub use curve::{basis, ArcEval, Construction, Curve, MAX_CONSTRUCTION_POINTS, MAX_COORDINATE};
-pub use document::export_csv;
+pub use convert::Conversion;
+pub use csv_io::{
+    read_csv, write_csv, write_csv_with_lengths, write_samples_csv, write_samples_csv_with,
+    CsvPreset,
+};
+pub use curve::{
+    basis, ArcEval, Construction, Curve, FamilySettings, MAX_CONSTRUCTION_POINTS, MAX_COORDINATE,
+};
+pub use document::{export_csv, export_csv_with_lengths};
 pub use error::{Error, ParseValueError, Result};
 pub use error_code::{Arg, Args, Code};
 pub use exercise::{
     generate, is_exercise, read_exercise, score, write_exercise, Exercise, Task, Verdict,
     SKETCH_TOLERANCE,
 };
+pub use features::{Axis, Comb, Extreme, Features, Mark, Tooth};
 pub use frame::{Frame, Osculating};
 pub use key::{read_key, Key, KeyError};
 pub use kind::{ArcRule, CurveFamily, CurveKind, PartNames, Setting};
+pub use kochanek_bartels::{Bias, KbContinuity, KochanekBartels};
 pub use limits::{MAX_CSV_BYTES, MAX_CSV_ENTRIES, MAX_CSV_LINES, MAX_POINTS, MAX_SAMPLES};
 pub use point::{Point, Vec2};
 pub use project::{Entry, EntryKind, Project};
 pub use quoted::{shown, Quoted, QUOTE_CHARS};
 #[cfg(feature = "render")]
 pub use render::{
-    render_pixmap, render_png, Palette, RenderOptions, Rgb, Scale, Scene, SceneKind, Theme,
-    MAX_RENDER_COORDINATE, MAX_SCALE, MIN_SCALE,
+    render_pixmap, render_png, Measures, Palette, RenderOptions, Rgb, Scale, Scene, SceneKind,
+    Theme, MAX_RENDER_COORDINATE, MAX_SCALE, MIN_SCALE,
 };
 pub use render::{UiRole, UI_ROLES};
 pub use sample::{

@@ -37,6 +37,11 @@ pub struct Project {
     pub recorded_ts: Vec<Vec<f64>>,
     /// Other `# key: value` lines, in file order, kept as they were read.
     pub metadata: Vec<(String, String)>,
+    /// Whether the file has the optional `s` column (the length of the curve to each `C` row's
+    /// sample), so that writing the project again writes it too. Its values are not kept: the
+    /// writer measures them from the curve.
+    #[serde(default)]
+    pub length_column: bool,
 }
 
 impl Entry {

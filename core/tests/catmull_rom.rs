@@ -337,7 +337,6 @@ fn weights_basis_and_construction_describe_the_same_arc() {
                 (arc.saturating_sub(1)..=(arc + 2).min(last)).collect::<Vec<_>>(),
                 "P_(j−1) … P_(j+2), the placed ones"
             );
-            assert_eq!(e.weights, e.basis, "the basis is the weights");
             let sum: f64 = e.weights.iter().sum();
             assert!((sum - 1.0).abs() < 1e-14, "weights sum to 1: {sum}");
             let x: f64 = e
@@ -376,11 +375,24 @@ fn weights_basis_and_construction_describe_the_same_arc() {
                 "the start tangent"
             );
             assert_eq!(v1, c.eval(arc, 1.0).unwrap().derivative, "the end tangent");
+            // The basis weighs the formula's Hermite form: F1·P_j + F2·P_(j+1) + F3·T_j + F4·T_(j+1)
+            // is the point too (the live formula's terms add up to what it shows).
+            let [f1, f2, f3, f4] = e.basis[..] else {
+                panic!("four Hermite functions: {:?}", e.basis);
+            };
+            let hx = f1 * p0.x + f2 * p1.x + f3 * v0.x + f4 * v1.x;
+            let hy = f1 * p0.y + f2 * p1.y + f3 * v0.y + f4 * v1.y;
+            assert!(
+                (hx - e.point.x).abs() < 1e-12 * scale(&points)
+                    && (hy - e.point.y).abs() < 1e-12 * scale(&points),
+                "arc {arc}: the Hermite form gives ({hx}, {hy}), the point is {:?}",
+                e.point
+            );
         }
     }
     let uniform = curve(&points, 0.0, 0.0);
     let basis = curvelab_core::basis(curvelab_core::CurveFamily::CatmullRom, 3, 0.3).unwrap();
-    let own = uniform.eval(2, 0.3).unwrap().basis;
+    let own = uniform.eval(2, 0.3).unwrap().weights;
     for (a, b) in own.iter().zip(&basis) {
         assert!(
             (a - b).abs() < 1e-15,

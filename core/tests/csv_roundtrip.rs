@@ -1,7 +1,10 @@
 //! Properties of the project file: export → import → export gives the same
 //! bytes, and reading never panics, whatever the input.
 
-use curvelab_core::{read_csv, write_csv, CsvPreset, CurveKind, Entry, Point, Project, Sample};
+use curvelab_core::{
+    read_csv, write_csv, write_csv_with_lengths, CsvPreset, CurveKind, Entry, Point, Project,
+    Sample,
+};
 use proptest::prelude::*;
 
 /// Coordinates as the canvas makes them (whole units, two decimals) and any finite f64.
@@ -25,26 +28,35 @@ fn project() -> impl Strategy<Value = Project> {
         ("[A-Za-z][A-Za-z0-9 _#-]{0,8}", "[^\\x00-\\x1f]{0,16}"),
         0..4,
     );
-    (curve, points, any::<bool>(), any::<bool>(), metadata).prop_map(
-        |(curve, points, vectors, drop_last, metadata)| {
-            let mut entries = Vec::new();
-            for (i, (p, v)) in points.iter().enumerate() {
-                entries.push(Entry::p(i, *p));
-                if vectors {
-                    entries.push(Entry::v(i, *v));
-                }
-            }
-            if vectors && drop_last && !entries.is_empty() {
-                entries.pop();
-            }
-            Project {
-                curve,
-                entries,
-                recorded_ts: Vec::new(),
-                metadata,
-            }
-        },
+    (
+        curve,
+        points,
+        any::<bool>(),
+        any::<bool>(),
+        metadata,
+        any::<bool>(),
     )
+        .prop_map(
+            |(curve, points, vectors, drop_last, metadata, length_column)| {
+                let mut entries = Vec::new();
+                for (i, (p, v)) in points.iter().enumerate() {
+                    entries.push(Entry::p(i, *p));
+                    if vectors {
+                        entries.push(Entry::v(i, *v));
+                    }
+                }
+                if vectors && drop_last && !entries.is_empty() {
+                    entries.pop();
+                }
+                Project {
+                    curve,
+                    entries,
+                    recorded_ts: Vec::new(),
+                    metadata,
+                    length_column,
+                }
+            },
+        )
 }
 
 /// Samples arc by arc, each arc from t = 0 to t = 1 with t going up.
@@ -93,15 +105,18 @@ proptest! {
 
     #[test]
     fn export_import_export_is_byte_identical(project in project(), samples in samples()) {
+        // Any numbers in the s column: the reader checks them and drops them.
+        let lengths: Vec<f64> = samples.iter().map(|s| s.point.x).collect();
         for preset in [CsvPreset::Canonical, CsvPreset::Spreadsheet] {
-            let text = write_csv(&project, &samples, preset);
+            let text = write_csv_with_lengths(&project, &samples, &lengths, preset);
             let back = read_csv(text.as_bytes());
             prop_assert!(back.is_ok(), "{preset:?}: {:?}\n{text}", back.err());
             let back = back.unwrap();
             prop_assert_eq!(&back.entries, &project.entries, "{:?} entries\n{}", preset, text);
             prop_assert_eq!(back.curve, project.curve, "{:?} curve", preset);
+            prop_assert_eq!(back.length_column, project.length_column, "{:?} s column", preset);
             prop_assert_eq!(&back.recorded_ts, &ts_per_arc(&samples), "{:?} t values", preset);
-            let again = write_csv(&back, &samples, preset);
+            let again = write_csv_with_lengths(&back, &samples, &lengths, preset);
             prop_assert_eq!(&again, &text, "{:?}: export → import → export", preset);
         }
     }
@@ -124,6 +139,7 @@ proptest! {
             Just("\"".to_owned()), Just("\n".to_owned()), Just("\r\n".to_owned()), Just("\r".to_owned()),
             Just("# curve: hermite-n\n".to_owned()), Just("# curvelab 1\n".to_owned()),
             Just("sep=;\n".to_owned()), Just("kind,index,x,y,arc,t\n".to_owned()),
+            Just("kind;index;x;y;arc;t;s\n".to_owned()),
             Just("x;y\n".to_owned()), Just("# k: v".to_owned()), Just("\u{FEFF}".to_owned()),
             "[0-9]{1,4}", "[0-9]{1,3}[.,][0-9]{1,3}", Just("1e400".to_owned()), Just("NaN".to_owned()),
             Just("0".to_owned()), Just("1".to_owned()), Just("0.5".to_owned()), Just(" ".to_owned()),

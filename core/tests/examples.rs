@@ -6,8 +6,7 @@
 use std::path::{Path, PathBuf};
 
 use curvelab_core::{
-    read_csv, read_exercise, sample, write_csv, write_exercise, ArcSampling, CsvPreset, Curve,
-    Step, Task,
+    read_csv, read_exercise, sample, write_csv, write_exercise, ArcSampling, CsvPreset, Step, Task,
 };
 
 fn examples() -> Vec<(String, String)> {
@@ -73,10 +72,10 @@ fn recorded_samples_are_exactly_what_the_core_samples() {
             continue;
         }
         with_samples += 1;
-        let kind = project
-            .curve
-            .unwrap_or_else(|| panic!("{name}: no curve type"));
-        let curve = Curve::new(kind, &project.placed()).unwrap_or_else(|e| panic!("{name}: {e}"));
+        // With its settings (a Catmull-Rom's α and τ from its metadata), as the app reads it.
+        let curve = project
+            .to_curve(None)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
         let sampling = recorded_steps(&name, &project.recorded_ts);
         assert_eq!(sampling.len(), curve.arc_count(), "{name}: one Δt per arc");
         let samples = sample(&curve, &sampling).unwrap_or_else(|e| panic!("{name}: {e}"));

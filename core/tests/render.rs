@@ -52,6 +52,7 @@ fn bezier3_scene() -> Scene {
         placed: ps.to_vec(),
         samples,
         r_points: Vec::new(),
+        measures: curvelab_core::Measures::default(),
     }
 }
 
@@ -93,6 +94,7 @@ fn hermite2_scene() -> Scene {
         placed,
         samples,
         r_points: Vec::new(),
+        measures: curvelab_core::Measures::default(),
     }
 }
 
@@ -128,6 +130,7 @@ fn coons_scene(ps: Vec<Point>, steps: usize) -> Scene {
         placed: ps,
         samples,
         r_points,
+        measures: curvelab_core::Measures::default(),
     }
 }
 
@@ -228,6 +231,26 @@ fn golden_coons_n_with_r_points_and_construction() {
 }
 
 #[test]
+fn golden_bezier3_with_its_comb_and_frame() {
+    // The same cubic as the core builds it, with the comb of the whole curve and the frame and
+    // osculating circle at t = 0.3, as the canvas shows them with both boxes checked.
+    let mut scene = bezier3_scene();
+    let curve = curvelab_core::Curve::new(CurveKind::Bezier3, &scene.placed).expect("a curve");
+    scene.measures.comb = Some(curve.comb(49));
+    let frame = curve.frame(0, 0.3).expect("in range").expect("moving");
+    scene.measures.frame = Some((curve.point(0, 0.3).expect("a point"), frame));
+    check_golden("bezier3_comb_frame", &scene, &RenderOptions::default());
+    // Neither widens the view: without them the curve is drawn where it was.
+    let plain = render_pixmap(&bezier3_scene(), &RenderOptions::default()).expect("drawn");
+    let marked = render_pixmap(&scene, &RenderOptions::default()).expect("drawn");
+    assert_eq!(
+        (plain.width(), plain.height()),
+        (marked.width(), marked.height())
+    );
+    assert_ne!(plain.data(), marked.data());
+}
+
+#[test]
 fn golden_bezier3_at_2x() {
     let options = RenderOptions {
         scale: Scale::new(2.0).expect("a valid scale"),
@@ -308,24 +331,28 @@ fn degenerate_scenes_draw_without_panicking() {
             placed: vec![same; 5],
             samples: vec![sample(0), sample(1), sample(1)],
             r_points: Vec::new(),
+            measures: curvelab_core::Measures::default(),
         },
         Scene {
             kind: CurveKind::BezierN.into(),
             placed: vec![same],
             samples: vec![sample(0)],
             r_points: vec![same],
+            measures: curvelab_core::Measures::default(),
         },
         Scene {
             kind: CurveKind::Coons4.into(),
             placed: Vec::new(),
             samples: Vec::new(),
             r_points: Vec::new(),
+            measures: curvelab_core::Measures::default(),
         },
         Scene {
             kind: CurveKind::CoonsN.into(),
             placed: vec![p(-1e9, -1e9), p(1e9, 1e9), p(0.0, 0.0), p(1e9, -1e9)],
             samples: vec![sample(0)],
             r_points: vec![p(1e9, 1e9)],
+            measures: curvelab_core::Measures::default(),
         },
     ];
     for (i, scene) in scenes.iter().enumerate() {
@@ -380,6 +407,7 @@ proptest! {
                 .into_iter()
                 .map(|(arc, x, y)| Sample { arc, t: 0.5, point: p(x, y) })
                 .collect(),
+            measures: curvelab_core::Measures::default(),
         };
         let options = RenderOptions {
             scale: Scale::new(scale).expect("a valid scale"),

@@ -109,6 +109,8 @@ pub fn error_samples() -> Vec<Value> {
         Error::BadParameter(1.25),
         Error::BadAlpha("2".into()),
         Error::BadTension("tight".into()),
+        Error::BadBias("1.5".into()),
+        Error::BadContinuity("smooth".into()),
         Error::ZeroSegment {
             first: 2,
             second: 3,
@@ -116,6 +118,15 @@ pub fn error_samples() -> Vec<Value> {
         Error::NoSuchArc { arc: 3, arcs: 2 },
         Error::NotCubic(5),
         Error::NotBezier(CurveKind::HermiteN),
+        Error::NoExactForm {
+            kind: CurveKind::Hermite3,
+            to: CurveKind::Bezier3,
+            points: 4,
+        },
+        Error::NotUniform {
+            alpha: 0.5,
+            point: 2,
+        },
         Error::ConstructionTooLarge {
             points: 40,
             limit: 32,

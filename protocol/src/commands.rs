@@ -24,11 +24,15 @@ macro_rules! with_commands {
             core app_version: () => ::std::string::String;
             core curve_kinds: () => ::std::vec::Vec<$crate::ops::KindInfo>;
             core sample_curve: $crate::dto::CurveDto => $crate::commands::Samples;
+            core sample_lengths: $crate::dto::CurveDto => ::std::vec::Vec<f64>;
             core step_ts: $crate::ops::StepFrom => ::std::vec::Vec<f64>;
             core eval_curve: $crate::ops::EvalRequest => $crate::ops::Evaluation;
             core basis_table: $crate::ops::BasisRequest => $crate::ops::BasisTable;
             core profile_curve: $crate::ops::ProfileRequest => $crate::ops::Profile;
+            core split_curve: $crate::ops::SplitRequest => $crate::ops::Elevated;
+            core mark_curve: $crate::ops::ProfileRequest => $crate::ops::CurveMarks;
             core elevate_curve: $crate::ops::ElevateRequest => $crate::ops::Elevated;
+            core convert_curve: $crate::ops::ConvertRequest => $crate::ops::Converted;
             page open_project: () => ::std::option::Option<$crate::dto::OpenedProject>;
             desktop open_file: $crate::dto::OpenFileRequest => $crate::dto::OpenedProject;
             core import_text: $crate::ops::ImportText => $crate::dto::OpenedProject;

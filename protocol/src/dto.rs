@@ -1,7 +1,8 @@
 //! The shapes the web view sends and receives, and their translation into core values.
 
 use curvelab_core::{
-    Alpha, ArcSampling, CatmullRom, Curve, CurveFamily, CurveKind, Point, Project, Tension,
+    Alpha, ArcSampling, Bias, CatmullRom, Curve, CurveFamily, CurveKind, FamilySettings,
+    KbContinuity, KochanekBartels, Point, Project, Tension,
 };
 use serde::{Deserialize, Serialize};
 use ts_rs::TS;
@@ -60,7 +61,7 @@ impl CurveDto {
 
     /// The validated curve.
     pub fn curve(&self) -> CmdResult<Curve> {
-        let settings = self.settings.unwrap_or_default().catmull_rom()?;
+        let settings = self.settings.unwrap_or_default().family()?;
         Ok(Curve::with_settings(
             self.kind()?,
             &self.placed(),
@@ -78,10 +79,18 @@ pub struct CurveSettings {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[ts(optional)]
     pub alpha: Option<f64>,
-    /// The tension τ of Catmull-Rom, −1 … 1.
+    /// The tension τ of Catmull-Rom, and T of Kochanek–Bartels, −1 … 1.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[ts(optional)]
     pub tension: Option<f64>,
+    /// The bias B of Kochanek–Bartels, −1 … 1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[ts(optional)]
+    pub bias: Option<f64>,
+    /// The continuity C of Kochanek–Bartels, −1 … 1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[ts(optional)]
+    pub continuity: Option<f64>,
 }
 
 impl CurveSettings {
@@ -100,6 +109,35 @@ impl CurveSettings {
         Ok(settings)
     }
 
+    /// The Kochanek–Bartels settings these name, the defaults for what they do not.
+    ///
+    /// # Errors
+    /// The core's `BadTension` / `BadBias` / `BadContinuity` for a value out of its range.
+    pub fn kochanek_bartels(self) -> CmdResult<KochanekBartels> {
+        let mut settings = KochanekBartels::default();
+        if let Some(tension) = self.tension {
+            settings.tension = Tension::new(tension)?;
+        }
+        if let Some(bias) = self.bias {
+            settings.bias = Bias::new(bias)?;
+        }
+        if let Some(continuity) = self.continuity {
+            settings.continuity = KbContinuity::new(continuity)?;
+        }
+        Ok(settings)
+    }
+
+    /// The settings of every family these name, each checked.
+    ///
+    /// # Errors
+    /// As [`Self::catmull_rom`] and [`Self::kochanek_bartels`].
+    pub fn family(self) -> CmdResult<FamilySettings> {
+        Ok(FamilySettings {
+            catmull_rom: self.catmull_rom()?,
+            kochanek_bartels: self.kochanek_bartels()?,
+        })
+    }
+
     /// The settings a project file names for its curve type: `None` for a kind without any.
     ///
     /// # Errors
@@ -111,6 +149,16 @@ impl CurveSettings {
                 Ok(Some(Self {
                     alpha: Some(settings.alpha.get()),
                     tension: Some(settings.tension.get()),
+                    ..Self::default()
+                }))
+            }
+            Some(CurveFamily::KochanekBartels) => {
+                let settings = KochanekBartels::from_metadata(&project.metadata)?;
+                Ok(Some(Self {
+                    tension: Some(settings.tension.get()),
+                    bias: Some(settings.bias.get()),
+                    continuity: Some(settings.continuity.get()),
+                    ..Self::default()
                 }))
             }
             Some(
@@ -162,6 +210,11 @@ pub struct OpenedProject {
     pub points: Vec<Xy>,
     /// Per arc, the t values of the file's C rows (empty when it had none).
     pub replay: Vec<Vec<f64>>,
+    /// Whether the file has the `s` column (each sample's length), which an export writes again;
+    /// left out when it has not.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    #[ts(optional, as = "Option<bool>")]
+    pub lengths: bool,
     /// The settings the file names for its curve type (α and τ of Catmull-Rom), if it has any.
     #[serde(skip_serializing_if = "Option::is_none")]
     #[ts(optional)]
@@ -193,6 +246,10 @@ pub struct ExportRequest {
     #[serde(default)]
     #[ts(optional)]
     pub name: Option<String>,
+    /// Whether to write the `s` column, each sample's length from the curve's start.
+    #[serde(default)]
+    #[ts(optional)]
+    pub lengths: Option<bool>,
 }
 
 /// The request of `set_dirty`: whether the project has unsaved changes.
@@ -221,7 +278,7 @@ mod tests {
     fn the_settings_of_a_request_shape_the_curve_and_are_checked() {
         let uniform = CurveSettings {
             alpha: Some(0.0),
-            tension: None,
+            ..CurveSettings::default()
         };
         let a = catmull(Some(uniform)).curve().expect("uniform");
         let b = catmull(None).curve().expect("default");
@@ -232,11 +289,80 @@ mod tests {
             b.eval(1, 0.5).expect("b").point
         );
         let bad = CurveSettings {
-            alpha: None,
             tension: Some(1.5),
+            ..CurveSettings::default()
         };
         let err = catmull(Some(bad)).curve().expect_err("out of range");
         assert_eq!(err.code, "curve.bad-tension", "{err:?}");
+    }
+
+    #[test]
+    fn the_s_column_is_measured_by_the_core_and_remembered_when_read() {
+        // A straight Bézier-1 from (100, 100) to (400, 500): 500 long, s = 500·t.
+        let line = CurveDto {
+            curve: "bezier-1".to_owned(),
+            points: vec![[100.0, 100.0], [400.0, 500.0]],
+            arcs: Vec::new(),
+            moved: None,
+            settings: None,
+        };
+        let text = csv_text(&line, Preset::Canonical, true).expect("csv");
+        assert!(
+            text.contains("kind,index,x,y,arc,t,s\nP,0,100,100,,,\n"),
+            "{text}"
+        );
+        for line in text.lines().filter(|l| l.starts_with("C,")) {
+            let f: Vec<f64> = line
+                .split(',')
+                .skip(4)
+                .map(|v| v.parse().expect("a number"))
+                .collect();
+            assert!((f[2] - 500.0 * f[1]).abs() < 1e-9, "{line}");
+        }
+        let opened = parse_project(text.as_bytes(), "line.csv").expect("read");
+        assert!(opened.lengths, "the file had s");
+        let plain = csv_text(&line, Preset::Spreadsheet, false).expect("csv");
+        assert!(
+            !parse_project(plain.as_bytes(), "l.csv")
+                .expect("read")
+                .lengths,
+            "{plain}"
+        );
+    }
+
+    #[test]
+    fn a_kochanek_bartels_request_reads_its_three_settings() {
+        let settings = CurveSettings {
+            tension: Some(0.5),
+            bias: Some(-0.25),
+            continuity: Some(0.75),
+            ..CurveSettings::default()
+        };
+        let dto = CurveDto::unsampled(
+            "kochanek-bartels-n".to_owned(),
+            vec![[0.0, 0.0], [100.0, 50.0], [200.0, 0.0]],
+            Some(settings),
+        );
+        let c = dto.curve().expect("a curve");
+        let kb = c.kochanek_bartels().expect("its settings");
+        assert_eq!(
+            [kb.tension.get(), kb.bias.get(), kb.continuity.get()],
+            [0.5, -0.25, 0.75]
+        );
+        let text = csv_text(&dto, Preset::Canonical, false).expect("csv");
+        assert!(
+            text.contains("# tension: 0.5\n# bias: -0.25\n# continuity: 0.75\n"),
+            "{text}"
+        );
+        let opened = parse_project(text.as_bytes(), "kb.csv").expect("read");
+        assert_eq!(opened.settings, Some(settings));
+        let bad = CurveSettings {
+            bias: Some(-1.5),
+            ..CurveSettings::default()
+        };
+        let dto = CurveDto::unsampled(dto.curve, dto.points, Some(bad));
+        let err = dto.curve().expect_err("out of range");
+        assert_eq!(err.code, "curve.bad-bias", "{err:?}");
     }
 
     #[test]
@@ -244,8 +370,9 @@ mod tests {
         let settings = CurveSettings {
             alpha: Some(1.0),
             tension: Some(0.25),
+            ..CurveSettings::default()
         };
-        let text = csv_text(&catmull(Some(settings)), Preset::Canonical).expect("csv");
+        let text = csv_text(&catmull(Some(settings)), Preset::Canonical, false).expect("csv");
         assert!(text.contains("# alpha: 1\n"), "{text}");
         assert!(text.contains("# tension: 0.25\n"), "{text}");
         let opened = parse_project(text.as_bytes(), "c.csv").expect("read");
@@ -258,7 +385,7 @@ mod tests {
             moved: None,
             settings: Some(settings),
         };
-        let text = csv_text(&hermite, Preset::Canonical).expect("csv");
+        let text = csv_text(&hermite, Preset::Canonical, false).expect("csv");
         assert!(!text.contains("alpha"), "{text}");
         assert_eq!(
             parse_project(text.as_bytes(), "h.csv")

@@ -4,8 +4,8 @@
 //! with a fresh generation and, with `CURVELAB_WRITE_JSON=1`, rewrites it.
 
 use curvelab_core::{
-    ArcRule, ArcSampling, Arg, Comparison, Continuity, CurveFamily, CurveKind, PartNames, Quoted,
-    Setting, Step,
+    ArcRule, ArcSampling, Arg, Axis, Comparison, Continuity, Conversion, CurveFamily, CurveKind,
+    PartNames, Quoted, Setting, Step,
 };
 use ts_rs::{Config, TS};
 
@@ -19,10 +19,11 @@ use crate::ops::review::{
     SummaryRow, ThumbnailRequest,
 };
 use crate::ops::{
-    ArcProfile, BasisRequest, BasisTable, CheckRequest, Checked, ConstructionDto, ElevateRequest,
-    Elevated, EvalRequest, Evaluation, ExerciseDto, ExerciseFile, FrameDto, GenerateRequest,
-    ImageRequest, ImportText, JoinDto, KindInfo, MakeRequest, OpenedExercise, Preset, Profile,
-    ProfileRequest, SaveExerciseRequest, SettingInfo, StepFrom,
+    ArcProfile, BasisRequest, BasisTable, CheckRequest, Checked, ConstructionDto, ConvertRequest,
+    Converted, CurveMarks, CurvePoint, ElevateRequest, Elevated, EvalRequest, Evaluation,
+    ExerciseDto, ExerciseFile, ExtremeDto, FrameDto, GenerateRequest, ImageRequest, ImportText,
+    JoinDto, KindInfo, MakeRequest, MarkDto, OpenedExercise, Piece, Preset, Profile,
+    ProfileRequest, SaveExerciseRequest, SettingInfo, SplitRequest, StepFrom, ToothDto,
 };
 
 /// The checked-in file, from the repository root.
@@ -47,12 +48,13 @@ pub fn typescript() -> String {
     // JSON has one kind of number: a u64 (an exercise's seed) crosses as a number too.
     let cfg = Config::new().with_large_int("number");
     let types: Vec<String> = declarations![&cfg;
-        CurveKind, CurveFamily, ArcRule, PartNames, Setting, Step, ArcSampling, Comparison, Quoted, Arg,
+        CurveKind, CurveFamily, ArcRule, PartNames, Conversion, Setting, Step, ArcSampling, Comparison, Quoted, Arg,
         ErrorKind, AppError,
         CurveSettings, CurveDto, Chosen, OpenedProject, OpenFileRequest, ExportRequest, DirtyRequest,
         SettingInfo, KindInfo, StepFrom, EvalRequest, Evaluation, FrameDto, ConstructionDto, BasisRequest, BasisTable,
-        ProfileRequest, Profile, ArcProfile, JoinDto, Continuity, ElevateRequest, Elevated,
-        ImportText, Preset, ImageRequest,
+        ProfileRequest, Profile, ArcProfile, JoinDto, Continuity, ElevateRequest, Elevated, ConvertRequest, Converted, SplitRequest, Piece,
+        CurveMarks, MarkDto, ExtremeDto, Axis, ToothDto,
+        ImportText, Preset, ImageRequest, CurvePoint,
         ExerciseDto, GenerateRequest, CheckRequest, Checked, MakeRequest, SaveExerciseRequest,
         ExerciseFile, OpenedExercise,
         ListRequest, ListProgress, InspectRequest, Submission, ThumbnailRequest, KeyInfo, SetKeyRequest,

@@ -1,4 +1,4 @@
-// Guidance in the real app: the 12-step walkthrough, every built-in example, switching language.
+// Guidance in the real app: the 13-step walkthrough, every built-in example, switching language.
 import { mkdirSync } from "node:fs";
 import { join } from "node:path";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
@@ -36,18 +36,18 @@ describe("guidance", () => {
     const b = browser as Browser;
     const offer = b.$("#help-offer");
     await offer.waitForDisplayed({ timeout: 10_000 });
-    expect(await b.$("#help-offer-text").getText()).toContain("12-step tour");
+    expect(await b.$("#help-offer-text").getText()).toContain("13-step tour");
     await shot(b, "offer");
   });
 
-  it("walks through all 12 steps with the keyboard and the buttons, and remembers it finished", async () => {
+  it("walks through all 13 steps with the keyboard and the buttons, and remembers it finished", async () => {
     const b = browser as Browser;
     await b.$("#help").click();
     const popover = b.$(".driver-popover");
     await popover.waitForDisplayed({ timeout: 10_000 });
     expect(await b.$("#help-offer").isDisplayed()).toBe(false);
     const titles: string[] = [];
-    for (let step = 1; step <= 12; step++) {
+    for (let step = 1; step <= 13; step++) {
       await b.waitUntil(async () => (await bodyData(b, "tourStep")) === String(step), {
         timeout: 5_000,
         timeoutMsg: `the tour did not reach step ${step}`,
@@ -58,9 +58,10 @@ describe("guidance", () => {
       else await b.$(".driver-popover-next-btn").click();
     }
     expect(titles.map((t) => t.split(".")[0])).toEqual(
-      Array.from({ length: 12 }, (_, i) => String(i + 1)),
+      Array.from({ length: 13 }, (_, i) => String(i + 1)),
     );
-    expect(titles[11]).toContain("Reset");
+    expect(titles[8]).toContain("Speed and bending");
+    expect(titles[12]).toContain("Reset");
     await b.waitUntil(async () => (await bodyData(b, "tour")) === "finished", { timeout: 5_000 });
     expect(await b.$(".driver-popover").isExisting()).toBe(false);
     expect(await b.execute(() => localStorage.getItem("curvelab.tour.finished"))).toBe("1");

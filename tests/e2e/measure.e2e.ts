@@ -261,4 +261,59 @@ describe("seeing why a curve looks as it does", () => {
     await chooseCurve(b(), "coons-n");
     expect(await b().$("#elevate").isDisplayed()).toBe(false);
   });
+
+  it("cuts a Bézier curve at t and keeps one piece: the same piece of curve, its own points", async () => {
+    await chooseCurve(b(), "bezier-2");
+    // The parabola of the first test: cut at t = ½, its vertex (500, 300).
+    for (const [x, y] of [
+      [200, 500],
+      [500, 100],
+      [800, 500],
+    ] as const)
+      await clickPlane(b(), x, y, 1);
+    await waitForSim(b(), "done");
+    const points = () =>
+      b().execute(() => {
+        const list = document.getElementById("list") as HTMLElement;
+        list.scrollTop = 0;
+        list.dispatchEvent(new Event("scroll"));
+        return [...list.querySelectorAll(".row-p")].map((row) =>
+          [...row.children]
+            .slice(2, 5)
+            .map((c) => c.textContent ?? "")
+            .join(" "),
+        );
+      });
+    // At t = 1 one piece would be a point: it says so and changes nothing.
+    await b().$("#split-first").click();
+    await b().waitUntil(async () => (await textOf(b(), "#message")).startsWith("Choose a t"), {
+      timeout: 10_000,
+      timeoutMsg: "no word about cutting at an end",
+    });
+    await setInput(b(), "t-scrub", "0.5");
+    await b().$("#split-first").click();
+    await b().waitUntil(async () => (await textOf(b(), "#message")).startsWith("The piece"), {
+      timeout: 10_000,
+      timeoutMsg: "the curve was not cut",
+    });
+    expect(await textOf(b(), "#message")).toBe(
+      "The piece for t from 0 to 0.5: the same piece of curve, with its own control points",
+    );
+    await waitForSim(b(), "done");
+    await b().pause(300);
+    // The left edge of the construction at ½: P0, the midpoint of P0 P1, the vertex.
+    expect(await points()).toEqual([" 200 500", " 350 300", " 500 300"]);
+    await shot(b(), "split");
+    await b().$("#undo").click();
+    await b().waitUntil(async () => (await points()).join() === " 200 500, 500 100, 800 500", {
+      timeout: 10_000,
+      timeoutMsg: "undo did not bring the whole curve back",
+    });
+    await setInput(b(), "t-scrub", "0.5");
+    await b().$("#split-second").click();
+    await b().waitUntil(async () => (await points()).join() === " 500 300, 650 300, 800 500", {
+      timeout: 10_000,
+      timeoutMsg: "the second piece was not kept",
+    });
+  });
 });

@@ -321,6 +321,16 @@ async function editorScreens(run: Run): Promise<void> {
   await page.click("#example-fig5-bezier-10");
   await page.waitForSelector("#elevate:not([hidden]):not([disabled])");
   await check(run, "03-bezier");
+  // Kochanek–Bartels: three sliders in the side panel, which has no room to spare. From 1024 × 768
+  // up they fit; in the app's window on a 1024 × 768 screen (1008 × 689) the side panel scrolls
+  // for them, so this screen is not checked there.
+  if (run.size[1] >= 768) {
+    await press(page, "#examples");
+    await page.waitForSelector("#examples-menu:not([hidden])");
+    await page.click("#example-kochanek-bartels");
+    await page.waitForSelector("#setting-continuity");
+    await check(run, "03-kochanek-bartels");
+  }
   await press(page, "#examples");
   await page.waitForSelector("#examples-menu:not([hidden])");
   await page.click("#example-fig3-hermite-10");
@@ -328,6 +338,19 @@ async function editorScreens(run: Run): Promise<void> {
   await page.click("label:has(#construction)");
   await page.waitForFunction(() => document.body.dataset.simState !== "idle");
   await check(run, "03-curve");
+  // The list's s column, switched on in the list's title row, with the core's lengths in it.
+  await page.click("#show-lengths");
+  await page.waitForFunction(
+    () =>
+      document.getElementById("listpane")?.dataset.lengths === "true" &&
+      [...document.querySelectorAll("#list .list-rows li span:nth-child(6)")].some(
+        (cell) => cell.textContent !== "",
+      ),
+    null,
+    { timeout: 10_000 },
+  );
+  await check(run, "03-length-column");
+  await page.click("#show-lengths");
 
   if (await page.isVisible("#more")) {
     await page.click("#more");
@@ -360,10 +383,10 @@ async function editorScreens(run: Run): Promise<void> {
   await check(run, "07-review-in-a-browser");
 
   await press(page, "#help");
-  for (let step = 1; step <= 12; step++) {
+  for (let step = 1; step <= 13; step++) {
     await tourStep(page, step);
     await check(run, `08-tour-${String(step).padStart(2, "0")}`);
-    if (step < 12) await page.click(".driver-popover-next-btn");
+    if (step < 13) await page.click(".driver-popover-next-btn");
   }
   await page.keyboard.press("Escape");
   await page.waitForSelector(".driver-popover", { state: "detached" });

@@ -231,6 +231,44 @@ describe("the web build with a mouse", () => {
     expect(png.bytes.length).toBeGreaterThan(10_000);
   });
 
+  it("marks the curve, cuts it at t and saves the comb in the picture, all by the WebAssembly core", async () => {
+    const page = await open({ init: WITHOUT_FS_ACCESS });
+    await page.click('#curve-chooser input[value="bezier-3"]');
+    await setInput(page, "speed", "100");
+    await page.check("#snap-grid"); // exact coordinates, whatever the pixels
+    // The symmetric S of the core's tests, scaled: one inflection at t = ½, two extremes in y.
+    for (const [x, y] of [
+      [200, 350],
+      [400, 550],
+      [600, 150],
+      [800, 350],
+    ] as const)
+      await click(page, x, y);
+    await simDone(page);
+    await page.check("#show-features");
+    await page.waitForFunction(
+      () => document.getElementById("canvas")?.dataset.marks === "2,1,0,0",
+    );
+    await page.check("#show-comb");
+    const png = await download(page, "#save-image");
+    expect([...png.bytes.subarray(1, 4)]).toEqual([0x50, 0x4e, 0x47]);
+    await page.uncheck("#show-comb");
+    await page.uncheck("#show-features");
+    await page.waitForFunction(() => document.getElementById("canvas")?.dataset.marks === "");
+    // Cut at the inflection and keep the first piece: from P0 to the middle of the S.
+    await setInput(page, "t-scrub", "0.5");
+    await page.click("#split-first");
+    expect(await message(page, "The piece")).toContain("from 0 to 0.5");
+    await simDone(page);
+    const csv = (await download(page, "#export")).bytes.toString();
+    expect(placed(csv).map(([, x, y]) => `${x} ${y}`)).toEqual([
+      "200 350",
+      "300 450",
+      "400 400",
+      "500 350",
+    ]);
+  });
+
   it("opens a CSV file dropped on the page, and refuses two at once", async () => {
     const page = await open();
     const csv = readFileSync(join(REPO, "examples", "fig6-coons-4.csv"), "utf8");

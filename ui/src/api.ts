@@ -13,21 +13,25 @@ import type {
   Commands,
   Comparison,
   Construction,
+  Converted,
   CsvPreset,
   CurveDto,
   CurveFamily,
   CurveKind,
+  CurveMarks,
   CurveSettings,
   Elevated,
   ErrorKind,
   Evaluation,
   Events,
   ExerciseDto,
+  Extreme,
   Frame,
   Join,
   KeyInfo,
   KindInfo,
   ListProgress,
+  Mark,
   OpenedExercise,
   OpenedProject,
   Profile,
@@ -35,6 +39,7 @@ import type {
   OpenFailed as ShellOpenFailed,
   Submission,
   SummaryRow,
+  Tooth,
 } from "./protocol.gen";
 
 /** True in the web build: the browser's backend answers the commands. */
@@ -66,23 +71,28 @@ export type {
   Chosen,
   Comparison,
   Construction,
+  Converted,
   CsvPreset,
   CurveFamily,
+  CurveMarks,
   CurveSettings,
   Elevated,
   ErrorKind,
   Evaluation,
   ExerciseDto,
+  Extreme,
   Frame,
   Join,
   KindInfo,
   ListProgress,
+  Mark,
   OpenedExercise,
   OpenedProject,
   Profile,
   ReviewDrop,
   Submission,
   SummaryRow,
+  Tooth,
 };
 
 /** The key file of a review. */
@@ -297,6 +307,11 @@ export function evalPoint(
   });
 }
 
+/** The length of the curve from its start to each of its samples, in their order (the list's s). */
+export function sampleLengths(project: ProjectDto): Promise<number[]> {
+  return call("sample_lengths", project);
+}
+
 /** The speed and signed curvature of every arc at equal steps of t, for the formula panel's plot. */
 export function profileCurve(
   curve: CurveId,
@@ -304,6 +319,35 @@ export function profileCurve(
   settings?: CurveSettings,
 ): Promise<Profile> {
   return call("profile_curve", { curve, points, ...(settings ? { settings } : {}) });
+}
+
+/** The piece `keep` of the Bézier curve cut at `t`: the same type, its own control points. */
+export function splitCurve(
+  curve: CurveId,
+  points: Xy[],
+  t: number,
+  keep: "first" | "second",
+): Promise<Elevated> {
+  return call("split_curve", { curve, points, t, keep });
+}
+
+/** What the canvas can mark on the whole curve: extremes, inflections, cusps, box, comb, joins. */
+export function markCurve(
+  curve: CurveId,
+  points: Xy[],
+  settings?: CurveSettings,
+): Promise<CurveMarks> {
+  return call("mark_curve", { curve, points, ...(settings ? { settings } : {}) });
+}
+
+/** The same curve in type `to`, where that is exact: its type and placed points. */
+export function convertCurve(
+  curve: CurveId,
+  points: Xy[],
+  to: CurveId,
+  settings?: CurveSettings,
+): Promise<Converted> {
+  return call("convert_curve", { curve, points, to, ...(settings ? { settings } : {}) });
 }
 
 /** The same Bézier curve one degree higher: its type and control points. */
@@ -328,16 +372,18 @@ export function importText(name: string, text: string): Promise<OpenedProject> {
 
 /**
  * Writes the project as CSV to its file (the handle `file`), or, when `file` is null, where the
- * user chooses in the save dialog, which suggests `name`. The file written, from now on the
- * project's; null when cancelled.
+ * user chooses in the save dialog, which suggests `name`; with `lengths`, with the `s` column
+ * (each sample's length, measured by the core). The file written, from now on the project's; null
+ * when cancelled.
  */
 export function exportProject(
   project: ProjectDto,
   preset: CsvPreset,
   file: string | null,
   name: string,
+  lengths = false,
 ): Promise<Chosen | null> {
-  return call("export_project", { project, preset, file, name });
+  return call("export_project", { project, preset, file, name, lengths });
 }
 
 /** Saves a PNG of the project, suggesting the file name `name`; the path written, or null when cancelled. */
@@ -347,8 +393,17 @@ export function saveImage(
   grid: boolean,
   indices: boolean,
   name: string,
+  measures: { comb: boolean; frame: { arc: number; t: number } | null } = {
+    comb: false,
+    frame: null,
+  },
 ): Promise<string | null> {
-  return call("save_image", { project, scale, grid, indices }, { name });
+  const { comb, frame } = measures;
+  return call(
+    "save_image",
+    { project, scale, grid, indices, comb, ...(frame ? { frame } : {}) },
+    { name },
+  );
 }
 
 /** Tells the shell whether there are unsaved changes (closing then asks first). */

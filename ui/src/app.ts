@@ -19,12 +19,14 @@ import { Model } from "./model/project";
 import { mountChooser, req } from "./panels/chooser";
 import { mountCollapse } from "./panels/collapse";
 import { type Controls, mountControls } from "./panels/controls";
+import { type Conversions, mountConversions } from "./panels/conversions";
 import { type CoordEditor, mountCoordEditor } from "./panels/coords";
 import { fmtT, ListView } from "./panels/list";
 import { arcReadout } from "./panels/readout";
 import { mountSettings, type SettingsPanel } from "./panels/settings";
 import { mountToolbar } from "./panels/toolbar";
 import { showWeights } from "./panels/weights";
+import type { MarksShown } from "./render/features";
 import { Scene } from "./render/scene";
 import { mountReview } from "./review/review";
 import { type FrameSink, Loop } from "./sim/loop";
@@ -53,6 +55,8 @@ export async function start(doc: Document): Promise<void> {
       sampleCurveNow: api.sampleCurveNow,
       stepTs: api.stepTs,
       elevateCurve: api.elevateCurve,
+      splitCurve: api.splitCurve,
+      convertCurve: api.convertCurve,
       evalCurve: api.evalCurve,
     },
     kinds,
@@ -120,6 +124,12 @@ class Ui {
   /** The moving frame and osculating circle at the current sample are drawn. */
   private curvature = false;
   private snapGrid = false;
+  /** Which marks of the whole curve are drawn (the formula panel's "On the canvas" boxes). */
+  private readonly shownMarks: MarksShown = { comb: false, features: false, joins: false };
+  /** The core's marks of the samples `marksFor`, and whether they are being asked for. */
+  private marks: api.CurveMarks | null = null;
+  private marksFor: Float64Array | null = null;
+  private marksBusy = false;
   private hovered: number | null = null;
   private evaluation: Evaluation | null = null;
   private evalKey = "";
@@ -133,6 +143,7 @@ class Ui {
   private rFor: Float64Array | null = null;
   private rBusy = false;
   private controls: Controls | null = null;
+  private conversions: Conversions | null = null;
   private settings: SettingsPanel | null = null;
   private coords: CoordEditor | null = null;
   /** Opens an exercise file that was opened or dropped (set by `start`). */
@@ -170,10 +181,11 @@ class Ui {
           current: c && (m.simState !== "done" || this.construction || this.curvature) ? c : null,
           construction: this.construction ? this.evaluation : null,
           frame: this.curvature ? this.evaluation : null,
+          marks: this.curveMarks(),
         };
       },
     });
-    this.list = new ListView(doc, model);
+    this.list = new ListView(doc, model, api.sampleLengths);
     const scene = this.scene;
     const list = this.list;
     const app = this;
@@ -222,6 +234,45 @@ class Ui {
         this.loop.wake();
       });
     return this.rPointsOfCore;
+  }
+
+  /**
+   * The comb, extremes and joins of the whole curve, when one of them is switched on: asked for
+   * once per sampling like the R points, one request at a time, the last answer drawn until then.
+   */
+  private curveMarks(): { data: api.CurveMarks; shown: MarksShown } | null {
+    const shown = this.shownMarks;
+    const m = this.model;
+    if (!(shown.comb || shown.features || shown.joins) || !m.complete || m.total === 0) {
+      this.marksFor = null;
+      this.canvas.dataset.marks = "";
+      return null;
+    }
+    const s = m.samples;
+    if (this.marksFor !== s && !this.marksBusy) {
+      this.marksFor = s;
+      this.marksBusy = true;
+      api
+        .markCurve(m.curve, m.curvePoints, m.curveSettings)
+        .then(
+          (marks) => {
+            if (this.marksFor === s) this.marks = marks;
+          },
+          () => {
+            if (this.marksFor === s) this.marks = null;
+          },
+        )
+        .finally(() => {
+          this.marksBusy = false;
+          this.scene.invalidateOverlay();
+          this.loop.wake();
+        });
+    }
+    const data = this.marks;
+    this.canvas.dataset.marks = data
+      ? `${data.extremes.length},${data.inflections.length},${data.cusps.length},${data.joins.length}`
+      : "";
+    return data && { data, shown };
   }
 
   mount(): void {
@@ -449,6 +500,7 @@ class Ui {
   // ---- controls ------------------------------------------------------------------------------
 
   private mountControls(): void {
+    this.conversions = mountConversions(this.doc, this.model);
     this.controls = mountControls(this.doc, this.model, {
       indices: (v) => {
         this.indices = v;
@@ -462,6 +514,11 @@ class Ui {
       curvature: (v) => {
         this.curvature = v;
         this.evaluationWanted();
+      },
+      marks: (which, v) => {
+        this.shownMarks[which] = v;
+        this.scene.invalidateOverlay();
+        this.loop.wake();
       },
       snapGrid: (v) => {
         this.snapGrid = v;
@@ -480,6 +537,7 @@ class Ui {
 
   private updateControls(): void {
     this.controls?.update();
+    this.conversions?.update();
     this.settings?.update();
   }
 
@@ -543,6 +601,7 @@ class Ui {
       this.construction ? this.evaluation : null,
       c ? { t: fmtT(c.t), arc: c.arc } : null,
       (i) => this.model.label(i),
+      this.model.kind.hasVectors,
     );
   }
 }

@@ -9,12 +9,12 @@
  * "Degree" counts arcs for Hermite (each arc is a cubic) and the polynomial
  * degree for Bézier.
  */
-export type CurveKind = "hermite-1" | "hermite-2" | "hermite-3" | "hermite-n" | "bezier-1" | "bezier-2" | "bezier-3" | "bezier-n" | "coons-4" | "coons-n" | "catmull-rom-n" | "natural-n";
+export type CurveKind = "hermite-1" | "hermite-2" | "hermite-3" | "hermite-n" | "bezier-1" | "bezier-2" | "bezier-3" | "bezier-n" | "coons-4" | "coons-n" | "catmull-rom-n" | "kochanek-bartels-n" | "natural-n";
 
 /**
  * Interpolation (Hermite, Catmull-Rom, natural spline) or approximation (Bézier, Coons).
  */
-export type CurveFamily = "hermite" | "bezier" | "coons" | "catmull-rom" | "natural";
+export type CurveFamily = "hermite" | "bezier" | "coons" | "catmull-rom" | "kochanek-bartels" | "natural";
 
 /**
  * How many arcs a kind's control points make, once there are enough of them.
@@ -40,11 +40,29 @@ vector: string | null,
 joint: string | null, };
 
 /**
+ * An exact conversion a curve type offers: to which type, for curves of how many control
+ * points P (the vector tips of Hermite not counted).
+ */
+export type Conversion = { 
+/**
+ * The type the curve becomes.
+ */
+to: CurveKind, 
+/**
+ * The fewest control points of a curve this conversion takes.
+ */
+minPoints: number, 
+/**
+ * The most.
+ */
+maxPoints: number, };
+
+/**
  * A number that shapes the whole curve besides its points, as the interface offers it: its
  * key (the metadata key of a project file too), its range, its default and the values with a
  * name of their own.
  */
-export type Setting = "alpha" | "tension";
+export type Setting = "alpha" | "tension" | "bias" | "continuity";
 
 /**
  * A validated sampling step Δt, in [`Step::MIN`, `Step::MAX`].
@@ -140,9 +158,17 @@ export type CurveSettings = {
  */
 alpha?: number, 
 /**
- * The tension τ of Catmull-Rom, −1 … 1.
+ * The tension τ of Catmull-Rom, and T of Kochanek–Bartels, −1 … 1.
  */
-tension?: number, };
+tension?: number, 
+/**
+ * The bias B of Kochanek–Bartels, −1 … 1.
+ */
+bias?: number, 
+/**
+ * The continuity C of Kochanek–Bartels, −1 … 1.
+ */
+continuity?: number, };
 
 /**
  * A curve as the UI holds it: type, placed points, per-arc sampling.
@@ -215,6 +241,11 @@ points: Array<[number, number]>,
  */
 replay: Array<Array<number>>, 
 /**
+ * Whether the file has the `s` column (each sample's length), which an export writes again;
+ * left out when it has not.
+ */
+lengths?: boolean, 
+/**
  * The settings the file names for its curve type (α and τ of Catmull-Rom), if it has any.
  */
 settings?: CurveSettings, 
@@ -251,7 +282,11 @@ file: string | null,
 /**
  * The name the Save As dialog suggests.
  */
-name?: string, };
+name?: string, 
+/**
+ * Whether to write the `s` column, each sample's length from the curve's start.
+ */
+lengths?: boolean, };
 
 /**
  * The request of `set_dirty`: whether the project has unsaved changes.
@@ -299,7 +334,11 @@ parts: PartNames,
 /**
  * The settings of the whole curve besides its points, as the controls offer them.
  */
-settings: Array<SettingInfo>, };
+settings: Array<SettingInfo>, 
+/**
+ * The exact conversions to other types, each for curves of so many points.
+ */
+conversions: Array<Conversion>, };
 
 /**
  * A change of Δt in the middle of an arc.
@@ -490,6 +529,89 @@ export type ElevateRequest = { curve: CurveKind, points: Array<[number, number]>
 export type Elevated = { curve: CurveKind, points: Array<[number, number]>, };
 
 /**
+ * A curve to put into another type, exactly: the curve and the type it is to become.
+ */
+export type ConvertRequest = { curve: CurveKind, points: Array<[number, number]>, 
+/**
+ * The curve's settings besides its points (a Catmull-Rom curve's α and τ).
+ */
+settings?: CurveSettings, 
+/**
+ * The type it is to become.
+ */
+to: CurveKind, };
+
+/**
+ * The same curve in the other type: its type and placed points (Hermite: each point then the
+ * tip of its vector).
+ */
+export type Converted = { curve: CurveKind, points: Array<[number, number]>, };
+
+/**
+ * A Bézier curve to cut at `t`, and which piece of it to keep.
+ */
+export type SplitRequest = { curve: CurveKind, points: Array<[number, number]>, t: number, keep: Piece, };
+
+/**
+ * Which piece of a Bézier curve cut at t to keep.
+ */
+export type Piece = "first" | "second";
+
+/**
+ * Everything the canvas can mark on a whole curve.
+ */
+export type CurveMarks = { 
+/**
+ * The extremes in x and y, arc after arc.
+ */
+extremes: Array<Extreme>, 
+/**
+ * Where the curve changes the way it turns.
+ */
+inflections: Array<Mark>, 
+/**
+ * Where it stops and goes on.
+ */
+cusps: Array<Mark>, 
+/**
+ * The tight bounding box: lowest and highest corner.
+ */
+bounds: [[number, number], [number, number]], 
+/**
+ * Each arc's comb teeth in order of t; null where the curve stops.
+ */
+comb: Array<Array<Tooth | null>>, 
+/**
+ * Canvas units of tooth per unit of curvature.
+ */
+combScale: number, 
+/**
+ * How each pair of neighbouring arcs meets.
+ */
+joins: Array<Join>, };
+
+/**
+ * A marked place of the curve: arc `arc` at `t`, at `point`.
+ */
+export type Mark = { arc: number, t: number, point: [number, number], };
+
+/**
+ * An extreme in x (a vertical tangent) or in y (a horizontal one).
+ */
+export type Extreme = { at: Mark, axis: Axis, };
+
+/**
+ * Which coordinate an extreme is an extreme of.
+ */
+export type Axis = "x" | "y";
+
+/**
+ * One tooth of the curvature comb: from the curve at `base` to `tip`, away from the centre of
+ * curvature, `|κ|·scale` long.
+ */
+export type Tooth = { t: number, base: [number, number], tip: [number, number], };
+
+/**
  * The request of `import_text`.
  */
 export type ImportText = { name: string, text: string, };
@@ -502,7 +624,20 @@ export type CsvPreset = "canonical" | "spreadsheet";
 /**
  * The request of `save_image`.
  */
-export type ImageRequest = { project: CurveDto, scale: number, grid: boolean, indices: boolean, };
+export type ImageRequest = { project: CurveDto, scale: number, grid: boolean, indices: boolean, 
+/**
+ * The curvature comb over the whole curve, as the canvas shows it.
+ */
+comb?: boolean, 
+/**
+ * The moving frame and osculating circle at this point of the curve, as the canvas shows it.
+ */
+frame?: CurvePoint, };
+
+/**
+ * A point of a curve: arc `arc` at `t`.
+ */
+export type CurvePoint = { arc: number, t: number, };
 
 /**
  * An exercise as the UI holds it. `points` is the whole solution (the UI hides
@@ -755,11 +890,15 @@ export type Commands = {
   app_version: { request: null; reply: string };
   curve_kinds: { request: null; reply: Array<KindInfo> };
   sample_curve: { request: CurveDto; reply: ArrayBuffer | number[] | Uint8Array | Float64Array };
+  sample_lengths: { request: CurveDto; reply: Array<number> };
   step_ts: { request: StepFrom; reply: Array<number> };
   eval_curve: { request: EvalRequest; reply: Evaluation };
   basis_table: { request: BasisRequest; reply: BasisTable };
   profile_curve: { request: ProfileRequest; reply: Profile };
+  split_curve: { request: SplitRequest; reply: Elevated };
+  mark_curve: { request: ProfileRequest; reply: CurveMarks };
   elevate_curve: { request: ElevateRequest; reply: Elevated };
+  convert_curve: { request: ConvertRequest; reply: Converted };
   open_project: { request: null; reply: OpenedProject | null };
   open_file: { request: OpenFileRequest; reply: OpenedProject };
   import_text: { request: ImportText; reply: OpenedProject };
@@ -790,7 +929,7 @@ export type Events = {
 };
 
 /** The commands whose work both front ends share, the WebAssembly build exporting each by its name. */
-export type CoreCommand = "app_version" | "curve_kinds" | "sample_curve" | "step_ts" | "eval_curve" | "basis_table" | "profile_curve" | "elevate_curve" | "import_text" | "generate_exercise" | "check_answer" | "make_exercise";
+export type CoreCommand = "app_version" | "curve_kinds" | "sample_curve" | "sample_lengths" | "step_ts" | "eval_curve" | "basis_table" | "profile_curve" | "split_curve" | "mark_curve" | "elevate_curve" | "convert_curve" | "import_text" | "generate_exercise" | "check_answer" | "make_exercise";
 /** The commands the browser's page answers with its own pickers and downloads. */
 export type PageCommand = "open_project" | "export_project" | "save_image" | "set_dirty" | "save_exercise" | "open_exercise";
 /** The commands only the desktop app serves; the browser's backend refuses them. */

@@ -63,6 +63,15 @@ pub fn sample_curve(request: &str) -> Reply<Vec<f64>> {
         .map_err(|e| error_json(&e))
 }
 
+/// The length from the curve's start to each sample of `{ curve, points, arcs }`, as JSON.
+///
+/// # Errors
+/// The `AppError` JSON when the request is malformed or the curve is not valid.
+#[wasm_bindgen]
+pub fn sample_lengths(request: &str) -> Reply<String> {
+    reply(parse::<CurveDto>(request).and_then(|r| ops::sample_lengths(&r)))
+}
+
 /// `from, from + Δt, …` ending at exactly 1, for `{ from, step }`, as JSON.
 ///
 /// # Errors
@@ -99,6 +108,26 @@ pub fn profile_curve(request: &str) -> Reply<String> {
     reply(parse(request).and_then(ops::profile_curve))
 }
 
+/// The piece `keep` ("first" or "second") of the Bézier curve `{ curve, points }` cut at `t`,
+/// as the JSON `{ curve, points }`.
+///
+/// # Errors
+/// The `AppError` JSON when the request is malformed or the curve is not a Bézier curve.
+#[wasm_bindgen]
+pub fn split_curve(request: &str) -> Reply<String> {
+    reply(parse(request).and_then(ops::split_curve))
+}
+
+/// The extremes, inflections, cusps, tight box, curvature comb and joins of the curve
+/// `{ curve, points, settings? }`, as JSON.
+///
+/// # Errors
+/// The `AppError` JSON when the request is malformed or the curve invalid.
+#[wasm_bindgen]
+pub fn mark_curve(request: &str) -> Reply<String> {
+    reply(parse(request).and_then(ops::mark_curve))
+}
+
 /// The Bézier curve `{ curve, points }` one degree higher, as the JSON `{ curve, points }`.
 ///
 /// # Errors
@@ -106,6 +135,15 @@ pub fn profile_curve(request: &str) -> Reply<String> {
 #[wasm_bindgen]
 pub fn elevate_curve(request: &str) -> Reply<String> {
     reply(parse(request).and_then(ops::elevate_curve))
+}
+
+/// The curve `{ curve, points, settings, to }` in the type `to`, as the JSON `{ curve, points }`.
+///
+/// # Errors
+/// The `AppError` JSON when the request is malformed or the conversion is not exact.
+#[wasm_bindgen]
+pub fn convert_curve(request: &str) -> Reply<String> {
+    reply(parse(request).and_then(ops::convert_curve))
 }
 
 /// Reads the CSV project `{ name, text }` as the JSON `OpenedProject` (it has no `file`).
@@ -139,6 +177,9 @@ pub fn open_bytes(name: &str, bytes: &[u8]) -> Reply<String> {
 struct ExportRequest {
     project: CurveDto,
     preset: Preset,
+    /// Whether to write the `s` column.
+    #[serde(default)]
+    lengths: bool,
 }
 
 /// The text of the CSV file of `{ project, preset }`.
@@ -148,7 +189,7 @@ struct ExportRequest {
 #[wasm_bindgen]
 pub fn export_csv(request: &str) -> Reply<String> {
     parse::<ExportRequest>(request)
-        .and_then(|r| ops::csv_text(&r.project, r.preset))
+        .and_then(|r| ops::csv_text(&r.project, r.preset, r.lengths))
         .map_err(|e| error_json(&e))
 }
 

@@ -46,6 +46,9 @@ pub(super) fn why(code: Code, args: Args, message: impl Into<String>) -> Why {
 enum Layout {
     /// `kind,index,x,y,arc,t`.
     Kinds,
+    /// `kind,index,x,y,arc,t,s`: with the length of the curve to each sample, which is checked
+    /// to be a number and otherwise not used.
+    KindsWithLength,
     /// A plain list of `x,y` control points.
     Xy,
 }
@@ -55,6 +58,7 @@ impl Layout {
     const fn width(self) -> usize {
         match self {
             Self::Kinds => 6,
+            Self::KindsWithLength => 7,
             Self::Xy => 2,
         }
     }
@@ -121,6 +125,7 @@ pub(super) fn read_located(text: &str) -> Result<(Project, Vec<usize>)> {
         }
         return builder.finish_located();
     };
+    let length_column = shape.layout == Layout::KindsWithLength;
     let mut builder = Builder::default();
     for (n, line) in lines(text) {
         if n > MAX_CSV_LINES {
@@ -138,7 +143,9 @@ pub(super) fn read_located(text: &str) -> Result<(Project, Vec<usize>)> {
             builder.row(n, row, &marks)?;
         }
     }
-    builder.finish_located()
+    let (mut project, lines) = builder.finish_located()?;
+    project.length_column = length_column;
+    Ok((project, lines))
 }
 
 fn too_many_lines(line: usize) -> Error {
@@ -262,6 +269,9 @@ fn header(line: &str, delimiter: char) -> Option<Layout> {
     }
     if names == HEADER || names == HEADER[..4] {
         Some(Layout::Kinds)
+    } else if names.len() == HEADER.len() + 1 && names[..HEADER.len()] == HEADER && names[6] == "s"
+    {
+        Some(Layout::KindsWithLength)
     } else if names == ["x", "y"] {
         Some(Layout::Xy)
     } else {
@@ -350,7 +360,7 @@ fn parse_row(
     };
     let row = match layout {
         Layout::Xy => Row::Xy(Point::new(number(0, "x")?, number(1, "y")?)),
-        Layout::Kinds => {
+        Layout::Kinds | Layout::KindsWithLength => {
             let kind = text(0).to_ascii_lowercase();
             let index = match text(1) {
                 "" => None,
@@ -376,6 +386,22 @@ fn parse_row(
                             ));
                         }
                     }
+                    if !text(6).is_empty() {
+                        let row = kind.to_ascii_uppercase();
+                        let value = Quoted::new(text(6));
+                        return Err(csv_error(
+                            n,
+                            Some(7),
+                            why(
+                                Code::LengthInPointRow,
+                                vec![("value", (&value).into()), ("row", row.as_str().into())],
+                                format!(
+                                    "\"{value}\" is not expected here: a {row} row leaves s empty \
+                                     (s is the length of the curve to a C row's sample)"
+                                ),
+                            ),
+                        ));
+                    }
                     if kind == "p" {
                         Row::P(index, point)
                     } else {
@@ -398,6 +424,10 @@ fn parse_row(
                         arc => parse_index(arc).map_err(|m| csv_error(n, Some(5), m))?,
                     };
                     let t = number(5, "t")?;
+                    // The length is checked and dropped: the writer measures it again.
+                    if !text(6).is_empty() {
+                        number(6, "s")?;
+                    }
                     Row::C { arc, t }
                 }
                 "" => {
@@ -431,6 +461,10 @@ fn parse_row(
             Layout::Kinds => (
                 Code::ExtraField,
                 "a row has at most 6 fields (kind,index,x,y,arc,t)",
+            ),
+            Layout::KindsWithLength => (
+                Code::ExtraFieldWithLength,
+                "a row has at most 7 fields (kind,index,x,y,arc,t,s)",
             ),
             Layout::Xy => (
                 Code::ExtraColumn,
@@ -485,6 +519,16 @@ mod tests {
         assert_eq!(header("\"X\"\t\"Y\"", '\t'), Some(Layout::Xy), "quoted x,y");
         assert_eq!(header("kind;index;x;y;arc;t", ','), None, "wrong delimiter");
         assert_eq!(header("x,y,z", ','), None, "unknown column");
+        assert_eq!(
+            header("kind;index;x;y;arc;t;S;;", ';'),
+            Some(Layout::KindsWithLength),
+            "with the length"
+        );
+        assert_eq!(
+            header("kind,index,x,y,arc,t,z", ','),
+            None,
+            "another seventh"
+        );
     }
 
     #[test]

@@ -4,7 +4,8 @@ use super::number::{grouped, Mark};
 use super::read::{csv_error, strip_padding, why, Row};
 use super::MAX_CSV_ENTRIES;
 use crate::{
-    CatmullRom, Code, CurveFamily, CurveKind, Entry, Error, Point, Project, Quoted, Result,
+    CatmullRom, Code, CurveFamily, CurveKind, Entry, Error, KochanekBartels, Point, Project,
+    Quoted, Result,
 };
 
 /// Collects rows and metadata, checking each row against the ones before it.
@@ -392,20 +393,35 @@ impl Builder {
             entries,
             recorded_ts: self.ts,
             metadata: self.metadata,
+            length_column: false,
         };
         Ok((project, self.metadata_lines))
     }
 }
 
 impl Builder {
-    /// Checks the `# alpha:` and `# tension:` lines of a Catmull-Rom file: each
-    /// at most once, each a number in its range. Files of other types keep such
-    /// lines as plain metadata, unread.
+    /// Checks the settings lines of a Catmull-Rom file (`# alpha:`, `# tension:`) or of a
+    /// Kochanek–Bartels one (`# tension:`, `# bias:`, `# continuity:`): each at most once,
+    /// each a number in its range. Files of other types keep such lines as plain metadata,
+    /// unread.
     fn check_settings(&self) -> Result<()> {
-        if !matches!(self.curve, Some((kind, _)) if kind.family() == CurveFamily::CatmullRom) {
-            return Ok(());
-        }
-        for key in [CatmullRom::ALPHA_KEY, CatmullRom::TENSION_KEY] {
+        let family = match self.curve {
+            Some((kind, _)) => kind.family(),
+            None => return Ok(()),
+        };
+        let keys: &[&str] = match family {
+            CurveFamily::CatmullRom => &[CatmullRom::ALPHA_KEY, CatmullRom::TENSION_KEY],
+            CurveFamily::KochanekBartels => &[
+                KochanekBartels::TENSION_KEY,
+                KochanekBartels::BIAS_KEY,
+                KochanekBartels::CONTINUITY_KEY,
+            ],
+            CurveFamily::Hermite
+            | CurveFamily::Bezier
+            | CurveFamily::Coons
+            | CurveFamily::Natural => return Ok(()),
+        };
+        for &key in keys {
             let mut first: Option<usize> = None;
             for ((k, value), &n) in self.metadata.iter().zip(&self.metadata_lines) {
                 if !k.eq_ignore_ascii_case(key) {
@@ -426,9 +442,16 @@ impl Builder {
                 }
                 first = Some(n);
                 let one = [(k.clone(), value.clone())];
-                if let Err(e) = CatmullRom::from_metadata(&one) {
+                let read = if family == CurveFamily::CatmullRom {
+                    CatmullRom::from_metadata(&one).map(drop)
+                } else {
+                    KochanekBartels::from_metadata(&one).map(drop)
+                };
+                if let Err(e) = read {
                     let code = match e {
                         Error::BadTension(_) => Code::CsvBadTension,
+                        Error::BadBias(_) => Code::CsvBadBias,
+                        Error::BadContinuity(_) => Code::CsvBadContinuity,
                         _ => Code::CsvBadAlpha,
                     };
                     return Err(csv_error(n, Some(1), why(code, e.args(), e.to_string())));

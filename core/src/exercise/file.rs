@@ -175,6 +175,7 @@ pub fn write_exercise(exercise: &Exercise, preset: CsvPreset) -> String {
         entries: exercise.key.entries.clone(),
         recorded_ts: Vec::new(),
         metadata,
+        length_column: false,
     };
     write_csv(&project, &[], preset)
 }

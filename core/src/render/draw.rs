@@ -34,6 +34,12 @@ mod size {
     pub(super) const HALO: f32 = 4.0;
     pub(super) const CAPTION: f32 = 15.0;
     pub(super) const CAPTION_MARGIN: f32 = 12.0;
+    pub(super) const COMB_TOOTH: f32 = 1.0;
+    pub(super) const COMB_LINE: f32 = 1.75;
+    /// The unit tangent and normal, drawn this long (as on the app's canvas).
+    pub(super) const FRAME_ARROW: f32 = 56.0;
+    /// An osculating circle wider than this (at scale 1) is drawn as none.
+    pub(super) const MAX_CIRCLE: f32 = 20_000.0;
 }
 
 /// Draws every layer of `scene` onto `pixmap` (which the caller sized).
@@ -84,7 +90,14 @@ pub(super) fn draw(pixmap: &mut Pixmap, scene: &Scene, options: &RenderOptions) 
         ink.dashed(&corners, size::POLYGON * s, dash);
         ink.flush(pixmap, colors.polygon);
     }
+    if let Some(comb) = &scene.measures.comb {
+        draw_comb(pixmap, &mut ink, comb, &view, &colors, s);
+    }
     curve(pixmap, &mut ink, scene, &view, &colors, s);
+    let frame = scene
+        .measures
+        .frame
+        .map(|(at, f)| draw_frame(pixmap, &mut ink, at, &f, &view, colors.construction, s));
     let arrows = arrows(pixmap, &mut ink, &points, &tips, &view, colors.vectors, s);
     markers(
         pixmap,
@@ -119,6 +132,14 @@ pub(super) fn draw(pixmap: &mut Pixmap, scene: &Scene, options: &RenderOptions) 
             &colors,
             s,
         );
+    }
+    for (text, (x, y)) in frame.into_iter().flatten() {
+        labels.push(Label {
+            text: text.to_owned(),
+            anchor: Anchor::Center(x, y),
+            size: size::LABEL * s,
+            color: colors.construction,
+        });
     }
     if options.caption {
         let y = pixmap.height() as f32 - size::CAPTION_MARGIN * s;
@@ -274,6 +295,101 @@ fn curve(pixmap: &mut Pixmap, ink: &mut Ink, scene: &Scene, view: &View, colors:
         }
     }
     ink.flush(pixmap, colors.samples);
+}
+
+/// The comb: each tooth a thin line in a light shade of the construction colour, and the line
+/// through the tips of each arc's teeth in the colour itself, broken where the curve stops.
+fn draw_comb(
+    pixmap: &mut Pixmap,
+    ink: &mut Ink,
+    comb: &crate::Comb,
+    view: &View,
+    colors: &Palette,
+    s: f32,
+) {
+    for tooth in comb.arcs.iter().flatten().flatten() {
+        ink.segment(
+            view.pixel(tooth.base),
+            view.pixel(tooth.tip),
+            size::COMB_TOOTH * s,
+        );
+    }
+    ink.flush(pixmap, mix(colors.construction, colors.background, 0.45));
+    for arc in &comb.arcs {
+        let mut last: Option<(f32, f32)> = None;
+        for tooth in arc {
+            let at = tooth.map(|t| view.pixel(t.tip));
+            if let (Some(a), Some(b)) = (last, at) {
+                ink.segment(a, b, size::COMB_LINE * s);
+            }
+            last = at;
+        }
+    }
+    ink.flush(pixmap, colors.construction);
+}
+
+/// The moving frame at `at`: the dashed osculating circle with its radius and centre, and the
+/// unit tangent T and normal N as arrows of one length. Returns where their names go.
+fn draw_frame(
+    pixmap: &mut Pixmap,
+    ink: &mut Ink,
+    at: Point,
+    f: &crate::Frame,
+    view: &View,
+    color: Rgb,
+    s: f32,
+) -> [(&'static str, (f32, f32)); 2] {
+    let p = view.pixel(at);
+    let per_unit = f64::from(pixmap.width()) / view.width;
+    let dash = (size::POLYGON_DASH[0] * s, size::POLYGON_DASH[1] * s);
+    if let Some(o) = f.circle {
+        let r = o.radius * per_unit;
+        // Wider than this the circle is the tangent line it looks like, and is left out.
+        if r <= f64::from(size::MAX_CIRCLE) * f64::from(s) {
+            let c = view.pixel(o.centre);
+            let n = ((std::f64::consts::TAU * r / 4.0).ceil() as usize).clamp(90, 40_000);
+            let ring: Vec<(f32, f32)> = (0..=n)
+                .map(|i| {
+                    let a = std::f64::consts::TAU * i as f64 / n as f64;
+                    (c.0 + (r * a.cos()) as f32, c.1 + (r * a.sin()) as f32)
+                })
+                .collect();
+            ink.dashed(&ring, size::CONSTRUCTION * s, dash);
+            ink.dashed(&[p, c], size::CONSTRUCTION * s, (2.0 * s, 4.0 * s));
+            ink.dot(c, size::MIDPOINT_RADIUS * 1.5 * s);
+        }
+    }
+    let len = size::FRAME_ARROW * s;
+    let gap = size::LABEL_GAP * 2.0 * s;
+    let mut names = [("T", p), ("N", p)];
+    let mut heads = PathBuilder::new();
+    for (name, u) in names.iter_mut().zip([f.tangent, f.normal]) {
+        // The plane's y is up and the picture's down.
+        let (ux, uy) = (u.x as f32, -u.y as f32);
+        let tip = (p.0 + ux * len, p.1 + uy * len);
+        let head = size::ARROW_LENGTH * s;
+        let half = size::ARROW_HALF_WIDTH * s;
+        let base = (tip.0 - ux * head, tip.1 - uy * head);
+        ink.segment(
+            p,
+            (tip.0 - ux * head * 0.8, tip.1 - uy * head * 0.8),
+            size::VECTOR * s,
+        );
+        heads.move_to(tip.0, tip.1);
+        heads.line_to(base.0 - uy * half, base.1 + ux * half);
+        heads.line_to(base.0 + uy * half, base.1 - ux * half);
+        heads.close();
+        name.1 = (tip.0 + ux * gap, tip.1 + uy * gap);
+    }
+    ink.flush(pixmap, color);
+    fill(pixmap, heads.finish(), color);
+    names
+}
+
+/// `a` mixed with `b`: `share` of `a`, the rest `b`.
+fn mix(a: Rgb, b: Rgb, share: f32) -> Rgb {
+    let m = |x: u8, y: u8| (f32::from(x) * share + f32::from(y) * (1.0 - share)).round() as u8;
+    Rgb(m(a.0, b.0), m(a.1, b.1), m(a.2, b.2))
 }
 
 /// A pixel position and the unit direction of a drawn arrow.

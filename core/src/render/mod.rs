@@ -101,6 +101,19 @@ pub struct Scene {
     pub samples: Vec<Sample>,
     /// Coons R(j) points (the arcs' start points), empty for other curves.
     pub r_points: Vec<Point>,
+    /// What the app's canvas can show over the curve: the curvature comb, the moving frame.
+    pub measures: Measures,
+}
+
+/// The curvature comb and the moving frame at one point, drawn over the curve when present.
+/// They do not widen the view: a comb tooth or a circle that runs past the picture is cut off.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Measures {
+    /// The curvature comb of the whole curve ([`Curve::comb`](crate::Curve::comb)).
+    pub comb: Option<crate::Comb>,
+    /// The point and its frame ([`Curve::frame`](crate::Curve::frame)): the tangent T, the
+    /// normal N and the dashed osculating circle with its centre.
+    pub frame: Option<(Point, crate::Frame)>,
 }
 
 /// What a [`Scene`] is a picture of.
@@ -154,6 +167,7 @@ impl Scene {
             placed: Vec::new(),
             samples,
             r_points: Vec::new(),
+            measures: Measures::default(),
         }
     }
 }
@@ -296,6 +310,7 @@ mod tests {
             placed,
             samples: Vec::new(),
             r_points: Vec::new(),
+            measures: Measures::default(),
         }
     }
 

@@ -1,8 +1,8 @@
 //! The curve operations: the kinds, sampling and evaluation.
 
 use curvelab_core::{
-    basis, step_ts_from, ArcRule, Construction, Continuity, CurveFamily, CurveKind, Frame, Join,
-    PartNames, Setting, Step, Vec2,
+    basis, step_ts_from, ArcRule, Construction, Continuity, Conversion, CurveFamily, CurveKind,
+    Frame, Join, PartNames, Setting, Step, Vec2,
 };
 use serde::{Deserialize, Serialize};
 use ts_rs::TS;
@@ -36,6 +36,8 @@ pub struct KindInfo {
     parts: PartNames,
     /// The settings of the whole curve besides its points, as the controls offer them.
     settings: Vec<SettingInfo>,
+    /// The exact conversions to other types, each for curves of so many points.
+    conversions: &'static [Conversion],
 }
 
 /// One setting of a kind (see [`curvelab_core::Setting`]): its key, range, default and the
@@ -90,6 +92,7 @@ pub fn curve_kinds() -> Vec<KindInfo> {
                 .copied()
                 .map(SettingInfo::from)
                 .collect(),
+            conversions: k.conversions(),
         })
         .collect()
 }
@@ -288,6 +291,13 @@ pub struct ProfileRequest {
     settings: Option<CurveSettings>,
 }
 
+impl ProfileRequest {
+    /// The curve the request describes.
+    pub(crate) fn to_curve(&self) -> CmdResult<curvelab_core::Curve> {
+        CurveDto::unsampled(self.curve.clone(), self.points.clone(), self.settings).curve()
+    }
+}
+
 /// How fast the curve runs and how much it bends, arc by arc, for the formula panel's plots.
 #[derive(Debug, Clone, Serialize, TS)]
 #[serde(rename_all = "camelCase")]
@@ -349,7 +359,7 @@ const PROFILE_SAMPLES: usize = 2048;
 
 /// The speed and curvature of every arc, at `PROFILE_SAMPLES / arcs` (4 … 64) steps of t each.
 pub fn profile_curve(request: ProfileRequest) -> CmdResult<Profile> {
-    let curve = CurveDto::unsampled(request.curve, request.points, request.settings).curve()?;
+    let curve = request.to_curve()?;
     let arcs = curve.arc_count();
     let steps = (PROFILE_SAMPLES / arcs.max(1)).clamp(4, 64);
     let ts = curvelab_core::step_ts(Step::new(1.0 / steps as f64)?);
@@ -399,6 +409,75 @@ pub fn elevate_curve(request: ElevateRequest) -> CmdResult<Elevated> {
         .elevated()?;
     Ok(Elevated {
         curve,
+        points: points.into_iter().map(xy).collect(),
+    })
+}
+
+/// A curve to put into another type, exactly: the curve and the type it is to become.
+#[derive(Debug, Clone, Deserialize, TS)]
+pub struct ConvertRequest {
+    #[ts(as = "CurveKind")]
+    curve: String,
+    points: Vec<Xy>,
+    /// The curve's settings besides its points (a Catmull-Rom curve's α and τ).
+    #[serde(default)]
+    #[ts(optional)]
+    settings: Option<CurveSettings>,
+    /// The type it is to become.
+    to: CurveKind,
+}
+
+/// The same curve in the other type: its type and placed points (Hermite: each point then the
+/// tip of its vector).
+#[derive(Debug, Clone, Serialize, TS)]
+pub struct Converted {
+    curve: CurveKind,
+    points: Vec<Xy>,
+}
+
+/// Puts a curve into another type where that is exact (see `curvelab_core::Curve::converted`).
+pub fn convert_curve(request: ConvertRequest) -> CmdResult<Converted> {
+    let points = CurveDto::unsampled(request.curve, request.points, request.settings)
+        .curve()?
+        .converted(request.to)?;
+    Ok(Converted {
+        curve: request.to,
+        points: points.into_iter().map(xy).collect(),
+    })
+}
+
+/// Which piece of a Bézier curve cut at t to keep.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, TS)]
+#[serde(rename_all = "lowercase")]
+pub enum Piece {
+    /// From the start to t.
+    First,
+    /// From t to the end.
+    Second,
+}
+
+/// A Bézier curve to cut at `t`, and which piece of it to keep.
+#[derive(Debug, Clone, Deserialize, TS)]
+pub struct SplitRequest {
+    #[ts(as = "CurveKind")]
+    curve: String,
+    points: Vec<Xy>,
+    t: f64,
+    keep: Piece,
+}
+
+/// Cuts a Bézier curve at t (de Casteljau) and gives the piece asked for: a Bézier curve of the
+/// same type with its own control points (see `curvelab_core::Curve::split_at`).
+pub fn split_curve(request: SplitRequest) -> CmdResult<Elevated> {
+    let dto = CurveDto::unsampled(request.curve, request.points, None);
+    let kind = dto.kind()?;
+    let [first, second] = dto.curve()?.split_at(request.t)?;
+    let points = match request.keep {
+        Piece::First => first,
+        Piece::Second => second,
+    };
+    Ok(Elevated {
+        curve: kind,
         points: points.into_iter().map(xy).collect(),
     })
 }

@@ -32,6 +32,7 @@ pub fn parse_project(bytes: &[u8], name: &str) -> CmdResult<OpenedProject> {
         curve: project.curve.map(|k| k.id()),
         points: project.placed().into_iter().map(xy).collect(),
         replay: project.recorded_ts,
+        lengths: project.length_column,
     })
 }
 
@@ -75,14 +76,16 @@ impl From<Preset> for CsvPreset {
     }
 }
 
-/// The project as the text of a CSV file in the dialect `preset`.
-pub fn csv_text(project: &CurveDto, preset: Preset) -> CmdResult<String> {
+/// The project as the text of a CSV file in the dialect `preset`; with `lengths`, the optional
+/// `s` column, each sample's length from the curve's start as the core measures it.
+pub fn csv_text(project: &CurveDto, preset: Preset, lengths: bool) -> CmdResult<String> {
     let curve = project.curve()?;
-    Ok(curvelab_core::export_csv(
-        &curve,
-        &project.arcs,
-        preset.into(),
-    )?)
+    let export = if lengths {
+        curvelab_core::export_csv_with_lengths
+    } else {
+        curvelab_core::export_csv
+    };
+    Ok(export(&curve, &project.arcs, preset.into())?)
 }
 
 /// The request of `save_image`.
@@ -92,12 +95,39 @@ pub struct ImageRequest {
     scale: f32,
     grid: bool,
     indices: bool,
+    /// The curvature comb over the whole curve, as the canvas shows it.
+    #[serde(default)]
+    #[ts(optional, as = "Option<bool>")]
+    comb: bool,
+    /// The moving frame and osculating circle at this point of the curve, as the canvas shows it.
+    #[serde(default)]
+    #[ts(optional)]
+    frame: Option<CurvePoint>,
 }
+
+/// A point of a curve: arc `arc` at `t`.
+#[derive(Debug, Clone, Copy, Deserialize, TS)]
+pub struct CurvePoint {
+    arc: usize,
+    t: f64,
+}
+
+/// How many comb teeth a picture's curve gets in all, shared by its arcs (8 to 48 steps each),
+/// as on the canvas.
+const IMAGE_COMB_TEETH: usize = 480;
 
 /// The project drawn as a PNG file (by the core, not a screenshot).
 pub fn png_bytes(request: &ImageRequest) -> CmdResult<Vec<u8>> {
     let curve = request.project.curve()?;
-    let scene = Scene::from_curve(&curve, &request.project.arcs)?;
+    let mut scene = Scene::from_curve(&curve, &request.project.arcs)?;
+    if request.comb {
+        let steps = (IMAGE_COMB_TEETH / curve.arc_count().max(1)).clamp(8, 48);
+        scene.measures.comb = Some(curve.comb(steps + 1));
+    }
+    if let Some(at) = request.frame {
+        let point = curve.point(at.arc, at.t)?;
+        scene.measures.frame = curve.frame(at.arc, at.t)?.map(|f| (point, f));
+    }
     let options = RenderOptions {
         scale: Scale::new(request.scale)?,
         grid: request.grid,

@@ -5,8 +5,12 @@
 mod curve;
 mod exercise;
 mod files;
+mod lengths;
+mod marks;
 pub mod review;
 
 pub use curve::*;
 pub use exercise::*;
 pub use files::*;
+pub use lengths::*;
+pub use marks::*;

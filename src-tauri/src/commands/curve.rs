@@ -8,8 +8,8 @@
 use curvelab_protocol::dto::CurveDto;
 use curvelab_protocol::error::CmdResult;
 use curvelab_protocol::ops::{
-    self, BasisRequest, BasisTable, ElevateRequest, Elevated, EvalRequest, Evaluation, KindInfo,
-    Profile, ProfileRequest, StepFrom,
+    self, BasisRequest, BasisTable, ConvertRequest, Converted, CurveMarks, ElevateRequest,
+    Elevated, EvalRequest, Evaluation, KindInfo, Profile, ProfileRequest, SplitRequest, StepFrom,
 };
 use tauri::ipc::Response;
 
@@ -37,6 +37,12 @@ pub(crate) async fn sample_curve(request: CurveDto) -> CmdResult<Response> {
     Ok(Response::new(bytes))
 }
 
+/// The length from the curve's start to each of its samples, in their order.
+#[tauri::command]
+pub(crate) async fn sample_lengths(request: CurveDto) -> CmdResult<Vec<f64>> {
+    ops::sample_lengths(&request)
+}
+
 /// `from, from + Δt, from + 2Δt, …` ending at exactly 1.
 #[tauri::command]
 pub(crate) async fn step_ts(request: StepFrom) -> CmdResult<Vec<f64>> {
@@ -53,6 +59,24 @@ pub(crate) async fn eval_curve(request: EvalRequest) -> CmdResult<Evaluation> {
 #[tauri::command]
 pub(crate) async fn profile_curve(request: ProfileRequest) -> CmdResult<Profile> {
     ops::profile_curve(request)
+}
+
+/// A piece of a Bézier curve cut at t, as a Bézier curve of its own.
+#[tauri::command]
+pub(crate) async fn split_curve(request: SplitRequest) -> CmdResult<Elevated> {
+    ops::split_curve(request)
+}
+
+/// The extremes, inflections, cusps, tight box, comb and joins of a whole curve, for the canvas.
+#[tauri::command]
+pub(crate) async fn mark_curve(request: ProfileRequest) -> CmdResult<CurveMarks> {
+    ops::mark_curve(request)
+}
+
+/// The same curve in another type, where that is exact.
+#[tauri::command]
+pub(crate) async fn convert_curve(request: ConvertRequest) -> CmdResult<Converted> {
+    ops::convert_curve(request)
 }
 
 /// The same Bézier curve one degree higher.

@@ -104,6 +104,9 @@ pub(crate) struct ExportRequest {
     /// The name the Save As dialog suggests.
     #[serde(default)]
     name: Option<String>,
+    /// Whether to write the `s` column.
+    #[serde(default)]
+    lengths: bool,
 }
 
 /// Writes the project as CSV: to its file, or where the user chooses; the file written (the
@@ -113,7 +116,7 @@ pub(crate) async fn export_project<R: Runtime>(
     app: AppHandle<R>,
     request: ExportRequest,
 ) -> CmdResult<Option<Chosen>> {
-    let text = ops::csv_text(&request.project, request.preset)?;
+    let text = ops::csv_text(&request.project, request.preset, request.lengths)?;
     blocking(move || {
         let grants = app.state::<Grants>();
         let target = match &request.file {

@@ -27,12 +27,14 @@ export class BasisSampler {
   constructor(private readonly evaluate: Evaluate) {}
 
   /**
-   * The cache key: one table per Bézier degree, one per tension of Catmull-Rom, one per other
-   * family.
+   * The cache key: one table per Bézier degree, one per tension of Catmull-Rom, one per T, B, C
+   * of Kochanek–Bartels, one per other family.
    */
   static key(curve: CurveId, points: number, settings?: CurveSettings): string {
     if (curve.startsWith("bezier")) return `bezier:${points - 1}`;
     if (curve.startsWith("catmull-rom")) return `catmull-rom:${settings?.tension ?? 0}`;
+    if (curve.startsWith("kochanek-bartels"))
+      return `kochanek-bartels:${settings?.tension ?? 0}:${settings?.bias ?? 0}:${settings?.continuity ?? 0}`;
     return curve.split("-")[0] ?? curve;
   }
 
@@ -42,10 +44,11 @@ export class BasisSampler {
    * family: one Hermite or Coons arc, or a Bézier curve of that degree.
    */
   tableFor(curve: CurveId, degree: number, settings?: CurveSettings): Promise<BasisTable> | null {
-    if (curve.startsWith("catmull-rom")) {
+    if (curve.startsWith("catmull-rom") || curve.startsWith("kochanek-bartels")) {
       // An inner arc (arc 1) of evenly spaced points: there the weights are the cardinal
       // functions of τ for every α (the knot intervals are equal); uneven points and the end
-      // arcs have their own, which the live numbers and the weights panel show.
+      // arcs have their own, which the live numbers and the weights panel show. Kochanek–Bartels
+      // is uniform: its inner arcs' functions are those of T, B and C whatever the points.
       const pts = Array.from({ length: 5 }, (_, i) => [i, 0] as Xy);
       return this.table(curve, pts, 1, settings);
     }
@@ -97,6 +100,9 @@ export class BasisSampler {
   ): Promise<BasisTable> {
     const ts = Array.from({ length: GRID + 1 }, (_, k) => (k === GRID ? 1 : k / GRID));
     const evs = await Promise.all(ts.map((t) => this.evaluate(curve, points, arc, t, settings)));
-    return evs.map((e) => e.basis);
+    // A Catmull-Rom or Kochanek–Bartels arc's functions are the weights of its four points (its
+    // `basis` is the Hermite form the formula writes it in).
+    const local = curve.startsWith("catmull-rom") || curve.startsWith("kochanek-bartels");
+    return evs.map((e) => (local ? e.weights : e.basis));
   }
 }

@@ -184,6 +184,33 @@ describe("families", () => {
     expect(basisNames("catmull-rom-n", 3)).toHaveLength(4);
   });
 
+  it("writes a Kochanek–Bartels arc with the outgoing and the incoming tangent", () => {
+    const tex = generalLinesTex("kochanek-bartels-n");
+    expect(tex).toContain("C_j(t)");
+    expect(tex).toContain("(t^3-2t^2+t)\\,d^{+}_{j}");
+    expect(tex).toContain("(t^3-t^2)\\,d^{-}_{j+1}");
+    expect(tex).toContain("s\\big[(1+B)(1+C)\\,\\Delta_{i-1}");
+    expect(tex).toContain("s=\\tfrac{1-T}{2}");
+    expect(tex).toContain("\\qquad+(1-B)(1+C)\\,\\Delta_i\\big]");
+    expect(tex, "no escape lost to the string").not.toMatch(/[\t]|[^\\]qquad|[^\\]tfrac/);
+    const ev: Evaluation = {
+      point: [1, 2],
+      derivative: [0, 0],
+      weights: [],
+      weighted: [],
+      basis: [0.5, 0.5, 0.125, -0.125],
+      construction: { type: "hermite", p0: [0, 0], p1: [2, 4], v0: [1, 1], v1: [3, 3] },
+      rPoints: [],
+      length: 0,
+      totalLength: 0,
+      frame: null,
+    };
+    const ts = terms("kochanek-bartels-n", 2, ev);
+    expect(ts.map((x) => x.name)).toEqual(["P_{2}", "P_{3}", "d^{+}_{2}", "d^{-}_{3}"]);
+    expect(ts.every((x) => x.tip === undefined)).toBe(true);
+    expect(basisNames("kochanek-bartels-n", 3)).toHaveLength(4);
+  });
+
   it("writes a natural spline's arc in Hermite form with the tangents D of its system", () => {
     const tex = generalLinesTex("natural-n");
     expect(tex).toContain("S_j(t)");

@@ -24,6 +24,21 @@ const COONS_F = ["(1-t)^3", "3t^3-6t^2+4", "-3t^3+3t^2+3t+1", "t^3"] as const;
 /** The letter of the tangents of a Hermite-form arc: placed (V), from the neighbours (T), solved for (D). */
 type TangentName = "V" | "T" | "D";
 
+/**
+ * Kochanek–Bartels' outgoing and incoming tangents, two at a point where C ≠ 0: d⁺ leaves it (the
+ * derivative from the right), d⁻ arrives (from the left). Signs, not words: the same in every
+ * language.
+ */
+const KB_TANGENTS = ["d^{+}", "d^{-}"] as const;
+
+/** The names of the tangents at the two ends of an arc from P_a to P_b, as TeX. */
+function tangentNames(curve: CurveId, a: number, b: number): [string, string] {
+  if (familyOf(curve) === "kochanek-bartels")
+    return [`${KB_TANGENTS[0]}_{${a}}`, `${KB_TANGENTS[1]}_{${b}}`];
+  const v = tangentName(curve);
+  return [`${v}_{${a}}`, `${v}_{${b}}`];
+}
+
 /** The letter of the tangents of `curve`'s arcs in Hermite form. */
 function tangentName(curve: CurveId): TangentName {
   const f = familyOf(curve);
@@ -35,8 +50,9 @@ export function basisNames(curve: CurveId, degree: number): string[] {
   const f = familyOf(curve);
   if (f === "hermite" || f === "natural") return ["F_1(t)", "F_2(t)", "F_3(t)", "F_4(t)"];
   if (f === "coons") return ["c_0(t)", "c_1(t)", "c_2(t)", "c_3(t)"];
-  // The weights of P_{j-1} … P_{j+2} in arc j (the cardinal functions).
-  if (f === "catmull-rom") return ["w_{-1}(t)", "w_0(t)", "w_1(t)", "w_2(t)"];
+  // The weights of P_{j-1} … P_{j+2} in arc j (the cardinal functions; Kochanek–Bartels' own).
+  if (f === "catmull-rom" || f === "kochanek-bartels")
+    return ["w_{-1}(t)", "w_0(t)", "w_1(t)", "w_2(t)"];
   return Array.from({ length: degree + 1 }, (_, i) => `b_{${degree},${i}}(t)`);
 }
 
@@ -118,6 +134,33 @@ export function generalTerms(curve: CurveId): {
           "\\qquad-\\tfrac{P_{j+1}-P_{j-1}}{h_{j-1}+h_j}",
         ],
       };
+    case "kochanek-bartels-n": {
+      // Arc j in Hermite form with the outgoing tangent of P_j and the incoming one of P_{j+1}
+      // (docs/kochanek-bartels.md).
+      const [out, inc] = KB_TANGENTS;
+      const names = ["P_j", "P_{j+1}", `${out}_{j}`, `${inc}_{j+1}`];
+      // s = (1 − T)/2 and Δ_i = P_{i+1} − P_i, the chord after P_i, on lines of their own: the
+      // brackets stay narrow enough for the panel.
+      const sum = (b: string, c: string, b2: string, c2: string) => [
+        `s\\big[(1${b}B)(1${c}C)\\,\\Delta_{i-1}`,
+        `\\qquad+(1${b2}B)(1${c2}C)\\,\\Delta_i\\big]`,
+      ];
+      const [outA, outB] = sum("+", "+", "-", "-");
+      const [inA, inB] = sum("+", "-", "-", "+");
+      return {
+        head: "C_j(t)",
+        terms: names.map((name, i) => `(${HERMITE_F[i]})\\,${name}`),
+        sixth: false,
+        where: [
+          `${out}_i=${outA}`,
+          `${outB}`,
+          `${inc}_i=${inA}`,
+          `${inB}`,
+          "s=\\tfrac{1-T}{2}",
+          "\\Delta_i=P_{i+1}-P_i",
+        ],
+      };
+    }
     case "natural-n":
       // Arc j in Hermite form; the tangents D are the solution of one system (core/src/natural.rs).
       return {
@@ -202,13 +245,13 @@ export function terms(curve: CurveId, arc: number, ev: Evaluation): Term[] {
     const vector = (tip: Xy, from: number) => ({ xy: tip, from: `P_{${from}}` });
     // A Hermite V_j is placed (its tip); a Catmull-Rom T_j is made of the neighbours, a natural
     // spline's D_j solved for.
-    const v = tangentName(curve);
-    const placed = v === "V";
+    const placed = tangentName(curve) === "V";
+    const [v0, v1] = tangentNames(curve, j, j + 1);
     const entries: [string, Xy, "P" | "V", Term["tip"]][] = [
       [`P_{${j}}`, c.p0, "P", undefined],
       [`P_{${j + 1}}`, c.p1, "P", undefined],
-      [`${v}_{${j}}`, c.v0, "V", placed ? vector(add(c.p0, c.v0), j) : undefined],
-      [`${v}_{${j + 1}}`, c.v1, "V", placed ? vector(add(c.p1, c.v1), j + 1) : undefined],
+      [v0, c.v0, "V", placed ? vector(add(c.p0, c.v0), j) : undefined],
+      [v1, c.v1, "V", placed ? vector(add(c.p1, c.v1), j + 1) : undefined],
     ];
     return entries.map(([name, xy, role, tip], i) => ({
       name,

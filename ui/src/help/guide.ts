@@ -119,8 +119,8 @@ function relabelOffer(doc: Document, storage: Storage | undefined): void {
   const text = doc.getElementById("help-offer-text");
   if (text)
     text.textContent = resume
-      ? t("help.offerResume", { step: (mem.step ?? 0) + 1 })
-      : t("help.offer");
+      ? t("help.offerResume", { step: (mem.step ?? 0) + 1, n: TOUR.length })
+      : t("help.offer", { n: TOUR.length });
   const start = doc.getElementById("help-offer-start");
   if (start) start.textContent = resume ? t("help.resume") : t("help.start");
   const later = doc.getElementById("help-offer-later");

@@ -4,9 +4,9 @@ import { countEntries, EXAMPLES, exampleTitle } from "./examples";
 import { bodyKey, KEYS, readMemory, TOUR } from "./tour";
 
 describe("the walkthrough", () => {
-  it("has twelve steps, each on its own element, each with texts in the catalog", async () => {
-    expect(TOUR.length).toBe(12);
-    expect(new Set(TOUR.map((s) => s.element)).size).toBe(12);
+  it("has thirteen steps, each on its own element, each with texts in the catalog", async () => {
+    expect(TOUR.length).toBe(13);
+    expect(new Set(TOUR.map((s) => s.element)).size).toBe(13);
     const { en } = await import("../i18n/en");
     for (const s of TOUR) {
       expect(en).toHaveProperty(`tour.${s.topic}.title`);
@@ -41,7 +41,7 @@ describe("the walkthrough", () => {
     ]);
     const storage = { getItem: (k: string) => store.get(k) ?? null } as unknown as Storage;
     expect(readMemory(storage)).toEqual({ offered: true, finished: false, step: 4 });
-    store.set(KEYS.step, "12");
+    store.set(KEYS.step, "13");
     expect(readMemory(storage).step).toBeNull();
     expect(readMemory(undefined)).toEqual({ offered: false, finished: false, step: null });
   });

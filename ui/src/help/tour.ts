@@ -1,4 +1,4 @@
-// The 12-step walkthrough (J) over the real screen, with driver.js; it remembers where it stopped.
+// The 13-step walkthrough (J) over the real screen, with driver.js; it remembers where it stopped.
 import "driver.js/dist/driver.css";
 import { type Driver, type DriveStep, driver } from "driver.js";
 import { type MessageKey, t } from "../i18n";
@@ -12,7 +12,7 @@ export interface TourStep {
   touch?: boolean;
 }
 
-/** The twelve steps, in order. */
+/** The thirteen steps, in order. */
 export const TOUR: readonly TourStep[] = [
   { element: "#curve-chooser", topic: "type", side: "right" },
   { element: ".count-row", topic: "n", side: "right" },
@@ -22,6 +22,7 @@ export const TOUR: readonly TourStep[] = [
   { element: "#dt", topic: "dt", side: "top" },
   { element: "#t-scrub", topic: "t", side: "top" },
   { element: "#formula-panel", topic: "formula", side: "left" },
+  { element: ".check-pair", topic: "bending", side: "right" },
   { element: "#indices", topic: "indices", side: "right" },
   { element: "#list", topic: "list", side: "left" },
   { element: "#save-image", topic: "image", side: "bottom" },

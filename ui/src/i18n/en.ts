@@ -22,8 +22,19 @@ export const en = {
   "ui.points": "Points (H)",
   "ui.set": "Set (I)",
   "ui.elevate": "Degree + 1",
+  "ui.splitFirst": "Keep [0, t]",
+  "ui.splitFirst.title":
+    "Cut the curve at the current t (de Casteljau) and keep the piece from its start to here: the same piece of curve, a Bézier curve of the same degree with its own control points, the left edge of the construction at t",
+  "ui.splitSecond": "Keep [t, 1]",
+  "ui.splitSecond.title":
+    "Cut the curve at the current t (de Casteljau) and keep the piece from here to its end: the same piece of curve, a Bézier curve of the same degree with its own control points, the right edge of the construction at t",
   "ui.elevate.title":
     "Raise the degree (n → n + 1): the same curve with one more control point: the control polygon comes closer to the curve",
+  "ui.convert.bezier-3": "As Bézier-3",
+  "ui.convert.hermite-1": "As Hermite-1",
+  "ui.convert.hermite-n": "As Hermite-n",
+  "ui.convert.coons-4": "As Coons-4",
+  "ui.convert.title": 'The same curve, other control points: the curve as a "{kind}" curve',
   "ui.indices": "Point indices (G)",
   "ui.construction": "Construction",
   "ui.curvature": "Curvature",
@@ -32,6 +43,16 @@ export const en = {
     "Equal steps in length (Δs): place the samples evenly along the curve, as many as Δt gives, instead of at equal steps in t",
   "ui.curvature.title":
     "At the current point: the tangent T, the normal N and the osculating circle, the circle that fits the curve best there",
+  "ui.marks": "On the canvas",
+  "ui.marks.comb": "Curvature comb",
+  "ui.marks.comb.title":
+    "Along the whole curve, a tooth on the normal as long as the curvature κ there, away from the centre of curvature: the line through the tips shows where the curve bends more, less, or the other way",
+  "ui.marks.features": "Extremes, inflections, box",
+  "ui.marks.features.title":
+    "Marks where the curve turns back in x or y (□ with its vertical or horizontal tangent), where it changes the way it bends (◇ an inflection), where it stops (△ a cusp), and the tight box that touches the curve on every side",
+  "ui.marks.joins": "Continuity at the joins",
+  "ui.marks.joins.title":
+    "At each point where two arcs meet: C⁰ (they meet), G¹ (no kink), C¹ (the same velocity) or C² (the same acceleration too); * where the curve stops there",
   "ui.snap": "Snap to grid (10)",
   "ui.hints": "Hints",
   "ui.list": "List (B)",
@@ -64,6 +85,7 @@ export const en = {
   "kind.coons-n": "Coons cubic, n points",
   "kind.catmull-rom-n": "Catmull-Rom",
   "kind.natural-n": "Natural spline",
+  "kind.kochanek-bartels-n": "Kochanek–Bartels",
   "hint.placeP": "Place P{i} with a left click ({k} of {n})",
   "hint.placeV": "Now place the vector of P{i} with a right click",
   "hint.placePFirst": "Place P{i} with a left click first",
@@ -116,7 +138,12 @@ export const en = {
   "msg.wholeNumber": "The number of points must be a whole number",
   "msg.minPoints": "{family} needs at least {n} points",
   "msg.maxPoints": "{family} can have at most {n} points",
+  "msg.split":
+    "The piece for t from {from} to {to}: the same piece of curve, with its own control points",
+  "msg.splitEnd":
+    "Choose a t between 0 and 1 first (Step or the t slider): cut at an end, one piece is a single point",
   "msg.elevated": "Degree {degree}: the same curve, now with {count} control points",
+  "msg.converted": 'Now a "{kind}" curve: the same curve, other control points',
   "msg.usesFirst":
     'A "{kind}" curve uses the first {n} points; {extra, plural, one {the other entry stays} other {the other # entries stay}} in the list, dimmed',
   "msg.needsOne": 'A "{kind}" curve needs one more entry: continue placing',
@@ -212,6 +239,7 @@ export const en = {
   "family.coons": "A Coons curve",
   "family.catmull-rom": "A Catmull-Rom curve",
   "family.natural": "A natural spline",
+  "family.kochanek-bartels": "A Kochanek–Bartels curve",
   "formula.general": "General form",
   "formula.at": "At t = {t}, arc j = {j}:",
   "formula.atOne": "At t = {t}:",
@@ -223,6 +251,8 @@ export const en = {
     "{arcs} arcs, each a cubic through two points; arc j uses P_{j-1} … P_{j+2}.",
   "formula.degree.natural":
     "{arcs} arcs, each a cubic through two points; every D_j depends on every point.",
+  "formula.degree.kochanek-bartels":
+    "{arcs} arcs, each a cubic through two points; arc j uses P_{j-1} … P_{j+2}. For C ≠ 0 each point has two tangents, d⁻ and d⁺.",
   "formula.length": "Length of the curve from its start to here: {s} of {total}",
   "formula.curvature":
     "Curvature κ = {k}, {turn}: the osculating circle has radius {r} and centre {centre}",
@@ -259,6 +289,8 @@ export const en = {
     "Catmull-Rom curves interpolate: the curve passes through every placed point, and arc j runs from P_j to P_{j+1}. Nobody places the tangents: the tangent T_j at P_j is made of its neighbours P_{j-1} and P_{j+1}, so moving one point reshapes at most four arcs. At the two ends a mirrored point (2P_0 − P_1, 2P_n − P_{n-1}) stands in for the missing neighbour. α says how the distances between the points count: 0 uniform, ½ centripetal (never a cusp or a loop inside an arc), 1 chordal. The tension τ shortens the tangents (τ = 1 gives straight segments) or lengthens them (τ < 0).",
   "about.natural":
     "A natural spline interpolates: the curve passes through every placed point, and arc j runs from P_j to P_{j+1}, in Hermite form with the tangents D_j. Nobody places the tangents, and no neighbour alone makes them: they are the one set that makes the curve C² (its second derivative, how fast it bends, is the same on both sides of every point) with no bend at the two ends, the shape a thin elastic strip takes when held only at the points. The system under the formula links every D_j to all the points, so moving one point moves every arc: drag a point and watch the whole curve light up, then try the same points as a Catmull-Rom curve.",
+  "about.kochanek-bartels":
+    "Kochanek–Bartels (TCB) curves interpolate: the curve passes through every placed point, and arc j runs from P_j to P_{j+1}, in Hermite form. As for Catmull-Rom, the tangents are made of the neighbours (a mirrored point stands in at each end), but three numbers shape them. The tension T shortens them (T = 1 gives straight segments) or lengthens them (T < 0). The bias B tilts them toward the chord from the previous point (B > 0) or to the next one (B < 0). The continuity C gives each point two tangents, d⁻ for the arc that ends there and d⁺ for the one that starts there: for C = 0 they are one (the joins are C¹), otherwise the curve turns a corner at every point, and the joins in the formula panel say C⁰. T = B = C = 0 is the uniform Catmull-Rom curve.",
   "setting.alpha": "α",
   "setting.alpha.title":
     "The parametrisation α: how the distances between the points count (0 uniform, ½ centripetal, 1 chordal)",
@@ -269,8 +301,17 @@ export const en = {
   "setting.alpha.0.5": "centripetal",
   "setting.alpha.1": "chordal",
   "setting.tension.0": "Catmull-Rom",
-  "help.offer": "New to CurveLab? A 12-step tour shows every part of the screen.",
-  "help.offerResume": "Continue the tour where you left it (step {step} of 12)?",
+  "setting.kochanek-bartels-n.tension": "T",
+  "setting.kochanek-bartels-n.tension.title":
+    "The tension T: the tangents are scaled by 1 − T (1 straight segments, < 0 longer tangents)",
+  "setting.bias": "B",
+  "setting.bias.title":
+    "The bias B: > 0 tilts the tangents toward the chord from the previous point, < 0 toward the next",
+  "setting.continuity": "C",
+  "setting.continuity.title":
+    "The continuity C: 0 one tangent at each point, ≠ 0 two different ones (a corner)",
+  "help.offer": "New to CurveLab? A {n}-step tour shows every part of the screen.",
+  "help.offerResume": "Continue the tour where you left it (step {step} of {n})?",
   "help.start": "Start the tour",
   "help.resume": "Continue",
   "help.later": "Not now",
@@ -303,14 +344,17 @@ export const en = {
   "tour.formula.title": "8. The formula",
   "tour.formula.body":
     "The general formula of the chosen curve, the same formula with the numbers at the current t, and the basis functions with a marker at t.",
-  "tour.indices.title": "9. Point indices",
+  "tour.bending.title": "9. Speed and bending",
+  "tour.bending.body":
+    "Below the basis functions: how fast the curve runs (|C′|, where the dots of equal Δt bunch up or spread out) and how much it bends (κ) along the whole curve, and how its arcs meet (C⁰, G¹, C¹, C²). Check Curvature here for the osculating circle at t and Equal Δs for dots spaced evenly along the curve; the boxes ‘On the canvas’ under the formula's plots draw the curvature comb, the extremes and inflections, and the continuity at each join.",
+  "tour.indices.title": "10. Point indices",
   "tour.indices.body": "Shows or hides the labels P0, V0, P1, … on the canvas.",
-  "tour.list.title": "10. The list",
+  "tour.list.title": "11. The list",
   "tour.list.body":
     "Every point, vector and computed sample with its arc, t, x and y. Import (D) reads a CSV file, Export (C) writes one.",
-  "tour.image.title": "11. Save the image",
+  "tour.image.title": "12. Save the image",
   "tour.image.body": "Saves the picture of the curve as a PNG file.",
-  "tour.reset.title": "12. Reset",
+  "tour.reset.title": "13. Reset",
   "tour.reset.body":
     "Clears the canvas and the simulation at any moment. Examples shows ready-made curves and opens the paper's four tasks as exercises; Help starts this tour again.",
   "ex.enter": "Exercises",
@@ -377,6 +421,10 @@ export const en = {
   "ui.delete.title": "Delete the selected point (Delete key)",
   "ui.import.title": "Import a CSV project",
   "ui.exportList.title": "Export the list as CSV",
+  "ui.lengths": "Length s",
+  "ui.lengths.title":
+    "Show the column s, the length of the curve from its start to each sample; Export (C) then writes it to the CSV file too",
+  "ui.lengths.column": "s: length of the curve from its start to this sample",
   "ui.simLabel": "Simulation",
   "ui.stepBack": "Step back one sample",
   "ui.stepForward": "Step forward one sample",

@@ -39,12 +39,20 @@ export const errorsEn = {
     '"{value}" is not a parametrisation α; expected a number from 0 to 1 (0 uniform, 0.5 centripetal, 1 chordal)',
   "error.curve.bad-tension":
     '"{value}" is not a tension τ; expected a number from -1 to 1 (0 Catmull-Rom, 1 no tangents)',
+  "error.curve.bad-bias":
+    '"{value}" is not a bias B; expected a number from -1 to 1 (0 both chords alike)',
+  "error.curve.bad-continuity":
+    '"{value}" is not a continuity C; expected a number from -1 to 1 (0 smooth joins)',
   "error.curve.zero-segment":
     "P{first} and P{second} are at the same place: a Catmull-Rom segment needs two different points",
   "error.curve.no-such-arc":
     "arc {arc} does not exist: this curve has {arcs} arc(s), numbered from 0",
   "error.curve.not-bezier":
     'only a Bézier curve has a degree to raise, but this is a "{kind}" curve',
+  "error.curve.no-exact-form":
+    'a "{kind}" curve of {points} points has no exact form as a "{to}" curve',
+  "error.curve.not-uniform":
+    "the Hermite form is exact only for uniform Catmull-Rom (α = 0): with α = {alpha} the two arcs meeting at P{point} have different tangent vectors there",
   "error.curve.not-cubic":
     "a Bézier curve of degree {degree} is not a cubic, so it has no single cubic Bézier form",
   "error.curve.construction-too-large":
@@ -113,11 +121,15 @@ export const errorsEn = {
     'unexpected text "{text}" after the closing quote; expected the delimiter "tab" or the end of the line',
   "error.csv.arc-or-t-in-point-row":
     '"{value}" is not expected here: a {row} row leaves arc and t empty',
+  "error.csv.length-in-point-row":
+    '"{value}" is not expected here: a {row} row leaves s empty (s is the length of the curve to a C row\'s sample)',
   "error.csv.missing-arc": "arc is missing; a C row needs its arc number (0, 1, 2, …)",
   "error.csv.missing-kind": `the kind is missing; ${KINDS}`,
   "error.csv.unknown-kind": `"{value}" is not a row kind; ${KINDS}`,
   "error.csv.extra-field":
     'unexpected value "{value}": a row has at most 6 fields (kind,index,x,y,arc,t)',
+  "error.csv.extra-field-with-length":
+    'unexpected value "{value}": a row has at most 7 fields (kind,index,x,y,arc,t,s)',
   "error.csv.extra-column":
     'unexpected value "{value}": a plain list of points has two columns, x and y',
   "error.csv.newer-version":
@@ -152,6 +164,10 @@ export const errorsEn = {
     '"{value}" is not a parametrisation α; expected a number from 0 to 1 (0 uniform, 0.5 centripetal, 1 chordal)',
   "error.csv.bad-tension":
     '"{value}" is not a tension τ; expected a number from -1 to 1 (0 Catmull-Rom, 1 no tangents)',
+  "error.csv.bad-bias":
+    '"{value}" is not a bias B; expected a number from -1 to 1 (0 both chords alike)',
+  "error.csv.bad-continuity":
+    '"{value}" is not a continuity C; expected a number from -1 to 1 (0 smooth joins)',
   "error.csv.second-setting-line": 'a second "# {name}:" line; it is already set on line {first}',
   "error.io.not-found": "Could not {action} {file}: there is no such file or folder.",
   "error.io.permission-denied":

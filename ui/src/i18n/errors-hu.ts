@@ -39,10 +39,18 @@ export const errorsHu: Record<ErrorKey, string> = {
     "az α paraméterezés értéke („{value}”) érvénytelen; 0 és 1 közötti számnak kell lennie (0: egyenletes, 0,5: centripetális, 1: húrhossz szerinti)",
   "error.curve.bad-tension":
     "a τ feszítettség értéke („{value}”) érvénytelen; −1 és 1 közötti számnak kell lennie (0: Catmull-Rom, 1: nincs érintő)",
+  "error.curve.bad-bias":
+    "a B ferdítés értéke („{value}”) érvénytelen; −1 és 1 közötti számnak kell lennie (0: a két húr egyforma súllyal)",
+  "error.curve.bad-continuity":
+    "a C folytonosság értéke („{value}”) érvénytelen; −1 és 1 közötti számnak kell lennie (0: sima illesztések)",
   "error.curve.zero-segment":
     "P{first} és P{second} ugyanott van: egy Catmull-Rom-szakaszhoz két különböző pont kell",
   "error.curve.no-such-arc": "nincs {arc}. ív: ennek a görbének {arcs} íve van, 0-tól számozva",
   "error.curve.not-bezier": "csak Bézier-görbe fokszáma növelhető, ez viszont „{kind}” típus",
+  "error.curve.no-exact-form":
+    "ez a „{kind}” görbe ({points} pont) nem írható fel pontosan „{to}” görbeként",
+  "error.curve.not-uniform":
+    "a Hermite-alak csak egyenletes Catmull-Rom-görbénél (α = 0) pontos: α = {alpha} esetén a P{point} pontban találkozó két ívnek ott különböző az érintővektora",
   "error.curve.not-cubic":
     "ennek a Bézier-görbének a foka {degree}, tehát nem harmadfokú, ezért nincs egyetlen harmadfokú Bézier-alakja",
   "error.curve.construction-too-large":
@@ -110,11 +118,15 @@ export const errorsHu: Record<ErrorKey, string> = {
     "váratlan szöveg a záró idézőjel után: „{text}”; tabulátor elválasztó vagy a sor vége kell",
   "error.csv.arc-or-t-in-point-row":
     "a(z) „{value}” nem való ide: egy {row} sorban az arc és a t üresen marad",
+  "error.csv.length-in-point-row":
+    "a(z) „{value}” nem való ide: egy {row} sorban az s üresen marad (az s a görbe hossza egy C sor mintapontjáig)",
   "error.csv.missing-arc": "hiányzik az arc; a C sorba be kell írni az ív számát (0, 1, 2, …)",
   "error.csv.missing-kind": `hiányzik a sor fajtája (kind); ${KINDS}`,
   "error.csv.unknown-kind": `a(z) „{value}” nem sorfajta; ${KINDS}`,
   "error.csv.extra-field":
     "váratlan érték: „{value}”; egy sorban legfeljebb 6 mező lehet (kind,index,x,y,arc,t)",
+  "error.csv.extra-field-with-length":
+    "váratlan érték: „{value}”; egy sorban legfeljebb 7 mező lehet (kind,index,x,y,arc,t,s)",
   "error.csv.extra-column":
     "váratlan érték: „{value}”; az egyszerű pontlistának két oszlopa van, x és y",
   "error.csv.newer-version":
@@ -151,6 +163,10 @@ export const errorsHu: Record<ErrorKey, string> = {
     "az α paraméterezés értéke („{value}”) érvénytelen; 0 és 1 közötti számnak kell lennie (0: egyenletes, 0,5: centripetális, 1: húrhossz szerinti)",
   "error.csv.bad-tension":
     "a τ feszítettség értéke („{value}”) érvénytelen; −1 és 1 közötti számnak kell lennie (0: Catmull-Rom, 1: nincs érintő)",
+  "error.csv.bad-bias":
+    "a B ferdítés értéke („{value}”) érvénytelen; −1 és 1 közötti számnak kell lennie (0: a két húr egyforma súllyal)",
+  "error.csv.bad-continuity":
+    "a C folytonosság értéke („{value}”) érvénytelen; −1 és 1 közötti számnak kell lennie (0: sima illesztések)",
   "error.csv.second-setting-line":
     "második „# {name}:” sor; ez az érték egy korábbi sorban már meg van adva ({first}. sor)",
   "error.io.not-found": "Nem sikerült {action} ezt a fájlt: {file}. Nincs ilyen fájl vagy mappa.",

@@ -39,11 +39,19 @@ export const errorsSk: Record<ErrorKey, string> = {
     "„{value}“ nie je parametrizácia α; očakáva sa číslo od 0 do 1 (0 rovnomerná, 0,5 centripetálna, 1 tetivová)",
   "error.curve.bad-tension":
     "„{value}“ nie je napätie τ; očakáva sa číslo od −1 do 1 (0 Catmull-Rom, 1 bez dotyčníc)",
+  "error.curve.bad-bias":
+    "„{value}“ nie je sklon B; očakáva sa číslo od −1 do 1 (0 obe tetivy rovnako)",
+  "error.curve.bad-continuity":
+    "„{value}“ nie je spojitosť C; očakáva sa číslo od −1 do 1 (0 hladké spoje)",
   "error.curve.zero-segment":
     "P{first} a P{second} sú na tom istom mieste: úsek krivky Catmull-Rom potrebuje dva rôzne body",
   "error.curve.no-such-arc":
     "oblúk {arc} neexistuje: počet oblúkov tejto krivky je {arcs}, číslujú sa od 0",
   "error.curve.not-bezier": "zvýšiť stupeň možno len Bézierovej krivke, toto je však typ „{kind}“",
+  "error.curve.no-exact-form":
+    "krivka typu „{kind}“ s {points} bodmi nemá presný tvar krivky typu „{to}“",
+  "error.curve.not-uniform":
+    "Hermitov tvar je presný len pre rovnomernú krivku Catmull-Rom (α = 0): pri α = {alpha} majú dva oblúky, ktoré sa stretávajú v bode P{point}, v ňom rôzne dotyčnicové vektory",
   "error.curve.not-cubic":
     "Bézierova krivka stupňa {degree} nie je kubika, a preto nemá jediný kubický Bézierov tvar",
   "error.curve.construction-too-large":
@@ -113,11 +121,15 @@ export const errorsSk: Record<ErrorKey, string> = {
     "neočakávaný text „{text}“ za koncovými úvodzovkami; očakáva sa oddeľovač tabulátor alebo koniec riadka",
   "error.csv.arc-or-t-in-point-row":
     "„{value}“ sem nepatrí: v riadku {row} zostávajú arc a t prázdne",
+  "error.csv.length-in-point-row":
+    "„{value}“ sem nepatrí: v riadku {row} zostáva s prázdne (s je dĺžka krivky po vzorku riadka C)",
   "error.csv.missing-arc": "chýba arc; riadok C potrebuje číslo svojho oblúka (0, 1, 2, …)",
   "error.csv.missing-kind": `chýba druh riadka (kind); ${KINDS}`,
   "error.csv.unknown-kind": `„{value}“ nie je druh riadka; ${KINDS}`,
   "error.csv.extra-field":
     "neočakávaná hodnota „{value}“: riadok má najviac 6 polí (kind,index,x,y,arc,t)",
+  "error.csv.extra-field-with-length":
+    "neočakávaná hodnota „{value}“: riadok má najviac 7 polí (kind,index,x,y,arc,t,s)",
   "error.csv.extra-column":
     "neočakávaná hodnota „{value}“: obyčajný zoznam bodov má dva stĺpce, x a y",
   "error.csv.newer-version":
@@ -152,6 +164,10 @@ export const errorsSk: Record<ErrorKey, string> = {
     "„{value}“ nie je parametrizácia α; očakáva sa číslo od 0 do 1 (0 rovnomerná, 0,5 centripetálna, 1 tetivová)",
   "error.csv.bad-tension":
     "„{value}“ nie je napätie τ; očakáva sa číslo od −1 do 1 (0 Catmull-Rom, 1 bez dotyčníc)",
+  "error.csv.bad-bias":
+    "„{value}“ nie je sklon B; očakáva sa číslo od −1 do 1 (0 obe tetivy rovnako)",
+  "error.csv.bad-continuity":
+    "„{value}“ nie je spojitosť C; očakáva sa číslo od −1 do 1 (0 hladké spoje)",
   "error.csv.second-setting-line":
     "druhý riadok „# {name}:“; táto hodnota je už určená na riadku {first}",
   "error.io.not-found":

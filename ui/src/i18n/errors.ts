@@ -15,6 +15,7 @@ export type CodedError = Pick<AppError, "message" | "line" | "column"> &
 /** Arguments that name a thing the catalog words: curve types, picture points, file actions. */
 const WORDED: Record<string, string> = {
   kind: "kind.",
+  to: "kind.",
   what: "error.what.",
   action: "error.action.",
 };

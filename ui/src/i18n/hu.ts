@@ -23,11 +23,32 @@ export const hu: Catalog = {
   "ui.points": "Pontok (H)",
   "ui.set": "Beállítás (I)",
   "ui.elevate": "Fokszám + 1",
+  "ui.splitFirst": "[0, t] megtartása",
+  "ui.splitFirst.title":
+    "A görbe kettévágása az aktuális t-nél (de Casteljau), és a kezdetétől idáig tartó darab megtartása: ugyanaz a görbedarab, azonos fokszámú Bézier-görbe saját kontrollpontokkal, a t-beli szerkesztés bal széle",
+  "ui.splitSecond": "[t, 1] megtartása",
+  "ui.splitSecond.title":
+    "A görbe kettévágása az aktuális t-nél (de Casteljau), és az innen a végéig tartó darab megtartása: ugyanaz a görbedarab, azonos fokszámú Bézier-görbe saját kontrollpontokkal, a t-beli szerkesztés jobb széle",
   "ui.elevate.title":
     "Fokszám növelése (n → n + 1): ugyanaz a görbe eggyel több kontrollponttal: a kontrollpoligon közelebb kerül a görbéhez",
+  "ui.convert.bezier-3": "Bézier-3-ként",
+  "ui.convert.hermite-1": "Hermite-1-ként",
+  "ui.convert.hermite-n": "Hermite-n-ként",
+  "ui.convert.coons-4": "Coons-4-ként",
+  "ui.convert.title": "Ugyanaz a görbe, más kontrollpontok: a görbe „{kind}” típusként",
   "ui.indices": "Pontindexek (G)",
   "ui.construction": "Szerkesztővonalak",
   "ui.curvature": "Görbület",
+  "ui.marks": "A vásznon",
+  "ui.marks.comb": "Görbületi fésű",
+  "ui.marks.comb.title":
+    "A görbe mentén mindenütt egy fog a normálison, olyan hosszú, mint ott a κ görbület, a görbületi középponttól elfelé: a csúcsokon átmenő vonal mutatja, hol hajlik a görbe jobban, kevésbé vagy a másik irányba",
+  "ui.marks.features": "Szélsőértékek, inflexiók, doboz",
+  "ui.marks.features.title":
+    "Megjelöli, hol fordul vissza a görbe x-ben vagy y-ban (□ a függőleges vagy vízszintes érintővel), hol vált hajlási irányt (◇ inflexiós pont), hol áll meg (△ csúcspont), és a szoros befoglaló dobozt, amely minden oldalán érinti a görbét",
+  "ui.marks.joins": "Folytonosság a csatlakozásokban",
+  "ui.marks.joins.title":
+    "Minden pontban, ahol két ív találkozik: C⁰ (találkoznak), G¹ (törés nélkül), C¹ (azonos sebesség) vagy C² (azonos gyorsulás is); * ahol a görbe ott megáll",
   "ui.byLength": "Egyenlő Δs",
   "ui.byLength.title":
     "Egyenlő lépések ívhosszban (Δs): a mintapontok egyenletesen a görbe mentén, annyi, amennyit a Δt ad, egyenlő t-lépések helyett",
@@ -65,6 +86,7 @@ export const hu: Catalog = {
   "kind.coons-n": "Coons, n pont",
   "kind.catmull-rom-n": "Catmull-Rom-görbe",
   "kind.natural-n": "Természetes spline",
+  "kind.kochanek-bartels-n": "Kochanek–Bartels",
   "hint.placeP": "Helyezze el a P{i} pontot bal kattintással ({k} / {n})",
   "hint.placeV": "Most helyezze el a P{i} pont vektorát jobb kattintással",
   "hint.placePFirst": "Előbb helyezze el a P{i} pontot bal kattintással",
@@ -124,7 +146,11 @@ export const hu: Catalog = {
   "msg.wholeNumber": "A pontok száma csak egész szám lehet",
   "msg.minPoints": "{family} legalább {n} pontot igényel",
   "msg.maxPoints": "{family} legfeljebb {n} pontból állhat",
+  "msg.split": "A t = {from} és {to} közötti darab: ugyanaz a görbedarab, saját kontrollpontokkal",
+  "msg.splitEnd":
+    "Először válasszon 0 és 1 közötti t-t (Lépés vagy a t csúszka): a végén vágva az egyik darab egyetlen pont",
   "msg.elevated": "{degree}. fokszám: ugyanaz a görbe, most {count} kontrollponttal",
+  "msg.converted": "Most „{kind}” típus: ugyanaz a görbe, más kontrollpontokkal",
   "msg.usesFirst":
     "A „{kind}” görbe az első {n} pontot használja; a többi {extra} bejegyzés halványan a listában marad",
   "msg.needsOne": "A „{kind}” görbéhez még egy bejegyzés hiányzik: folytassa az elhelyezést",
@@ -224,6 +250,7 @@ export const hu: Catalog = {
   "family.coons": "A Coons-görbe",
   "family.catmull-rom": "A Catmull-Rom-görbe",
   "family.natural": "A természetes spline",
+  "family.kochanek-bartels": "A Kochanek–Bartels-görbe",
   "formula.general": "Általános alak",
   "formula.at": "t = {t} esetén, a j = {j} indexű íven:",
   "formula.atOne": "t = {t} esetén:",
@@ -237,6 +264,8 @@ export const hu: Catalog = {
     "{arcs} ív, mindegyik harmadfokú két pont között; a j. ív a P_{j-1} … P_{j+2} pontokat használja.",
   "formula.degree.natural":
     "{arcs} ív, mindegyik harmadfokú két pont között; minden D_j az összes ponttól függ.",
+  "formula.degree.kochanek-bartels":
+    "{arcs} ív, mindegyik két ponton átmenő harmadfokú görbe; a j-edik ív a P_{j-1} … P_{j+2} pontokat használja. C ≠ 0 esetén minden pontnak két érintője van: d⁻ és d⁺.",
   "formula.length": "A görbe hossza az elejétől idáig: {s}, összesen {total}",
   "formula.curvature": "Görbület κ = {k}, {turn}: a simulókör sugara {r}, középpontja {centre}",
   "formula.turn.left": "balra fordul",
@@ -268,6 +297,8 @@ export const hu: Catalog = {
     "A Catmull-Rom-görbék interpolálnak: a görbe minden lerakott ponton átmegy, a j. ív P_j-től P_{j+1}-ig tart. Az érintőket senki sem rakja le: a P_j-beli T_j érintő a P_{j-1} és P_{j+1} szomszédokból adódik, így egy pont mozgatása legfeljebb négy ívet változtat meg. A két végen a hiányzó szomszédot egy tükrözött pont (2P_0 − P_1, 2P_n − P_{n-1}) helyettesíti. α azt adja meg, hogyan számítanak a pontok közti távolságok: 0 egyenletes, ½ centripetális (íven belül soha nincs csúcs vagy hurok), 1 húr szerinti. A τ feszítés rövidíti (τ = 1 egyenes szakaszokat ad) vagy nyújtja (τ < 0) az érintőket.",
   "about.natural":
     "A természetes spline interpolál: a görbe minden lerakott ponton átmegy, a j. ív P_j-től P_{j+1}-ig tart, Hermite-alakban, a D_j érintőkkel. Az érintőket senki sem rakja le, és nem is a szomszédokból adódnak: ez az egyetlen érintőrendszer, amellyel a görbe C² folytonos (a második derivált, vagyis az, hogy milyen gyorsan hajlik, minden pont két oldalán ugyanaz), és a két végén nem hajlik, mint egy vékony rugalmas léc, amelyet csak a pontokban tartanak. A képlet alatti egyenletrendszer minden D_j-t az összes ponthoz köt, ezért egy pont mozgatása minden ívet elmozdít: húzzon el egy pontot, és nézze, ahogy az egész görbe kiemelődik, majd próbálja ki ugyanezeket a pontokat Catmull-Rom-görbeként.",
+  "about.kochanek-bartels":
+    "A Kochanek–Bartels- (TCB-) görbék interpolálnak: a görbe minden elhelyezett ponton átmegy, és a j-edik ív P_j-től P_{j+1}-ig tart, Hermite-alakban. Ahogy a Catmull-Rom-görbénél, az érintők a szomszédokból adódnak (a két végen egy tükrözött pont pótolja a hiányzó szomszédot), de három szám alakítja őket. A T feszítettség rövidíti (T = 1 esetén egyenes szakaszok) vagy nyújtja (T < 0) őket. A B ferdítés az előző pontból jövő húr felé (B > 0) vagy a következő pontba menő húr felé (B < 0) billenti őket. A C folytonosság minden pontnak két érintőt ad: d⁻ az ott végződő ívé, d⁺ az ott kezdődőé. C = 0 esetén ezek egyformák (az illesztések C¹-esek), különben a görbe minden pontban megtörik, és a képletpanel illesztései C⁰-t mutatnak. T = B = C = 0 az egyenletes Catmull-Rom-görbe.",
   "setting.alpha": "α",
   "setting.alpha.title":
     "Az α paraméterezés: hogyan számítanak a pontok közti távolságok (0 egyenletes, ½ centripetális, 1 húr szerinti)",
@@ -278,8 +309,17 @@ export const hu: Catalog = {
   "setting.alpha.0.5": "centripetális",
   "setting.alpha.1": "húr szerinti",
   "setting.tension.0": "Catmull-Rom",
-  "help.offer": "Új a CurveLabban? A 12 lépéses bemutató a képernyő minden részét megmutatja.",
-  "help.offerResume": "Folytatja a bemutatót ott, ahol abbahagyta ({step}. lépés a 12-ből)?",
+  "setting.kochanek-bartels-n.tension": "T",
+  "setting.kochanek-bartels-n.tension.title":
+    "A T feszítettség: az érintők 1 − T-szeresek (1: egyenes szakaszok, < 0: hosszabb érintők)",
+  "setting.bias": "B",
+  "setting.bias.title":
+    "A B ferdítés: > 0 az előző pontból jövő húr felé billenti az érintőket, < 0 a következő felé",
+  "setting.continuity": "C",
+  "setting.continuity.title":
+    "A C folytonosság: 0 esetén pontonként egy érintő, ≠ 0 esetén két különböző (törés)",
+  "help.offer": "Új a CurveLabban? A {n} lépéses bemutató a képernyő minden részét megmutatja.",
+  "help.offerResume": "Folytatja a bemutatót ott, ahol abbahagyta ({step}. lépés, összesen {n})?",
   "help.start": "Bemutató indítása",
   "help.resume": "Folytatás",
   "help.later": "Most nem",
@@ -312,14 +352,17 @@ export const hu: Catalog = {
   "tour.formula.title": "8. A képlet",
   "tour.formula.body":
     "A választott görbe általános képlete, ugyanez a képlet számokkal az aktuális t-nél, és a bázisfüggvények egy jelzővel t-nél.",
-  "tour.indices.title": "9. Pontindexek",
+  "tour.bending.title": "9. Sebesség és hajlás",
+  "tour.bending.body":
+    "A bázisfüggvények alatt: milyen gyorsan halad a görbe (|C′|, ahol az egyenlő Δt pontjai összesűrűsödnek vagy széthúzódnak), és mennyire hajlik (κ) a teljes görbe mentén, valamint hogyan találkoznak az ívei (C⁰, G¹, C¹, C²). Itt jelölje be a Görbület négyzetet a t-beli simulókörért és az Egyenlő Δs-t a görbe mentén egyenletesen elosztott pontokért; a képlet grafikonjai alatti „A vásznon” négyzetek a görbületi fésűt, a szélsőértékeket és inflexiókat, valamint a csatlakozások folytonosságát rajzolják meg.",
+  "tour.indices.title": "10. Pontindexek",
   "tour.indices.body": "Megjeleníti vagy elrejti a P0, V0, P1, … feliratokat a vásznon.",
-  "tour.list.title": "10. A lista",
+  "tour.list.title": "11. A lista",
   "tour.list.body":
     "Minden pont, vektor és kiszámított mintapont az ívével, t-vel, x-szel és y-nal. Az Importálás (D) CSV-fájlt olvas be, az Exportálás (C) CSV-fájlt ír.",
-  "tour.image.title": "11. Kép mentése",
+  "tour.image.title": "12. Kép mentése",
   "tour.image.body": "A görbe képét PNG-fájlba menti.",
-  "tour.reset.title": "12. Törlés",
+  "tour.reset.title": "13. Törlés",
   "tour.reset.body":
     "Bármikor törli a vásznat és a szimulációt. A Példák menü kész görbéket mutat, a cikk négy feladatát pedig gyakorlatként nyitja meg; a Súgó újra elindítja ezt a bemutatót.",
   "ex.enter": "Feladatok",
@@ -388,6 +431,10 @@ export const hu: Catalog = {
   "ui.delete.title": "A kijelölt pont törlése (Delete billentyű)",
   "ui.import.title": "CSV-projekt importálása",
   "ui.exportList.title": "A lista exportálása CSV-be",
+  "ui.lengths": "Hossz s",
+  "ui.lengths.title":
+    "Az s oszlop megjelenítése: a görbe hossza az elejétől az egyes mintapontokig; az Exportálás (C) ezután a CSV-fájlba is beírja",
+  "ui.lengths.column": "s: a görbe hossza az elejétől eddig a mintapontig",
   "ui.simLabel": "Szimuláció",
   "ui.stepBack": "Lépés vissza egy mintaponttal",
   "ui.stepForward": "Lépés előre egy mintaponttal",
@@ -403,4 +450,11 @@ export const hu: Catalog = {
  * Words that Hungarian writes as English does (names, file types, symbols): a Hungarian text that
  * is word for word the English one may consist only of these (tests/web/layout.test.ts).
  */
-export const huSameAsEnglish: readonly string[] = ["CSV", "PNG", "Hermite", "Δt", "OK"];
+export const huSameAsEnglish: readonly string[] = [
+  "CSV",
+  "PNG",
+  "Hermite",
+  "Kochanek–Bartels",
+  "Δt",
+  "OK",
+];

@@ -23,11 +23,32 @@ export const sk: Catalog = {
   "ui.points": "Body (H)",
   "ui.set": "Nastaviť (I)",
   "ui.elevate": "Stupeň + 1",
+  "ui.splitFirst": "Ponechať [0, t]",
+  "ui.splitFirst.title":
+    "Rozdeliť krivku v aktuálnom t (de Casteljau) a ponechať časť od jej začiatku po tento bod: tá istá časť krivky, Bézierova krivka rovnakého stupňa s vlastnými riadiacimi bodmi, ľavá hrana konštrukcie v t",
+  "ui.splitSecond": "Ponechať [t, 1]",
+  "ui.splitSecond.title":
+    "Rozdeliť krivku v aktuálnom t (de Casteljau) a ponechať časť od tohto bodu po jej koniec: tá istá časť krivky, Bézierova krivka rovnakého stupňa s vlastnými riadiacimi bodmi, pravá hrana konštrukcie v t",
   "ui.elevate.title":
     "Zvýšiť stupeň (n → n + 1): tá istá krivka s jedným riadiacim bodom navyše: riadiaci polygón sa priblíži ku krivke",
+  "ui.convert.bezier-3": "Ako Bézier-3",
+  "ui.convert.hermite-1": "Ako Hermite-1",
+  "ui.convert.hermite-n": "Ako Hermite-n",
+  "ui.convert.coons-4": "Ako Coons-4",
+  "ui.convert.title": "Tá istá krivka, iné riadiace body: krivka ako typ „{kind}“",
   "ui.indices": "Indexy bodov (G)",
   "ui.construction": "Konštrukcia",
   "ui.curvature": "Krivosť",
+  "ui.marks": "Na plátne",
+  "ui.marks.comb": "Hrebeň krivosti",
+  "ui.marks.comb.title":
+    "Pozdĺž celej krivky zub na normále dlhý ako krivosť κ v tom bode, od stredu krivosti: čiara cez konce zubov ukazuje, kde sa krivka ohýba viac, menej alebo na druhú stranu",
+  "ui.marks.features": "Extrémy, inflexie, obdĺžnik",
+  "ui.marks.features.title":
+    "Označí, kde sa krivka v x alebo y obracia (□ so zvislou alebo vodorovnou dotyčnicou), kde mení smer ohybu (◇ inflexný bod), kde sa zastaví (△ bod vratu) a tesný obdĺžnik, ktorý sa krivky dotýka na každej strane",
+  "ui.marks.joins": "Spojitosť v spojoch",
+  "ui.marks.joins.title":
+    "V každom bode, kde sa stretávajú dva oblúky: C⁰ (stretávajú sa), G¹ (bez zlomu), C¹ (rovnaká rýchlosť) alebo C² (aj rovnaké zrýchlenie); * kde sa tam krivka zastaví",
   "ui.byLength": "Rovnaké Δs",
   "ui.byLength.title":
     "Rovnaké kroky v dĺžke (Δs): rozmiestniť vzorky rovnomerne pozdĺž krivky, toľko, koľko dáva Δt, namiesto rovnakých krokov v t",
@@ -65,6 +86,7 @@ export const sk: Catalog = {
   "kind.coons-n": "Coonsova, n bodov",
   "kind.catmull-rom-n": "Catmull-Romova",
   "kind.natural-n": "Prirodzený splajn",
+  "kind.kochanek-bartels-n": "Kochanek–Bartels",
   "hint.placeP": "Umiestnite P{i} ľavým kliknutím ({k} z {n})",
   "hint.placeV": "Teraz umiestnite vektor bodu P{i} pravým kliknutím",
   "hint.placePFirst": "Najprv umiestnite P{i} ľavým kliknutím",
@@ -124,7 +146,11 @@ export const sk: Catalog = {
   "msg.minPoints": "{family} musí mať aspoň {n, plural, one {# bod} few {# body} other {# bodov}}",
   "msg.maxPoints":
     "{family} môže mať najviac {n, plural, one {# bod} few {# body} other {# bodov}}",
+  "msg.split": "Časť pre t od {from} do {to}: tá istá časť krivky s vlastnými riadiacimi bodmi",
+  "msg.splitEnd":
+    "Najprv zvoľte t medzi 0 a 1 (Krok alebo posuvník t): pri rozdelení na konci je jedna časť iba bod",
   "msg.elevated": "Stupeň {degree}: tá istá krivka, teraz s {count} riadiacimi bodmi",
+  "msg.converted": "Teraz typ „{kind}“: tá istá krivka, iné riadiace body",
   "msg.usesFirst":
     "Typ „{kind}“ použije {n, plural, one {prvý bod} few {prvé # body} other {prvých # bodov}}; {extra, plural, one {zvyšná položka zostáva} few {zvyšné # položky zostávajú} other {zvyšných # položiek zostáva}} v zozname sivou farbou",
   "msg.needsOne": "Typ „{kind}“ potrebuje ešte jednu položku: pokračujte v umiestňovaní",
@@ -221,6 +247,7 @@ export const sk: Catalog = {
   "family.coons": "Coonsova krivka",
   "family.catmull-rom": "Catmull-Romova krivka",
   "family.natural": "Prirodzený splajn",
+  "family.kochanek-bartels": "Krivka Kochanek–Bartels",
   "formula.general": "Všeobecný tvar",
   "formula.at": "Pre t = {t}, oblúk j = {j}:",
   "formula.atOne": "Pre t = {t}:",
@@ -233,6 +260,8 @@ export const sk: Catalog = {
     "Oblúkov: {arcs}, každý je kubika medzi dvoma bodmi; oblúk j používa P_{j-1} … P_{j+2}.",
   "formula.degree.natural":
     "Oblúkov: {arcs}, každý je kubika medzi dvoma bodmi; každé D_j závisí od všetkých bodov.",
+  "formula.degree.kochanek-bartels":
+    "Oblúkov: {arcs}, každý je kubika medzi dvoma bodmi; oblúk j používa P_{j-1} … P_{j+2}. Pri C ≠ 0 má každý bod dve dotyčnice, d⁻ a d⁺.",
   "formula.length": "Dĺžka krivky od jej začiatku po tento bod: {s} z {total}",
   "formula.curvature":
     "Krivosť κ = {k}, {turn}: oskulačná kružnica má polomer {r} a stred {centre}",
@@ -265,6 +294,8 @@ export const sk: Catalog = {
     "Catmull-Romove krivky interpolujú: krivka prechádza každým umiestneným bodom a oblúk j vedie z P_j do P_{j+1}. Dotyčnice nikto neumiestňuje: dotyčnica T_j v bode P_j vzniká zo susedov P_{j-1} a P_{j+1}, preto posunutie jedného bodu zmení najviac štyri oblúky. Na oboch koncoch zastúpi chýbajúceho suseda zrkadlený bod (2P_0 − P_1, 2P_n − P_{n-1}). α určuje, ako sa počítajú vzdialenosti medzi bodmi: 0 rovnomerná, ½ centripetálna (vnútri oblúka nikdy bod vratu ani slučka), 1 tetivová. Napätie τ dotyčnice skracuje (τ = 1 dá úsečky) alebo predlžuje (τ < 0).",
   "about.natural":
     "Prirodzený splajn interpoluje: krivka prechádza každým umiestneným bodom a oblúk j vedie z P_j do P_{j+1}, v Hermitovom tvare s dotyčnicami D_j. Dotyčnice nikto neumiestňuje a nevznikajú ani zo samotných susedov: sú to jediné dotyčnice, pri ktorých má krivka spojitú druhú deriváciu, C² (to, ako rýchlo sa krivka ohýba, je na oboch stranách každého bodu rovnaké), a na oboch koncoch sa neohýba, ako tenká pružná lišta pridržaná len v bodoch. Sústava pod vzorcom spája každé D_j so všetkými bodmi, preto posunutie jedného bodu pohne každým oblúkom: potiahnite bod a sledujte, ako sa zvýrazní celá krivka, potom skúste tie isté body ako Catmull-Romovu krivku.",
+  "about.kochanek-bartels":
+    "Krivky Kochanek–Bartels (TCB) interpolujú: krivka prechádza každým umiestneným bodom a oblúk j vedie z P_j do P_{j+1}, v Hermitovom tvare. Podobne ako pri Catmull-Romovej krivke vznikajú dotyčnice zo susedov (na každom konci zastupuje chýbajúceho suseda zrkadlený bod), ale tvarujú ich tri čísla. Napätie T ich skracuje (T = 1 dáva úsečky) alebo predlžuje (T < 0). Sklon B ich nakláňa k tetive z predošlého bodu (B > 0) alebo k tetive do nasledujúceho (B < 0). Spojitosť C dáva každému bodu dve dotyčnice, d⁻ pre oblúk, ktorý tam končí, a d⁺ pre oblúk, ktorý tam začína: pri C = 0 sú rovnaké (spoje sú C¹), inak krivka v každom bode zalomí a spoje v paneli vzorca ukazujú C⁰. T = B = C = 0 je rovnomerná Catmull-Romova krivka.",
   "setting.alpha": "α",
   "setting.alpha.title":
     "Parametrizácia α: ako sa počítajú vzdialenosti medzi bodmi (0 rovnomerná, ½ centripetálna, 1 tetivová)",
@@ -274,9 +305,17 @@ export const sk: Catalog = {
   "setting.alpha.0.5": "centripetálna",
   "setting.alpha.1": "tetivová",
   "setting.tension.0": "Catmull-Rom",
+  "setting.kochanek-bartels-n.tension": "T",
+  "setting.kochanek-bartels-n.tension.title":
+    "Napätie T: dotyčnice sa násobia číslom 1 − T (1 úsečky, < 0 dlhšie dotyčnice)",
+  "setting.bias": "B",
+  "setting.bias.title":
+    "Sklon B: > 0 nakláňa dotyčnice k tetive z predošlého bodu, < 0 k tetive do nasledujúceho",
+  "setting.continuity": "C",
+  "setting.continuity.title": "Spojitosť C: 0 jedna dotyčnica v každom bode, ≠ 0 dve rôzne (zlom)",
   "help.offer":
-    "Používate CurveLab prvýkrát? Prehliadka v 12 krokoch vám ukáže každú časť obrazovky.",
-  "help.offerResume": "Pokračovať v prehliadke tam, kde ste skončili (krok {step} z 12)?",
+    "Používate CurveLab prvýkrát? Prehliadka v {n} krokoch vám ukáže každú časť obrazovky.",
+  "help.offerResume": "Pokračovať v prehliadke tam, kde ste skončili (krok {step} z {n})?",
   "help.start": "Spustiť prehliadku",
   "help.resume": "Pokračovať",
   "help.later": "Teraz nie",
@@ -309,14 +348,17 @@ export const sk: Catalog = {
   "tour.formula.title": "8. Vzorec",
   "tour.formula.body":
     "Všeobecný vzorec zvolenej krivky, ten istý vzorec s číslami pre aktuálne t a bázové funkcie so značkou v bode t.",
-  "tour.indices.title": "9. Indexy bodov",
+  "tour.bending.title": "9. Rýchlosť a ohyb",
+  "tour.bending.body":
+    "Pod bázovými funkciami: ako rýchlo krivka beží (|C′|, tam sa body s rovnakým Δt zhlukujú alebo rozostupujú) a ako veľmi sa ohýba (κ) pozdĺž celej krivky, a ako sa jej oblúky stretávajú (C⁰, G¹, C¹, C²). Tu zaškrtnite Krivosť pre oskulačnú kružnicu v t a Rovnaké Δs pre body rovnomerne rozložené pozdĺž krivky; políčka „Na plátne“ pod grafmi vzorca kreslia hrebeň krivosti, extrémy a inflexie a spojitosť v každom spoji.",
+  "tour.indices.title": "10. Indexy bodov",
   "tour.indices.body": "Zobrazí alebo skryje popisy P0, V0, P1, … na plátne.",
-  "tour.list.title": "10. Zoznam",
+  "tour.list.title": "11. Zoznam",
   "tour.list.body":
     "Každý bod, vektor a vypočítaná vzorka s oblúkom, t, x a y. Importovať (D) načíta súbor CSV, Exportovať (C) ho zapíše.",
-  "tour.image.title": "11. Uloženie obrázka",
+  "tour.image.title": "12. Uloženie obrázka",
   "tour.image.body": "Uloží obrázok krivky ako súbor PNG.",
-  "tour.reset.title": "12. Vymazanie",
+  "tour.reset.title": "13. Vymazanie",
   "tour.reset.body":
     "Kedykoľvek vymaže plátno aj simuláciu. Ponuka Príklady ukáže hotové krivky a štyri úlohy z článku otvorí ako cvičenia; Pomocník spustí túto prehliadku znova.",
   "ex.enter": "Cvičenia",
@@ -382,6 +424,10 @@ export const sk: Catalog = {
   "ui.delete.title": "Odstrániť vybraný bod (kláves Delete)",
   "ui.import.title": "Importovať projekt CSV",
   "ui.exportList.title": "Exportovať zoznam ako CSV",
+  "ui.lengths": "Dĺžka s",
+  "ui.lengths.title":
+    "Ukázať stĺpec s, dĺžku krivky od jej začiatku po každú vzorku; Exportovať (C) ho potom zapíše aj do súboru CSV",
+  "ui.lengths.column": "s: dĺžka krivky od jej začiatku po túto vzorku",
   "ui.simLabel": "Simulácia",
   "ui.stepBack": "Krok späť o jednu vzorku",
   "ui.stepForward": "Krok dopredu o jednu vzorku",
@@ -397,4 +443,11 @@ export const sk: Catalog = {
  * Words that Slovak writes as English does (names, file types, symbols): a Slovak text that is
  * word for word the English one may consist only of these (tests/web/layout.test.ts).
  */
-export const skSameAsEnglish: readonly string[] = ["CSV", "PNG", "Hermite", "Δt", "OK"];
+export const skSameAsEnglish: readonly string[] = [
+  "CSV",
+  "PNG",
+  "Hermite",
+  "Kochanek–Bartels",
+  "Δt",
+  "OK",
+];

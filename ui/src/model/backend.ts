@@ -1,5 +1,13 @@
 // What the model needs from the core: api.ts satisfies it, tests pass a fake.
-import type { ArcSampling, CurveId, CurveSettings, Elevated, Evaluation, Xy } from "../api";
+import type {
+  ArcSampling,
+  Converted,
+  CurveId,
+  CurveSettings,
+  Elevated,
+  Evaluation,
+  Xy,
+} from "../api";
 
 /** The core's curve services, as the model uses them. */
 export interface Backend {
@@ -35,4 +43,13 @@ export interface Backend {
   ): Promise<Evaluation>;
   /** The same Bézier curve one degree higher. */
   elevateCurve(curve: CurveId, points: Xy[]): Promise<Elevated>;
+  /** The piece `keep` of the Bézier curve cut at `t`, as a Bézier curve of its own. */
+  splitCurve(curve: CurveId, points: Xy[], t: number, keep: "first" | "second"): Promise<Elevated>;
+  /** The same curve in type `to`, where that is exact (the same curve, other control points). */
+  convertCurve(
+    curve: CurveId,
+    points: Xy[],
+    to: CurveId,
+    settings?: CurveSettings,
+  ): Promise<Converted>;
 }

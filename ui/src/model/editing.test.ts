@@ -376,3 +376,40 @@ describe("degree elevation", () => {
     expect(b.calls.length).toBeGreaterThan(0);
   });
 });
+
+describe("exact conversion", () => {
+  it("puts a Hermite-1 arc in place as its Bézier-3, as one undo step", async () => {
+    const { m } = model("hermite-1");
+    for (const p of [
+      [0, 0],
+      [300, 0],
+      [600, 0],
+      [600, -300],
+    ] as Xy[])
+      m.place(m.next ?? "P", p);
+    await flush();
+    await m.convert("bezier-3");
+    await flush();
+    expect(m.curve).toBe("bezier-3");
+    expect(m.points).toEqual([
+      [0, 0],
+      [100, 0],
+      [600, 100],
+      [600, 0],
+    ]);
+    expect(m.complete).toBe(true);
+    await m.undo();
+    expect(m.curve).toBe("hermite-1");
+    expect(m.points).toHaveLength(4);
+  });
+
+  it("leaves the curve as it was when the core refuses", async () => {
+    const { m } = model("hermite-1");
+    for (const p of P.slice(0, 4)) m.place(m.next ?? "P", p);
+    await flush();
+    const before = m.points.map((p) => [...p]);
+    await m.convert("coons-4");
+    expect(m.curve).toBe("hermite-1");
+    expect(m.points).toEqual(before);
+  });
+});

@@ -71,6 +71,11 @@ export class Editing {
   file: Chosen | null = null;
   /** The name the project came under (a file, an example, a submission), for Save As. */
   private origin: string | null = null;
+  /**
+   * Whether the list shows each sample's length s, and so Export writes the file's `s` column;
+   * a project opened from a file takes it from the file (one with the column shows it).
+   */
+  lengthColumn = false;
   private readonly history = new History<Snapshot>();
   /** Re-plotting and playback, set once they exist. */
   plot!: Plotting;
@@ -306,14 +311,14 @@ export class Editing {
 
   /**
    * Puts another curve of another type in place of this one, as one undoable step (degree
-   * elevation: the same curve, other control points); it re-plots at once.
+   * elevation, an exact conversion: the same curve, other control points); it re-plots at once.
    */
   replaceCurve(id: CurveId, points: Xy[]): void {
     const k = kindById(this.kinds, id);
     this.checkpoint();
     this.curve = id;
     this.points = points.map((p) => [p[0], p[1]] as Xy);
-    if (isVariable(k)) this.target = points.length;
+    if (isVariable(k)) this.target = targetFor(k, points.length, this.target);
     this.selected = null;
     this.events.emit("selection", null);
     this.changed();
@@ -398,6 +403,7 @@ export class Editing {
     this.points = opened.points.slice(0, most).map((p) => [p[0], p[1]] as Xy);
     if (isVariable(k)) this.target = targetFor(k, this.points.length, this.target);
     this.selected = null;
+    this.lengthColumn = opened.lengths === true;
     this.events.emit("selection", null);
     this.changed();
     const replay: ArcSampling[] = opened.replay

@@ -1,6 +1,7 @@
 // A fake core for the model's tests: the same KindInfo as the real one, straight-line "curves".
 import type {
   ArcSampling,
+  Converted,
   CurveId,
   CurveSettings,
   Elevated,
@@ -113,6 +114,42 @@ export class FakeBackend implements Backend {
     });
     out.push(points[n] ?? [0, 0]);
     return { curve: n + 2 <= 4 ? (`bezier-${n + 1}` as CurveId) : "bezier-n", points: out };
+  }
+
+  /** de Casteljau's cut, as the core does it: the outer edges of the construction at t. */
+  async splitCurve(
+    curve: CurveId,
+    points: Xy[],
+    t: number,
+    keep: "first" | "second",
+  ): Promise<Elevated> {
+    const levels: Xy[][] = [points];
+    for (let k = 1; k < points.length; k++) {
+      const prev = levels[k - 1] ?? [];
+      levels.push(
+        prev.slice(1).map((q, i) => {
+          const p = prev[i] ?? q;
+          return [(1 - t) * p[0] + t * q[0], (1 - t) * p[1] + t * q[1]];
+        }),
+      );
+    }
+    const out =
+      keep === "first"
+        ? levels.map((l) => l[0] ?? [0, 0])
+        : levels.map((l) => l[l.length - 1] ?? [0, 0]).reverse();
+    return { curve, points: out as Xy[] };
+  }
+
+  /** Hermite-1 to Bézier-3 by the textbook rule; every other conversion refused, as by the core. */
+  async convertCurve(curve: CurveId, points: Xy[], to: CurveId): Promise<Converted> {
+    const [p0, t0, p1, t1] = points;
+    if (curve !== "hermite-1" || to !== "bezier-3" || !p0 || !t0 || !p1 || !t1)
+      throw { message: "no exact form", code: "curve.no-exact-form" };
+    const third = (p: Xy, q: Xy, s: number): Xy => [
+      p[0] + (s * (q[0] - p[0])) / 3,
+      p[1] + (s * (q[1] - p[1])) / 3,
+    ];
+    return { curve: to, points: [p0, third(p0, t0, 1), third(p1, t1, -1), p1] };
   }
 
   async evalCurve(_curve: CurveId, points: Xy[], _arc: number, t: number): Promise<Evaluation> {

@@ -165,6 +165,46 @@ export class Model {
     }
   }
 
+  /**
+   * Cuts the complete Bézier curve at the current t (de Casteljau) and keeps piece `keep`: the
+   * same piece of curve as a Bézier curve of its own, undoable. At t = 0 or 1 one piece would be
+   * a single point: it says so and changes nothing.
+   */
+  async split(keep: "first" | "second"): Promise<void> {
+    const e = this.edit;
+    if (!this.complete || this.kind.family !== "bezier") return;
+    const at = this.current();
+    if (!at || at.t <= 0 || at.t >= 1) {
+      e.say(msg("msg.splitEnd"), "error");
+      return;
+    }
+    try {
+      const r = await this.backend.splitCurve(e.curve, this.curvePoints, at.t, keep);
+      e.replaceCurve(r.curve, r.points);
+      const [from, to] = keep === "first" ? [0, at.t] : [at.t, 1];
+      const r3 = (x: number) => Math.round(x * 1000) / 1000;
+      e.say(msg("msg.split", { from: r3(from), to: r3(to) }));
+    } catch (err) {
+      e.say({ error: err }, "error");
+    }
+  }
+
+  /**
+   * Puts the complete curve into type `to` where the core says that is exact (the same curve,
+   * other control points), undoable; says what it did, or why it could not.
+   */
+  async convert(to: CurveId): Promise<void> {
+    const e = this.edit;
+    if (!this.complete) return;
+    try {
+      const r = await this.backend.convertCurve(e.curve, this.curvePoints, to, e.curveSettings);
+      e.replaceCurve(r.curve, r.points);
+      e.say(msg("msg.converted", { kind: r.curve }));
+    } catch (err) {
+      e.say({ error: err }, "error");
+    }
+  }
+
   setTarget(n: number): Message | null {
     return this.edit.setTarget(n);
   }
@@ -185,6 +225,13 @@ export class Model {
   }
   load(opened: OpenedProject): void {
     this.edit.load(opened);
+  }
+  /** Whether the list shows each sample's length s, and Export writes the file's `s` column. */
+  get lengthColumn(): boolean {
+    return this.edit.lengthColumn;
+  }
+  set lengthColumn(on: boolean) {
+    this.edit.lengthColumn = on;
   }
   undo(): Promise<boolean> {
     return this.edit.undo();

@@ -28,7 +28,15 @@ describe("curve chooser", () => {
     expect(groups).toEqual([
       {
         title: "Interpolation",
-        ids: ["hermite-1", "hermite-2", "hermite-3", "hermite-n", "catmull-rom-n", "natural-n"],
+        ids: [
+          "hermite-1",
+          "hermite-2",
+          "hermite-3",
+          "hermite-n",
+          "catmull-rom-n",
+          "natural-n",
+          "kochanek-bartels-n",
+        ],
       },
       {
         title: "Approximation",

@@ -21,8 +21,9 @@ const BUTTONS = [
 function mount(curve: "bezier-1" | "bezier-n" = "bezier-1") {
   document.body.innerHTML = `
     ${BUTTONS.map((id) => `<button id="${id}"></button>`).join("")}
-    <input id="indices" type="checkbox" checked /><input id="construction" type="checkbox" /><input id="curvature" type="checkbox" /><input id="by-length" type="checkbox" /><button id="elevate" hidden></button>
+    <input id="indices" type="checkbox" checked /><input id="construction" type="checkbox" /><input id="curvature" type="checkbox" /><input id="by-length" type="checkbox" /><button id="elevate" hidden></button><button id="split-first" hidden></button><button id="split-second" hidden></button>
     <input id="snap-grid" type="checkbox" />
+    <input id="show-comb" type="checkbox" /><input id="show-features" type="checkbox" checked /><input id="show-joins" type="checkbox" />
     <input id="speed" type="range" min="0" max="100" value="44" /><output id="speed-readout"></output>
     <input id="dt" type="range" min="0.001" max="0.1" step="0.001" /><output id="dt-readout"></output>
     <input id="t-scrub" type="range" min="0" max="1" step="0.001" />`;
@@ -39,6 +40,9 @@ function mount(curve: "bezier-1" | "bezier-n" = "bezier-1") {
     },
     curvature: (v) => {
       seen.curvature = v;
+    },
+    marks: (which, v) => {
+      seen[which] = v;
     },
     snapGrid: (v) => {
       seen.snapGrid = v;
@@ -58,6 +62,9 @@ describe("controls", () => {
       indices: true,
       construction: false,
       curvature: false,
+      comb: false,
+      features: true,
+      joins: false,
       snapGrid: false,
     });
     expect(typeof seen.speed).toBe("number");

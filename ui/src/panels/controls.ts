@@ -15,6 +15,8 @@ export interface ControlHooks {
   construction(on: boolean): void;
   /** The tangent, normal and osculating circle at the current sample are shown. */
   curvature(on: boolean): void;
+  /** One of the marks of the whole curve (the comb, the extremes with the box, the joins) is shown. */
+  marks(which: "comb" | "features" | "joins", on: boolean): void;
   /** Placed and dragged points snap to the 10-unit grid. */
   snapGrid(on: boolean): void;
   /** The simulation plots this many points per second. */
@@ -39,6 +41,8 @@ export function mountControls(doc: Document, model: Model, hooks: ControlHooks):
     if (model.selected !== null) void model.deleteEntry(model.selected);
   });
   on("elevate", () => void model.elevate());
+  on("split-first", () => void model.split("first"));
+  on("split-second", () => void model.split("second"));
   on("insert-point", async () => {
     if (model.selected === null) return;
     const err = await model.insertAfter(model.selected);
@@ -54,6 +58,9 @@ export function mountControls(doc: Document, model: Model, hooks: ControlHooks):
   check("construction", hooks.construction);
   check("curvature", hooks.curvature);
   check("snap-grid", hooks.snapGrid);
+  check("show-comb", (v) => hooks.marks("comb", v));
+  check("show-features", (v) => hooks.marks("features", v));
+  check("show-joins", (v) => hooks.marks("joins", v));
   // Equal steps in t or in length: the model's sampling, like Δt.
   const byLength = req(doc, "by-length") as HTMLInputElement;
   byLength.checked = model.byLength;
@@ -113,6 +120,12 @@ export function mountControls(doc: Document, model: Model, hooks: ControlHooks):
     if (elevate.hidden !== (model.kind.family !== "bezier"))
       elevate.hidden = model.kind.family !== "bezier";
     dis("elevate", !model.complete);
+    // Cutting it at t (de Casteljau): the same two buttons, for the same curves.
+    for (const id of ["split-first", "split-second"]) {
+      const b = req(doc, id) as HTMLButtonElement;
+      if (b.hidden !== elevate.hidden) b.hidden = elevate.hidden;
+      dis(id, !model.complete);
+    }
     const play = req(doc, "play");
     setText(play, playLabel(s));
     // Its name is the word it shows (a name must hold the visible label); the title says more.

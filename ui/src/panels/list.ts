@@ -1,4 +1,6 @@
-// The list (B): points, vectors and every plotted sample, virtualised (only visible rows exist).
+// The list (B): points, vectors and every plotted sample, virtualised (only visible rows exist);
+// on a switch, each sample's length s from the curve's start, as the core measures it.
+import type { ProjectDto } from "../api";
 import { setAttr, setText } from "../dom";
 import { decimalComma, type Lang, language, onLanguage } from "../i18n";
 import type { Model } from "../model/project";
@@ -40,12 +42,29 @@ export class ListView {
   private lastTotal = -1;
   /** The row elements, reused from frame to frame: only what changed in them is written. */
   private readonly pool: HTMLElement[] = [];
+  /** The length s at each sample, from the core; null until it answers for the current samples. */
+  private lengths: number[] | null = null;
+  /** The number of the last request for lengths: an answer to an older one is dropped. */
+  private asked = 0;
+  /** The switch of the s column, in the list's title row. */
+  private readonly toggle: HTMLInputElement | null;
 
+  /**
+   * `measure` asks the core for the length from the curve's start to each sample of a project
+   * (`api.sampleLengths`), for the s column.
+   */
   constructor(
     doc: Document,
     private readonly model: Model,
+    private readonly measure: (project: ProjectDto) => Promise<number[]> = () =>
+      Promise.resolve([]),
   ) {
     this.box = req(doc, "list");
+    this.toggle = doc.getElementById("show-lengths") as HTMLInputElement | null;
+    this.toggle?.addEventListener("change", () => {
+      model.lengthColumn = this.toggle?.checked === true;
+      this.showLengths();
+    });
     this.spacer = this.box.querySelector(".list-spacer") as HTMLElement;
     this.rows = this.box.querySelector(".list-rows") as HTMLElement;
     this.box.addEventListener("scroll", () => {
@@ -66,7 +85,58 @@ export class ListView {
     model.events.on("plotted", () => {
       this.dirty = true;
     });
+    // An opened file with the s column shows it; new samples need their lengths measured again.
+    model.events.on("project", () => this.showLengths());
+    model.events.on("samples", () => this.remeasure());
+    model.events.on("drag", (on) => {
+      if (!on) this.remeasure();
+    });
     onLanguage(changed);
+    this.showLengths();
+  }
+
+  /** Shows or hides the s column as the model says, and measures the samples when shown. */
+  private showLengths(): void {
+    const on = this.model.lengthColumn;
+    if (this.toggle && this.toggle.checked !== on) this.toggle.checked = on;
+    const pane = this.box.closest<HTMLElement>(".listpane") ?? this.box;
+    if (pane.dataset.lengths !== String(on)) {
+      pane.dataset.lengths = String(on);
+      this.remeasure();
+    }
+  }
+
+  /**
+   * Forgets the lengths and, while the column is shown, asks the core for those of the current
+   * samples; not during a drag, whose samples change every frame (asked once it ends).
+   */
+  private remeasure(): void {
+    const ask = ++this.asked;
+    if (this.lengths !== null) {
+      this.lengths = null;
+      this.version++;
+      this.dirty = true;
+    }
+    const m = this.model;
+    if (!m.lengthColumn || !m.complete || m.dragging) return;
+    this.measure(m.dto()).then(
+      (lengths) => {
+        if (ask !== this.asked) return;
+        this.lengths = lengths;
+        this.version++;
+        this.dirty = true;
+      },
+      // A curve the core refuses has no samples to measure either; its message comes from there.
+      () => undefined,
+    );
+  }
+
+  /** The length s at sample `k`, when the core's answer is for the samples shown. */
+  private lengthAt(k: number): string {
+    const s = this.lengths;
+    if (s === null || s.length !== this.model.total) return "";
+    const v = s[k];
+    return v === undefined ? "" : fmtXy2(v);
   }
 
   /** The number of rows: entries plus plotted samples. */
@@ -125,22 +195,23 @@ export class ListView {
       if (r >= m.required) className += " row-unused";
       if (r === m.selected) className += " row-selected";
       if (el.dataset.entry !== String(r)) el.dataset.entry = String(r);
-      cells = [kind, label.slice(1), "", fmtXy(p[0]), fmtXy(p[1])];
+      cells = [kind, label.slice(1), "", fmtXy(p[0]), fmtXy(p[1]), ""];
     } else {
-      const s = sampleAt(m.samples, r - m.points.length);
+      const k = r - m.points.length;
+      const s = sampleAt(m.samples, k);
       className += " row-c";
       if (el.dataset.entry !== undefined) delete el.dataset.entry;
-      cells = ["C", String(s.arc), fmtT(s.t), fmtXy2(s.x), fmtXy2(s.y)];
+      cells = ["C", String(s.arc), fmtT(s.t), fmtXy2(s.x), fmtXy2(s.y), this.lengthAt(k)];
     }
     if (el.className !== className) el.className = className;
     for (const [i, c] of cells.entries()) setText(el.children[i] as HTMLElement, c);
   }
 }
 
-/** A list row with its five cells (kind, index or arc, t, x, y). */
+/** A list row with its six cells (kind, index or arc, t, x, y, and s, shown on its switch). */
 function emptyRow(doc: Document): HTMLElement {
   const el = doc.createElement("li");
   el.className = "list-row";
-  for (let i = 0; i < 5; i++) el.append(doc.createElement("span"));
+  for (let i = 0; i < 6; i++) el.append(doc.createElement("span"));
   return el;
 }

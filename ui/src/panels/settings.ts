@@ -1,6 +1,8 @@
-// The curve's settings besides its points (Catmull-Rom's α and τ): a slider for each setting the
-// core's kind table lists for the current kind, with buttons for its named values. Nothing here
-// knows a family: a kind with other settings gets its sliders from the same table.
+// The curve's settings besides its points (Catmull-Rom's α and τ, Kochanek–Bartels' T, B, C): a
+// slider for each setting the core's kind table lists for the current kind, with buttons for its
+// named values. Nothing here knows a family: a kind with other settings gets its sliders from the
+// same table, and a kind may name a shared setting its own way in the catalog
+// (`setting.<kind>.<key>`, as Kochanek–Bartels calls the tension τ "T").
 import type { Setting, SettingInfo } from "../api";
 import { setAttr, setText } from "../dom";
 import { fmtNumber, isMessageKey, type MessageKey, onLanguage, t } from "../i18n";
@@ -15,11 +17,26 @@ export interface SettingsPanel {
   update(): void;
 }
 
-/** The catalog's name of a value with a name of its own ("centripetal"), if it has one. */
-function valueName(key: Setting, value: number): string | null {
-  const k = `setting.${key}.${value}`;
+/** The catalog's prefix of setting `key` of kind `kind`: its own when the kind names it. */
+function prefix(kind: string, key: Setting): string {
+  const own = `setting.${kind}.${key}`;
+  return isMessageKey(own) ? own : `setting.${key}`;
+}
+
+/**
+ * The catalog's name of a value with a name of its own ("centripetal"), if it has one; a kind
+ * that names the setting its own way names its values too (or none).
+ */
+function valueName(kind: string, key: Setting, value: number): string | null {
+  const k = `${prefix(kind, key)}.${value}`;
   return isMessageKey(k) ? t(k) : null;
 }
+
+/**
+ * Three settings or more take one line each (label, slider, number), so that Kochanek–Bartels'
+ * T, B and C fit where Catmull-Rom's α and τ do.
+ */
+const COMPACT = 3;
 
 /** Mounts the panel into `#curve-settings`. */
 export function mountSettings(doc: Document, model: Model): SettingsPanel {
@@ -28,7 +45,7 @@ export function mountSettings(doc: Document, model: Model): SettingsPanel {
   const rows = new Map<Setting, { input: HTMLInputElement; out: HTMLElement }>();
 
   const readout = (key: Setting, v: number) => {
-    const name = valueName(key, v);
+    const name = valueName(shownKind, key, v);
     return name ? `${fmtNumber(v, 2)} (${name})` : fmtNumber(v, 2);
   };
 
@@ -38,16 +55,19 @@ export function mountSettings(doc: Document, model: Model): SettingsPanel {
     wrap.className = "setting-row";
     const label = doc.createElement("label");
     label.htmlFor = id;
-    label.textContent = t(`setting.${info.key}` as MessageKey);
-    label.title = t(`setting.${info.key}.title` as MessageKey);
+    const text = prefix(shownKind, info.key);
+    label.textContent = t(text as MessageKey);
+    label.title = t(`${text}.title` as MessageKey);
     const input = doc.createElement("input");
     input.type = "range";
+    input.className = "setting-slider";
     input.id = id;
     input.min = String(info.min);
     input.max = String(info.max);
     input.step = String(STEP);
     input.title = label.title;
     const out = doc.createElement("output");
+    out.className = "setting-value";
     out.id = `${id}-readout`;
     out.htmlFor.add(id);
     // Moving the slider re-plots at once; letting it go makes the whole move one undo step.
@@ -64,7 +84,7 @@ export function mountSettings(doc: Document, model: Model): SettingsPanel {
     // Buttons for a choice among named values (α: uniform, centripetal, chordal); a single named
     // value (τ = 0, Catmull-Rom) is said by the readout alone.
     for (const v of info.named.length > 1 ? info.named : []) {
-      const name = valueName(info.key, v);
+      const name = valueName(shownKind, info.key, v);
       if (!name) continue;
       const b = doc.createElement("button");
       b.type = "button";
@@ -86,6 +106,7 @@ export function mountSettings(doc: Document, model: Model): SettingsPanel {
       rows.clear();
       root.replaceChildren(...kind.settings.map(row));
       root.hidden = kind.settings.length === 0;
+      root.classList.toggle("compact", kind.settings.length >= COMPACT);
     }
     for (const [key, { input, out }] of rows) {
       const v = model.setting(key);
@@ -93,7 +114,7 @@ export function mountSettings(doc: Document, model: Model): SettingsPanel {
       if (doc.activeElement !== input || Number(input.value) !== v) input.value = String(v);
       const text = readout(key, v);
       setText(out, text);
-      setAttr(input, "aria-valuetext", `${t(`setting.${key}` as MessageKey)} ${text}`);
+      setAttr(input, "aria-valuetext", `${t(prefix(shownKind, key) as MessageKey)} ${text}`);
       for (const b of Array.from(
         root.querySelectorAll<HTMLButtonElement>(`#setting-${key} ~ .setting-named button`),
       ))

@@ -82,9 +82,18 @@ describe("file actions", () => {
         preset: "spreadsheet",
         file: null,
         name: "curve.csv",
+        lengths: false,
       },
     });
     expect(m.dirty).toBe(false);
+    // With the list's s column shown, the file gets it too.
+    m.lengthColumn = true;
+    actions.exportCsv(true);
+    await flush();
+    const withS = calls.filter((c) => c.cmd === "export_project").at(-1)?.payload as {
+      request: { lengths: boolean };
+    };
+    expect(withS.request.lengths).toBe(true);
     expect(m.file?.handle, "the file written is the project's from now on").toBe("h-saved");
   });
 

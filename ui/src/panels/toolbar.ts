@@ -71,7 +71,14 @@ export function mountToolbar(
         }
         const file = saveAs ? null : (model.file?.handle ?? null);
         const csv = preset.value as CsvPreset;
-        const saved = await api.exportProject(model.dto(), csv, file, model.suggestedName);
+        // What the list shows is what the file gets: its s column too, when the list has it.
+        const saved = await api.exportProject(
+          model.dto(),
+          csv,
+          file,
+          model.suggestedName,
+          model.lengthColumn,
+        );
         if (saved) {
           model.markSaved(saved);
           model.say(msg("msg.exported", { path: saved.shown }));
@@ -83,9 +90,17 @@ export function mountToolbar(
           model.say(msg("msg.noCurveImage"), "error");
           return;
         }
-        const indices = (req(doc, "indices") as HTMLInputElement).checked;
+        const checked = (id: string) =>
+          (doc.getElementById(id) as HTMLInputElement | null)?.checked;
+        const indices = checked("indices") ?? true;
         const name = model.suggestedName.replace(/\.(csv|txt)$/i, "") || "curve";
-        const path = await api.saveImage(model.dto(), 2, true, indices, `${name}.png`);
+        // What the canvas shows of the curve's bending goes into the picture too.
+        const at = model.current();
+        const frame = checked("curvature") && at ? { arc: at.arc, t: at.t } : null;
+        const path = await api.saveImage(model.dto(), 2, true, indices, `${name}.png`, {
+          comb: checked("show-comb") ?? false,
+          frame,
+        });
         if (path) model.say(msg("msg.imageSaved", { path }));
       }),
   };

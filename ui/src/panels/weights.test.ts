@@ -60,7 +60,7 @@ describe("weights readout", () => {
       frame: null,
     } as Parameters<typeof showWeights>[1];
     const label = (i: number) => `${i % 2 === 0 ? "P" : "V"}${Math.floor(i / 2)}`;
-    showWeights(el, ev, { t: "0.5", arc: 0 }, label);
+    showWeights(el, ev, { t: "0.5", arc: 0 }, label, true);
     // The list and the canvas call the placed tip V0; the sum weighs tip − P0, and says so.
     const parts = [...el.children].map((c) => c.textContent);
     expect(parts).toEqual([
@@ -74,8 +74,41 @@ describe("weights readout", () => {
       "V1 = (420.50, 380) − P1 = (20.50, 80)",
     ]);
     setLanguage("sk");
-    showWeights(el, ev, { t: "0,5", arc: 0 }, label);
+    showWeights(el, ev, { t: "0,5", arc: 0 }, label, true);
     setLanguage("en");
     expect(el.lastElementChild?.textContent).toBe("V1 = (420,50; 380) − P1 = (20,50; 80)");
+  });
+
+  it("writes a Catmull-Rom point as the sum of its four placed points, not of vectors", () => {
+    const el = document.createElement("div");
+    // Drawn in Hermite form too (its construction is a Hermite arc), but nothing is a vector: the
+    // weights of P0 … P3 are the sum, and there are no notes on V.
+    const ev = {
+      point: [10, 20] as [number, number],
+      derivative: [0, 0] as [number, number],
+      weights: [-0.0625, 0.5625, 0.5625, -0.0625],
+      weighted: [0, 1, 2, 3],
+      basis: [0.5, 0.5, 0.125, -0.125],
+      construction: {
+        type: "hermite" as const,
+        p0: [100, 100],
+        p1: [200, 100],
+        v0: [50, 0],
+        v1: [50, 0],
+      },
+      rPoints: [],
+      length: 0,
+      totalLength: 0,
+      frame: null,
+    } as Parameters<typeof showWeights>[1];
+    showWeights(el, ev, { t: "0.5", arc: 1 }, (i) => `P${i}`);
+    expect([...el.children].map((c) => c.textContent)).toEqual([
+      "At t = 0.5, arc j = 1:",
+      "−0.063·P0",
+      "+ 0.563·P1",
+      "+ 0.563·P2",
+      "− 0.063·P3",
+      "= (10, 20)",
+    ]);
   });
 });

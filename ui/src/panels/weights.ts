@@ -15,6 +15,7 @@ export function showWeights(
   ev: Evaluation | null,
   at: { t: string; arc: number } | null,
   label: (i: number) => string,
+  hasVectors = false,
 ): void {
   if (!ev || !at) {
     el.replaceChildren();
@@ -29,7 +30,7 @@ export function showWeights(
     return s;
   };
   const parts: HTMLElement[] = [span("weights-title", t("weights.at", { t: at.t, arc: at.arc }))];
-  const terms = termsOf(ev, label);
+  const terms = termsOf(ev, label, hasVectors);
   const n = Math.min(terms.length, MAX_TERMS);
   for (let i = 0; i < n; i++) {
     const [w, name] = terms[i] as [number, string];
@@ -38,7 +39,7 @@ export function showWeights(
   }
   if (terms.length > n) parts.push(span("w-more", t("weights.more", { n: terms.length })));
   parts.push(span("w-point", `= ${xyText(ev.point)}`));
-  for (const note of vectorNotes(ev, label)) parts.push(span("w-vdef", note));
+  if (hasVectors) for (const note of vectorNotes(ev, label)) parts.push(span("w-vdef", note));
   el.replaceChildren(...parts);
   el.hidden = false;
 }
@@ -48,9 +49,14 @@ export function showWeights(
  * F4·V_j+1 with V the vectors (tip − P), as in the formula panel; the core's `weights` would
  * weigh the tips instead, a true but different sum that reads as a contradiction beside it.
  */
-function termsOf(ev: Evaluation, label: (i: number) => string): [number, string][] {
+function termsOf(
+  ev: Evaluation,
+  label: (i: number) => string,
+  hasVectors: boolean,
+): [number, string][] {
   const w = ev.weighted;
-  if (ev.construction.type === "hermite" && ev.basis.length === 4 && w.length === 4) {
+  // Placed vectors only: a Catmull-Rom arc, drawn in Hermite form too, weighs its four points.
+  if (hasVectors && ev.construction.type === "hermite" && ev.basis.length === 4 && w.length === 4) {
     const order = [w[0], w[2], w[1], w[3]] as number[];
     return ev.basis.map((b, i) => [b, label(order[i] as number)]);
   }

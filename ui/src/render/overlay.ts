@@ -1,6 +1,7 @@
 // The top layer: the current sample, the construction behind it and the moving frame with the
 // osculating circle there (all from eval_curve).
-import type { Evaluation, Frame, Xy } from "../api";
+import type { CurveMarks, Evaluation, Frame, Xy } from "../api";
+import { drawMarks, type MarksShown } from "./features";
 import { arrow, labelAt } from "./points";
 import { ROLE, type Theme } from "./theme";
 import { PLANE_H, PLANE_W, type View } from "./view";
@@ -12,6 +13,8 @@ export interface OverlayState {
   construction: Evaluation | null;
   /** The evaluation at the current sample, when "curvature" is on: its tangent, normal and circle. */
   frame?: Evaluation | null;
+  /** The marks of the whole curve that are switched on, when any is. */
+  marks?: { data: CurveMarks; shown: MarksShown } | null;
 }
 
 /** How long the unit tangent and normal are drawn, in CSS pixels. */
@@ -26,6 +29,7 @@ export function drawOverlay(
   s: OverlayState,
   th: Theme,
 ): void {
+  if (s.marks) drawMarks(ctx, v, s.marks.data, s.marks.shown, th);
   const ev = s.construction;
   if (ev) drawConstruction(ctx, v, ev, th);
   if (s.frame?.frame) drawFrame(ctx, v, s.frame.point, s.frame.frame, th);

@@ -188,7 +188,8 @@ export class Scene {
     }
     const overlay = this.source.overlay();
     // The overlay is drawn over the composed picture: only a whole picture can take it.
-    if (overlay.current || overlay.construction || this.stillFor === null) changed = "all";
+    if (overlay.current || overlay.construction || overlay.marks || this.stillFor === null)
+      changed = "all";
     // For the end-to-end tests: a whole picture on every frame, to compare with the boxed one.
     if ((globalThis as { curvelabWholeFrames?: boolean }).curvelabWholeFrames) changed = "all";
     const ctx = this.ctx;

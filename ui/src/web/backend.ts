@@ -86,7 +86,11 @@ const ANSWERS: { [C in CoreCommand | PageCommand]: Answer<C> } = {
   eval_curve: (request) => JSON.parse(call(() => core.eval_curve(text(request)))),
   basis_table: (request) => JSON.parse(call(() => core.basis_table(text(request)))),
   profile_curve: (request) => JSON.parse(call(() => core.profile_curve(text(request)))),
+  sample_lengths: (request) => JSON.parse(call(() => core.sample_lengths(text(request)))),
+  split_curve: (request) => JSON.parse(call(() => core.split_curve(text(request)))),
+  mark_curve: (request) => JSON.parse(call(() => core.mark_curve(text(request)))),
   elevate_curve: (request) => JSON.parse(call(() => core.elevate_curve(text(request)))),
+  convert_curve: (request) => JSON.parse(call(() => core.convert_curve(text(request)))),
   import_text: (request) => JSON.parse(call(() => core.import_text(text(request)))),
   open_project: () => openProject(),
   export_project: (request) => exportProject(request),
@@ -189,7 +193,13 @@ async function saveExercise(json: string): Promise<string | null> {
 
 async function exportProject(request: ExportRequest): Promise<Chosen | null> {
   const text = call(() =>
-    core.export_csv(JSON.stringify({ project: request.project, preset: request.preset })),
+    core.export_csv(
+      JSON.stringify({
+        project: request.project,
+        preset: request.preset,
+        lengths: request.lengths ?? false,
+      }),
+    ),
   );
   const target = request.file === null ? null : chosen.get(request.file);
   if (target === undefined) throw fail("invalid-input", t("error.io.not-chosen"));
