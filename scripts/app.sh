@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # `npm run app`: set up what is missing, build CurveLab, and open it.
+# It opens the debug build the end-to-end tests drive (scripts/build-app-debug.sh): the core is
+# optimised there too (opt-level 2, Cargo.toml), the rest lightly and without the release's
+# whole-program LTO, so a first build takes minutes less, and after `npm test` it only links. The
+# downloads are release builds (`npm run build`, .github/workflows/release.yml).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-export PATH="$HOME/.cargo/bin:$PATH"
-npx tauri build --no-bundle
-exec ./target/release/curvelab-app "$@"
+bash scripts/build-app-debug.sh
+exec ./target/debug/curvelab-app "$@"

@@ -77,23 +77,47 @@ if [ ! -f node_modules/.package-lock.json ] || [ package-lock.json -nt node_modu
   npm ci --no-audit --no-fund --loglevel=error
 fi
 
+# The tools compiled from source install side by side: each is a small crate graph with a long
+# one-core tail, so together they keep both cores of a lab machine busy (docs/performance.md,
+# "`npm test`, step by step").
+tool_pids=()
+tool_names=()
+# install NAME COMMAND...: starts installing NAME (saying so, unless the command says it itself:
+# NAME in parentheses); wait_tools waits for all of them.
+install() {
+  local name=$1
+  shift
+  case $name in "("*) ;; *) say "installing $name ($*)" ;; esac
+  "$@" &
+  tool_pids+=($!)
+  tool_names+=("$name")
+}
+wait_tools() {
+  local i
+  for i in "${!tool_pids[@]}"; do
+    if ! wait "${tool_pids[$i]}"; then
+      say "installing ${tool_names[$i]} failed (its output is above)"
+      exit 1
+    fi
+  done
+}
+
 if $want_test; then
   if ! command -v tauri-driver >/dev/null 2>&1 && [ ! -x "$HOME/.cargo/bin/tauri-driver" ]; then
-    say "installing tauri-driver (cargo install tauri-driver --locked)"
-    cargo install tauri-driver --locked --quiet
+    install tauri-driver cargo install tauri-driver --locked --quiet
   fi
   # The fuzz pass of `npm test` (scripts/fuzz.sh) needs cargo-fuzz, and runs only where a nightly
   # toolchain is; the setup installs no nightly toolchain of its own.
   if command -v rustup >/dev/null 2>&1 && rustup run nightly cargo --version >/dev/null 2>&1 &&
     ! cargo +nightly fuzz --version >/dev/null 2>&1; then
-    say "installing cargo-fuzz, for the fuzz pass (cargo install cargo-fuzz --locked)"
-    cargo install cargo-fuzz --locked --quiet
+    install "cargo-fuzz, for the fuzz pass," cargo install cargo-fuzz --locked --quiet
   fi
 fi
 
 # The core compiled to WebAssembly, which both UIs bundle: the wasm32 target and wasm-bindgen-cli
 # (scripts/build-wasm.mjs).
-node scripts/build-wasm.mjs --tools
+install "(the WebAssembly tools)" node scripts/build-wasm.mjs --tools
+wait_tools
 
 # `npm test` builds about 5 GB into target/ from a fresh clone (the app and its tests in debug,
 # the Windows check, the web build). Without the room it fails late, at a link, so say it first.

@@ -14,5 +14,9 @@ CHROMIUM=$(bash scripts/find-chromium.sh) || {
 export CHROMIUM
 bash scripts/build-web.sh
 npx vite build --config ui/vite.config.ts --logLevel warn
-cargo build --locked --quiet -p curvelab-cli
+# The `curvelab` command, built with the packages and features of npm test's other debug builds
+# (scripts/cargo-args.sh), which then has it already.
+# shellcheck source=scripts/cargo-args.sh
+source scripts/cargo-args.sh
+cargo build "${debug_cargo_args[@]}" --tests --bins --quiet
 npx vitest run --config tests/web/vitest.config.ts "$@"

@@ -11,7 +11,7 @@ import { mkdirSync, readdirSync, readFileSync } from "node:fs";
 import { createRequire } from "node:module";
 import { join } from "node:path";
 import type { Browser, Page } from "playwright-core";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { afterAll, beforeAll, describe, type ExpectStatic, it } from "vitest";
 import { en } from "../../ui/src/i18n/en";
 import { hu, huSameAsEnglish } from "../../ui/src/i18n/hu";
 import { sk, skSameAsEnglish } from "../../ui/src/i18n/sk";
@@ -465,7 +465,8 @@ async function reviewScreens(run: Run): Promise<void> {
 
 // ---- the runs -----------------------------------------------------------------------------------
 
-function report(run: Run, page: Page): void {
+/** Fails the test (through its own `expect`: the tests run two at a time) on what was found. */
+function report(run: Run, page: Page, expect: ExpectStatic): void {
   const errors = (page as Page & { errors?: string[] }).errors ?? [];
   expect(errors, "errors on the page").toEqual([]);
   expect(
@@ -474,10 +475,14 @@ function report(run: Run, page: Page): void {
   ).toEqual([]);
 }
 
-describe("every screen fits", () => {
+// Two pages at a time: one leaves most of a 2-core machine idle while it waits on Chromium's
+// frames and fonts (docs/performance.md, "`npm test`, step by step"). Each has its own context.
+describe.concurrent("every screen fits", () => {
   for (const size of SIZES) {
     for (const lang of LANGS) {
-      it(`the editor, its tour and the exercises in ${lang} at ${size.join(" × ")}`, async () => {
+      it(`the editor, its tour and the exercises in ${lang} at ${size.join(" × ")}`, async ({
+        expect,
+      }) => {
         const page = await openPage(web.url, lang, size);
         const run: Run = { page, lang, size, findings: [] };
         try {
@@ -485,10 +490,10 @@ describe("every screen fits", () => {
         } finally {
           await page.context().close();
         }
-        report(run, page);
+        report(run, page, expect);
       }, 240_000);
 
-      it(`the review of submissions in ${lang} at ${size.join(" × ")}`, async () => {
+      it(`the review of submissions in ${lang} at ${size.join(" × ")}`, async ({ expect }) => {
         const page = await openPage(
           desktop.url,
           lang,
@@ -502,7 +507,7 @@ describe("every screen fits", () => {
         } finally {
           await page.context().close();
         }
-        report(run, page);
+        report(run, page, expect);
       }, 120_000);
     }
   }
