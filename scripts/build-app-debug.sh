@@ -1,12 +1,20 @@
 #!/usr/bin/env bash
-# Builds the debug app with its interface embedded (what the end-to-end tests drive, and what
-# `npm run app` opens): the interface first, then every program and test of the workspace with
-# the packages and features `npm test`'s clippy and cargo test use (scripts/cargo-args.sh), so
-# that after them it only links the programs.
+# Builds the debug app with its interface embedded: the interface first (ui/dist), then the
+# programs of the workspace with the packages and features of every debug build
+# (scripts/cargo-args.sh).
+#   scripts/build-app-debug.sh        as `npm test` builds it, for the end-to-end tests: clippy's
+#                                     compiler and every test target too, so that after the
+#                                     tests' build it only links the programs
+#   scripts/build-app-debug.sh --app  for `npm run app`: the programs only, with the plain
+#                                     compiler, so that a newer Rust's new lint cannot stop it
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
 # shellcheck source=scripts/cargo-args.sh
 source scripts/cargo-args.sh
 npm run build:ui --silent
-cargo build "${debug_cargo_args[@]}" --tests --bins
+if [ "${1:-}" = --app ]; then
+  cargo build "${debug_cargo_args[@]}" --bins
+else
+  "${debug_cargo[@]}" build "${debug_cargo_args[@]}" --tests --bins
+fi

@@ -18,5 +18,5 @@ npx vite build --config ui/vite.config.ts --logLevel warn
 # (scripts/cargo-args.sh), which then has it already.
 # shellcheck source=scripts/cargo-args.sh
 source scripts/cargo-args.sh
-cargo build "${debug_cargo_args[@]}" --tests --bins --quiet
+"${debug_cargo[@]}" build "${debug_cargo_args[@]}" --tests --bins --quiet
 npx vitest run --config tests/web/vitest.config.ts "$@"

@@ -210,20 +210,23 @@ msrv_matches() {
   fi
 }
 
-# The packages and features of clippy and cargo test, the same as the end-to-end tests' app.
+# How clippy, cargo test and the end-to-end tests' app are built: one compile of the
+# dependencies for all of them.
 # shellcheck source=scripts/cargo-args.sh
 source scripts/cargo-args.sh
 
+# Clippy with -D warnings on every target (lib, programs, tests, benches), as
+# `cargo clippy --all-targets -- -D warnings`, compiling them for the tests at the same time.
 clippy() {
   msrv_matches
   # The app crate embeds the interface it serves.
   need_ui_dist
-  cargo clippy "${debug_cargo_args[@]}" --all-targets -- -D warnings
+  "${debug_cargo[@]}" build "${debug_cargo_args[@]}" --all-targets
 }
 
 cargo_test() {
   need_ui_dist
-  cargo test "${debug_cargo_args[@]}"
+  "${debug_cargo[@]}" test "${debug_cargo_args[@]}"
 }
 
 refs() {
@@ -238,7 +241,7 @@ fuzz() {
 step "set up what is missing (scripts/setup.sh --test)" bash scripts/setup.sh --test
 if want lint; then
   step "cargo fmt --check" cargo fmt --all -- --check
-  step "cargo clippy" clippy
+  step "cargo clippy (compiling every target for the tests too)" clippy
   step "TypeScript typecheck" npm run typecheck --silent
   step "Biome" npx biome ci ui tests scripts
   step "actionlint (.github/workflows)" bash scripts/actionlint.sh
