@@ -3,12 +3,15 @@
 //
 //   sizes     target/release/curvelab-app and the .deb
 //   start-up  release build, fresh HOME each run: time from process start until the screen shows
-//             the settled main screen, found by polling screenshots of the X display
+//             the settled main screen, found by polling screenshots of the X display; the same
+//             for a bare Tauri window with a static page (tools/bare-window), the runs of the two
+//             alternating, and the app's median as a ratio to the bare window's
 //   memory    RSS of the app and all its child processes (WebKit's web and network processes)
 //   files     what the app wrote under its HOME, and whether it opened any TCP socket
 //   WebDriver the release build through tauri-driver (which turns on the web view's automation):
 //             performance.mark("first-frame"), from navigation start and from the session request
-//             that starts the process
+//             that starts the process, and what each phase of the start took (the page's
+//             navigation and resource timings and the UI's marks)
 //   soak      the same session: many open_path + sample_curve cycles, RSS before/after
 //
 // Environment: BENCH_RUNS (start-up runs, default 7), BENCH_SOAK_CYCLES (default 10000),
@@ -21,7 +24,7 @@
 import { existsSync, readdirSync, readFileSync, statSync } from "node:fs";
 import { join, relative } from "node:path";
 import { fileURLToPath } from "node:url";
-import { DEB_DIR, DOC, log, mb, RELEASE, RUNS, repo, sleep } from "./bench-app/config.mjs";
+import { BARE, DEB_DIR, DOC, log, mb, RELEASE, RUNS, repo, sleep } from "./bench-app/config.mjs";
 import { appSection, writeSection } from "./bench-app/report.mjs";
 import { startOnce } from "./bench-app/startup.mjs";
 import { measureWithDriver } from "./bench-app/webdriver.mjs";
@@ -56,11 +59,19 @@ const deb = debs
 const debSize = deb ? deb.st.size : NaN;
 log(`release binary ${exeSize} bytes, .deb ${deb ? `${deb.f} ${debSize} bytes` : "missing"}`);
 
-log(`start-up: ${RUNS} runs of the release build (plus one to learn the settled main screen)`);
-/** @type {import("./bench-app/screen.mjs").Shot | undefined} */
-let reference;
+if (!existsSync(BARE)) {
+  console.error(`bench: ${BARE} is missing; run npm run bench:app (it builds it)`);
+  process.exit(1);
+}
+log(
+  `start-up: ${RUNS} runs each of the release build and the bare window, alternating (plus one each to learn their settled screens)`,
+);
+/** @type {Record<"app" | "bare", import("./bench-app/screen.mjs").Shot | undefined>} */
+const reference = { app: undefined, bare: undefined };
 /** @type {number[]} */
 const starts = [];
+/** @type {number[]} */
+const bareStarts = [];
 /** @type {number[]} */
 const rssRuns = [];
 /** @type {number[]} */
@@ -71,31 +82,49 @@ let lastRun;
 const allFiles = new Set();
 /** @type {string[]} */
 const allSockets = [];
-for (let i = 0; i <= RUNS; i++) {
-  let r;
-  for (let attempt = 1; !r; attempt++) {
+/**
+ * One start of `which`, run again when the X server was restarted under us.
+ * @param {"app" | "bare"} which
+ */
+async function start(which) {
+  for (let attempt = 1; ; attempt++) {
     try {
-      r = await startOnce(reference);
+      const r = await startOnce(which === "app" ? RELEASE : BARE, reference[which]);
+      reference[which] = r.reference;
+      return r;
     } catch (e) {
-      // The X server may have been restarted under us: wait for it and run again.
       if (attempt >= 3) throw e;
-      log(`  run ${i} failed (${String(e).split("\n")[0]}); running it again`);
+      log(`  a run of ${which} failed (${String(e).split("\n")[0]}); running it again`);
       await sleep(2000);
     }
   }
-  reference = r.reference;
-  for (const f of r.files) allFiles.add(f);
-  allSockets.push(...r.sockets);
-  if (i > 0) {
-    starts.push(r.readyMs);
-    rssRuns.push(r.rss.total);
-    pssRuns.push(r.rss.pss);
-    lastRun = r;
+}
+for (let i = 0; i <= RUNS; i++) {
+  // Each pair in the other order from the last, so that a drift of the machine's speed weighs
+  // on both alike.
+  const order = /** @type {("app" | "bare")[]} */ (i % 2 ? ["bare", "app"] : ["app", "bare"]);
+  for (const which of order) {
+    const r = await start(which);
+    if (which === "bare") {
+      if (i > 0) bareStarts.push(r.readyMs);
+      log(
+        `  run ${i}${i === 0 ? " (reference)" : ""}: bare window settled after ${r.readyMs.toFixed(0)} ms`,
+      );
+      continue;
+    }
+    for (const f of r.files) allFiles.add(f);
+    allSockets.push(...r.sockets);
+    if (i > 0) {
+      starts.push(r.readyMs);
+      rssRuns.push(r.rss.total);
+      pssRuns.push(r.rss.pss);
+      lastRun = r;
+    }
+    log(
+      `  run ${i}${i === 0 ? " (reference)" : ""}: main screen after ${r.readyMs.toFixed(0)} ms, ` +
+        `RSS ${mb(r.rss.total)} (PSS ${mb(r.rss.pss)}) in ${r.rss.parts.length} processes, screenshot ${r.pollMs.toFixed(0)} ms`,
+    );
   }
-  log(
-    `  run ${i}${i === 0 ? " (reference)" : ""}: main screen after ${r.readyMs.toFixed(0)} ms, ` +
-      `RSS ${mb(r.rss.total)} (PSS ${mb(r.rss.pss)}) in ${r.rss.parts.length} processes, screenshot ${r.pollMs.toFixed(0)} ms`,
-  );
 }
 
 if (!lastRun) {
@@ -109,6 +138,7 @@ const { body, failures } = appSection({
   deb,
   debSize,
   starts,
+  bareStarts,
   rssRuns,
   pssRuns,
   lastRun,

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# `npm run bench:app`: builds the release program and .deb (scripts/build.sh), starts Xvfb on a
-# free display, and runs scripts/bench-app.mjs, which measures size, start-up, memory and a soak
+# `npm run bench:app`: builds the release program and .deb (scripts/build.sh) and the bare Tauri
+# window it is timed against (tools/bare-window), starts Xvfb on a free display, and runs
+# scripts/bench-app.mjs, which measures size, start-up (and its ratio to the bare window's), memory and a soak
 # and writes the numbers into docs/performance.md ("App"). Takes minutes even when the builds are
 # warm: eight start-ups, then a soak of up to 5 minutes (BENCH_SOAK_SECONDS).
 #   BENCH_SKIP_BUILD=1 npm run bench:app    measure the binaries that are already built
@@ -22,6 +23,10 @@ fi
 
 if [ "${BENCH_SKIP_BUILD:-}" != "1" ]; then
   bash scripts/build.sh
+  # The bare window the start-up is compared with (tools/bare-window): in one build with the app,
+  # whose dependencies and features it shares, so that only it is compiled and linked.
+  cargo build --release --locked -p curvelab-app -p curvelab-bare-window \
+    --features curvelab-app/custom-protocol
 fi
 
 # Always a display of our own: screenshots must show nothing but the app. On a machine shared

@@ -5,6 +5,8 @@ import { fileURLToPath } from "node:url";
 
 export const repo = resolve(fileURLToPath(new URL("../..", import.meta.url)));
 export const RELEASE = join(repo, "target", "release", "curvelab-app");
+/** A bare Tauri window with a static page (tools/bare-window), the start-up's yardstick. */
+export const BARE = join(repo, "target", "release", "curvelab-bare-window");
 export const DEB_DIR = join(repo, "target", "release", "bundle", "deb");
 export const DOC = join(repo, "docs", "performance.md");
 export const FIXTURE = join(repo, "tests", "fixtures", "figure8-hermite-n.csv");
@@ -21,6 +23,8 @@ export const LIMIT_EXE = 10 * 1024 * 1024;
 export const LIMIT_DEB = 6 * 1024 * 1024;
 export const LIMIT_RSS = 500 * 1024 * 1024;
 export const LIMIT_START_MS = 1000;
+/** CurveLab's start-up over the bare window's, measured in the same run. */
+export const LIMIT_START_RATIO = 1.15;
 /** The machine's 1-minute load average when the benchmark started. */
 export const LOAD_AT_START = loadavg()[0] ?? 0;
 

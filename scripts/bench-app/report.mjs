@@ -8,6 +8,7 @@ import {
   LIMIT_EXE,
   LIMIT_RSS,
   LIMIT_START_MS,
+  LIMIT_START_RATIO,
   LOAD_AT_START,
   mb,
   median,
@@ -24,7 +25,7 @@ import { HAVE_XWD } from "./screen.mjs";
  * `debSize` NaN when there is none), each counted start-up, the last of them, what every run
  * wrote and opened, and the WebDriver part.
  * @typedef {{ exeSize: number, deb: { f: string } | undefined, debSize: number,
- *   starts: number[], rssRuns: number[], pssRuns: number[],
+ *   starts: number[], bareStarts: number[], rssRuns: number[], pssRuns: number[],
  *   lastRun: import("./startup.mjs").StartRun, allFiles: Set<string>, allSockets: string[],
  *   wd: import("./webdriver.mjs").DriverResult }} Measurements
  */
@@ -39,6 +40,7 @@ export function appSection({
   deb,
   debSize,
   starts,
+  bareStarts,
   rssRuns,
   pssRuns,
   lastRun,
@@ -54,6 +56,8 @@ export function appSection({
     return ok ? "ok" : "**over the limit**";
   };
   const startMedian = median(starts);
+  const bareMedian = median(bareStarts);
+  const ratio = startMedian / bareMedian;
   const rssMedian = median(rssRuns);
   const date = new Date().toISOString().slice(0, 10);
   const gpu =
@@ -73,6 +77,8 @@ export function appSection({
     `| release program \`target/release/curvelab-app\` (stripped) | ${mb(exeSize)} (${exeSize} bytes) | ≤ 10 MB: ${check(exeSize <= LIMIT_EXE, "release binary size")} |`,
     `| \`.deb\` (${deb ? deb.f : "missing"}) | ${deb ? `${mb(debSize)} (${debSize} bytes)` : "not built"} | ≤ 6 MB: ${check(debSize <= LIMIT_DEB, ".deb size")} |`,
     `| start-up to the drawn main screen, release build, median of ${RUNS} | ${startMedian.toFixed(0)} ms (runs: ${starts.map((s) => s.toFixed(0)).join(", ")}) | ≤ 1000 ms: ${check(startMedian <= LIMIT_START_MS, "start-up")} |`,
+    `| start-up of a bare Tauri window with a static page (\`tools/bare-window\`: the same Tauri, release profile, window size and renderer), median of ${bareStarts.length}, its runs alternating with the app's | ${bareMedian.toFixed(0)} ms (runs: ${bareStarts.map((s) => s.toFixed(0)).join(", ")}) | |`,
+    `| the app's start-up over the bare window's, the same run | ${ratio.toFixed(2)} | ≤ ${LIMIT_START_RATIO}: ${check(ratio <= LIMIT_START_RATIO, "start-up ratio to the bare window")} |`,
     `| memory after start: RSS of the app and its WebKit processes, median of ${RUNS} | ${mb(rssMedian)} (max ${mb(Math.max(...rssRuns))}; PSS, which counts shared library pages once: ${mb(median(pssRuns))}) | ≤ 500 MB: ${check(Math.max(...rssRuns) <= LIMIT_RSS, "RSS after start")} |`,
   );
   if ("error" in wd) {
@@ -102,6 +108,7 @@ export function appSection({
       if (s.note) soakNote = `Soak: ${s.note}.`;
     }
   }
+  if (!("error" in wd) && wd.phases && wd.mark) lines.push("", ...phaseTable(wd.phases, wd.mark));
   lines.push(
     "",
     "How start-up is measured: each run starts the release program with an empty `HOME`, then takes",
@@ -125,6 +132,37 @@ export function appSection({
   );
   if (soakNote) lines.push("", soakNote);
   return { body: `${lines.join("\n")}\n`, failures };
+}
+
+/**
+ * What each part of the start took, from the WebDriver run's timings.
+ * @param {import("./webdriver.mjs").Phases} p
+ * @param {{ sinceNavigation: number, sinceRequest: number }} mark
+ * @returns {string[]}
+ */
+function phaseTable(p, mark) {
+  const ms = (/** @type {number | null} */ v) => (v === null ? "–" : `${v.toFixed(0)} ms`);
+  const span = (/** @type {number | null} */ a, /** @type {number | null} */ b) =>
+    a === null || b === null ? null : b - a;
+  const received =
+    p.scripts === null && p.styles === null ? null : Math.max(p.scripts ?? 0, p.styles ?? 0);
+  return [
+    "What the start is made of (the release build through WebDriver, one run; times from the page's",
+    "navigation start unless said; the first row also holds tauri-driver's and WebKitWebDriver's own",
+    "start, so it is an upper bound):",
+    "",
+    "| part | ends at | takes |",
+    "| --- | --- | --- |",
+    `| process and WebKit start, up to the page's navigation | ${ms(-0)} | ${ms(mark.sinceRequest - mark.sinceNavigation)} |`,
+    `| the page's document (\`index.html\`) received | ${ms(p.document)} | ${ms(p.document)} |`,
+    `| its scripts and styles received | ${ms(received)} | ${ms(span(p.document, received))} |`,
+    `| the script parsed and run up to the UI's start | ${ms(p.start)} | ${ms(span(p.document, p.start))} |`,
+    `| the core's first reply (\`curve_kinds\`, over IPC) | ${ms(p.kinds)} | ${ms(span(p.start, p.kinds))} |`,
+    `| the UI built: panels, lists, first layout | ${ms(p.mounted)} | ${ms(span(p.kinds, p.mounted))} |`,
+    `| the canvas's first frame | ${ms(p.firstFrame)} | ${ms(span(p.mounted, p.firstFrame))} |`,
+    `| fonts ready (\`document.fonts.ready\`, beside the above; last font file at ${ms(p.fontFiles)}) | ${ms(p.fonts)} | |`,
+    `| the WebAssembly core for drags, loaded after start-up (1.5 s after the first frame) | ${ms(p.liveCore)} | ${ms(span(p.firstFrame, p.liveCore))} after the first frame |`,
+  ];
 }
 
 /**

@@ -1,9 +1,10 @@
-// Start-up of the release build: an empty HOME, then screenshots until the main screen is there.
+// Start-up of a release program (the app, or the bare window it is compared with): an empty HOME,
+// then screenshots until its settled screen is there.
 import { spawn, spawnSync } from "node:child_process";
 import { mkdtempSync, readdirSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, relative } from "node:path";
-import { RELEASE, sleep } from "./config.mjs";
+import { sleep } from "./config.mjs";
 import { stopTree, tcpSockets, treeRss } from "./processes.mjs";
 import { blank, blockDifference, rowDifference, screenshot } from "./screen.mjs";
 
@@ -48,17 +49,18 @@ function listFiles(dir, base = dir) {
 }
 
 /**
- * Starts the release app with an empty HOME and polls the screen until it matches `reference`
- * (the settled main screen; when none is given yet, until the screen stops changing).
+ * Starts `program` with an empty HOME and polls the screen until it matches `reference` (its
+ * settled screen; when none is given yet, until the screen stops changing).
+ * @param {string} program
  * @param {Shot | undefined} reference
  * @returns {Promise<StartRun>}
  */
-export async function startOnce(reference) {
+export async function startOnce(program, reference) {
   const home = mkdtempSync(join(tmpdir(), "curvelab-bench-home-"));
   spawnSync("mkdir", ["-m", "700", join(home, ".runtime")]);
   const shotsBefore = screenshot();
   const t0 = performance.now();
-  const child = spawn(RELEASE, [], {
+  const child = spawn(program, [], {
     env: freshEnv(home),
     detached: true,
     stdio: ["ignore", "ignore", "pipe"],
@@ -111,7 +113,7 @@ export async function startOnce(reference) {
   const files = listFiles(home);
   rmSync(home, { recursive: true, force: true });
   if (readyMs === undefined || reference === undefined) {
-    throw new Error(`the main screen did not appear within 30 s; app stderr:\n${stderr}`);
+    throw new Error(`${program}: its screen did not settle within 30 s; its stderr:\n${stderr}`);
   }
   return { readyMs, reference, rss, sockets, files, pollMs: pollMsTotal / polls };
 }

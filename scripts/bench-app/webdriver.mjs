@@ -29,8 +29,18 @@ import { findByExe, stopTree, treeRss } from "./processes.mjs";
 /**
  * The WebDriver measurements, or why there are none.
  * @typedef {{ sessionMs: number, rss: number, soak: SoakResult,
- *   mark: { sinceNavigation: number, sinceRequest: number } | null } | { error: string }}
- *   DriverResult
+ *   mark: { sinceNavigation: number, sinceRequest: number } | null,
+ *   phases: Phases | null } | { error: string }} DriverResult
+ */
+/**
+ * When each part of the start ended, in ms after the page's navigation start (null when the page
+ * did not record it): the document received, the UI's script running ("start"), the first reply
+ * of the core ("kinds"), the UI built ("mounted"), the canvas's first frame, the fonts ready, the
+ * last script, style and font file received, and the WebAssembly core loaded for drags.
+ * @typedef {{ document: number | null, start: number | null, kinds: number | null,
+ *   mounted: number | null, firstFrame: number | null, fonts: number | null,
+ *   scripts: number | null, styles: number | null, fontFiles: number | null,
+ *   liveCore: number | null }} Phases
  */
 /** A batch of soak cycles: the samples they returned, or the error that stopped them. */
 /** @typedef {{ ok: true, samples: number } | { ok: false, error: string }} BatchResult */
@@ -120,6 +130,41 @@ async function firstFrameMark(browser) {
     return e ? [e.startTime, performance.timeOrigin + e.startTime] : null;
   });
   return /** @type {[number, number] | null} */ (mark);
+}
+
+/**
+ * The parts of the start, from the page's navigation and resource timings and the UI's marks.
+ * @param {Browser} browser
+ * @returns {Promise<Phases | null>}
+ */
+async function startPhases(browser) {
+  const phases = await browser.execute(() => {
+    const at = (/** @type {string} */ name) =>
+      performance.getEntriesByName(name)[0]?.startTime ?? null;
+    const nav = /** @type {PerformanceNavigationTiming | undefined} */ (
+      performance.getEntriesByType("navigation")[0]
+    );
+    const resources = /** @type {PerformanceResourceTiming[]} */ (
+      performance.getEntriesByType("resource")
+    );
+    const lastOf = (/** @type {RegExp} */ re) => {
+      const ends = resources.filter((r) => re.test(r.name)).map((r) => r.responseEnd);
+      return ends.length ? Math.max(...ends) : null;
+    };
+    return {
+      document: nav ? nav.responseEnd : null,
+      start: at("start"),
+      kinds: at("kinds"),
+      mounted: at("mounted"),
+      firstFrame: at("first-frame"),
+      fonts: at("fonts"),
+      scripts: lastOf(/\.m?js(\?|$)/),
+      styles: lastOf(/\.css(\?|$)/),
+      fontFiles: lastOf(/\.(woff2?|ttf|otf)(\?|$)/),
+      liveCore: at("live-core"),
+    };
+  });
+  return /** @type {Phases | null} */ (phases);
 }
 
 /**
@@ -233,8 +278,10 @@ export async function measureWithDriver() {
   } else {
     try {
       wd = await withDriver(async (browser, sessionMs, requested) => {
-        await sleep(1000);
+        // Past the WebAssembly core's load, 1.5 s after the first frame (ui/src/app.ts).
+        await sleep(2500);
         const frame = await firstFrameMark(browser);
+        const phases = await startPhases(browser);
         const mark = frame && { sinceNavigation: frame[0], sinceRequest: frame[1] - requested };
         const pid = findByExe(RELEASE);
         const rss = pid ? treeRss(pid).total : NaN;
@@ -245,7 +292,7 @@ export async function measureWithDriver() {
           log(`soak: up to ${SOAK_CYCLES} cycles or ${SOAK_SECONDS} s, whichever comes first`);
           soakResult = await soak(browser);
         }
-        return { sessionMs, mark, rss, soak: soakResult };
+        return { sessionMs, mark, phases, rss, soak: soakResult };
       });
     } catch (e) {
       wd = { error: e instanceof Error ? e.message : String(e) };

@@ -4,7 +4,7 @@
 // the desktop bundle). Nothing outside this module knows which one it runs on.
 import { Channel, invoke as tauriInvoke } from "@tauri-apps/api/core";
 import { listen as tauriListen, type UnlistenFn } from "@tauri-apps/api/event";
-import { record } from "./marks";
+import { mark, record } from "./marks";
 import type {
   AppError,
   ArcSampling,
@@ -217,6 +217,7 @@ export function loadLiveCore(): Promise<boolean> {
       const core = await import("curvelab-wasm");
       await core.default();
       liveCore = core;
+      mark("live-core");
       return true;
     } catch (e) {
       console.warn("CurveLab: live re-plots go through the app, the page cannot run its core:", e);

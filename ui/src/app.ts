@@ -37,6 +37,8 @@ export async function start(doc: Document): Promise<void> {
   const win = doc.defaultView ?? window;
   let kinds: api.KindInfo[];
   mark("start");
+  // When the fonts the first frame uses are there (`npm run bench:app` reads it).
+  void doc.fonts?.ready.then(() => mark("fonts"));
   // The language first, so that the first frame already speaks it.
   const storage = storageOf(win);
   mountLanguage(doc, storage, win.navigator.language);
