@@ -465,7 +465,7 @@ async function reviewScreens(run: Run): Promise<void> {
 
 // ---- the runs -----------------------------------------------------------------------------------
 
-/** Fails the test (through its own `expect`: the tests run two at a time) on what was found. */
+/** Fails the test (through its own `expect`) on what was found. */
 function report(run: Run, page: Page, expect: ExpectStatic): void {
   const errors = (page as Page & { errors?: string[] }).errors ?? [];
   expect(errors, "errors on the page").toEqual([]);
@@ -475,9 +475,7 @@ function report(run: Run, page: Page, expect: ExpectStatic): void {
   ).toEqual([]);
 }
 
-// Two pages at a time: one leaves most of a 2-core machine idle while it waits on Chromium's
-// frames and fonts (docs/performance.md, "`npm test`, step by step"). Each has its own context.
-describe.concurrent("every screen fits", () => {
+describe("every screen fits", () => {
   for (const size of SIZES) {
     for (const lang of LANGS) {
       it(`the editor, its tour and the exercises in ${lang} at ${size.join(" × ")}`, async ({

@@ -9,8 +9,6 @@ export default defineConfig({
     root,
     include: ["**/*.test.ts"],
     fileParallelism: false,
-    // The layout test's pages (describe.concurrent), two at a time.
-    maxConcurrency: 2,
     testTimeout: 60_000,
     hookTimeout: 60_000,
     reporters: ["default"],
