@@ -146,6 +146,9 @@ function phaseTable(p, mark) {
     a === null || b === null ? null : b - a;
   const received =
     p.scripts === null && p.styles === null ? null : Math.max(p.scripts ?? 0, p.styles ?? 0);
+  const noEntry = "no resource timing entry";
+  const built =
+    p.mounted === null || p.firstFrame === null ? null : Math.max(p.mounted, p.firstFrame);
   return [
     "What the start is made of (the release build through WebDriver, one run; times from the page's",
     "navigation start unless said; the first row also holds tauri-driver's and WebKitWebDriver's own",
@@ -153,14 +156,14 @@ function phaseTable(p, mark) {
     "",
     "| part | ends at | takes |",
     "| --- | --- | --- |",
-    `| process and WebKit start, up to the page's navigation | ${ms(-0)} | ${ms(mark.sinceRequest - mark.sinceNavigation)} |`,
+    `| process and WebKit start, up to the page's navigation | 0 ms | ${ms(mark.sinceRequest - mark.sinceNavigation)} |`,
     `| the page's document (\`index.html\`) received | ${ms(p.document)} | ${ms(p.document)} |`,
-    `| its scripts and styles received | ${ms(received)} | ${ms(span(p.document, received))} |`,
+    `| its scripts and styles received | ${received === null ? noEntry : ms(received)} | ${ms(span(p.document, received))} |`,
     `| the script parsed and run up to the UI's start | ${ms(p.start)} | ${ms(span(p.document, p.start))} |`,
     `| the core's first reply (\`curve_kinds\`, over IPC) | ${ms(p.kinds)} | ${ms(span(p.start, p.kinds))} |`,
-    `| the UI built: panels, lists, first layout | ${ms(p.mounted)} | ${ms(span(p.kinds, p.mounted))} |`,
-    `| the canvas's first frame | ${ms(p.firstFrame)} | ${ms(span(p.mounted, p.firstFrame))} |`,
-    `| fonts ready (\`document.fonts.ready\`, beside the above; last font file at ${ms(p.fontFiles)}) | ${ms(p.fonts)} | |`,
+    `| the UI built (panels, lists, first layout) with the canvas's first frame in it (at ${ms(p.firstFrame)}) | ${ms(built)} | ${ms(span(p.kinds, built))} |`,
+    `| the formula panel, the tour's offer and the examples, loaded after the first frame | ${ms(p.guidance)} | ${ms(span(built, p.guidance))} |`,
+    `| fonts ready (\`document.fonts.ready\`, beside the above; last font file: ${p.fontFiles === null ? noEntry : ms(p.fontFiles)}) | ${ms(p.fonts)} | |`,
     `| the WebAssembly core for drags, loaded after start-up (1.5 s after the first frame) | ${ms(p.liveCore)} | ${ms(span(p.firstFrame, p.liveCore))} after the first frame |`,
   ];
 }

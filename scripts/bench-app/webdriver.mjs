@@ -36,9 +36,11 @@ import { findByExe, stopTree, treeRss } from "./processes.mjs";
  * When each part of the start ended, in ms after the page's navigation start (null when the page
  * did not record it): the document received, the UI's script running ("start"), the first reply
  * of the core ("kinds"), the UI built ("mounted"), the canvas's first frame, the fonts ready, the
- * last script, style and font file received, and the WebAssembly core loaded for drags.
+ * last script, style and font file received, the guidance (formula panel, tour, examples) loaded
+ * after the first frame, and the WebAssembly core loaded for drags.
  * @typedef {{ document: number | null, start: number | null, kinds: number | null,
- *   mounted: number | null, firstFrame: number | null, fonts: number | null,
+ *   mounted: number | null, firstFrame: number | null, guidance: number | null,
+ *   fonts: number | null,
  *   scripts: number | null, styles: number | null, fontFiles: number | null,
  *   liveCore: number | null }} Phases
  */
@@ -157,6 +159,7 @@ async function startPhases(browser) {
       kinds: at("kinds"),
       mounted: at("mounted"),
       firstFrame: at("first-frame"),
+      guidance: at("guidance"),
       fonts: at("fonts"),
       scripts: lastOf(/\.m?js(\?|$)/),
       styles: lastOf(/\.css(\?|$)/),
